@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because ParaView's package finds MPI for C.
+project(AdaptiveRemeshing VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(ADAPTIVE_REMESHING_PARAVIEW "Build the ParaView plugin (otherwise only the VTK module)" ON)
+option(BUILD_TESTING "Build the tests" ON)
+option(ADAPTIVE_REMESHING_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(BUILD_SHARED_LIBS "Shared libraries (a loadable ParaView plugin needs them)" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# The algorithms on plain arrays, without VTK: tests and benchmarks use this
+# library directly; the VTK module compiles the same sources into itself.
+set(ADAPTIVE_REMESHING_CORE_SOURCES
+  Filters/Core/AdvancingFront.cxx
+  Filters/Core/BoundaryGraph.cxx
+  Filters/Core/FrontTree.cxx
+  Filters/Core/Geometry.cxx
+  Filters/Core/Mesher2D.cxx
+  Filters/Core/SizeField.cxx)
+add_library(AdaptiveRemeshingCore STATIC ${ADAPTIVE_REMESHING_CORE_SOURCES})
+target_include_directories(AdaptiveRemeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core")
+
+if (ADAPTIVE_REMESHING_PARAVIEW)
+  find_package(ParaView REQUIRED)
+  set("_paraview_plugin_default_${CMAKE_PROJECT_NAME}" ON)
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS  plugins
+    REQUIRES_MODULES  required_modules)
+  foreach (module IN LISTS required_modules)
+    if (NOT TARGET "${module}")
+      message(FATAL_ERROR "ParaView lacks the module ${module} that the plugin needs.")
+    endif ()
+  endforeach ()
+  paraview_plugin_build(
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+    PLUGINS ${plugins}
+    AUTOLOAD ${plugins})
+else ()
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel)
+  vtk_module_scan(
+    MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+    REQUEST_MODULES  AdaptiveRemeshing::Filters
+    PROVIDES_MODULES modules
+    ENABLE_TESTS     OFF)
+  vtk_module_build(MODULES ${modules} INSTALL_HEADERS ON)
+endif ()
+
+if (BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()
+if (ADAPTIVE_REMESHING_BENCHMARKS)
+  add_subdirectory(Testing/Benchmarks)
+endif ()
+add_subdirectory(Examples)

@@ -1,0 +1,13 @@
+set(classes
+  vtkAdvancingFrontMesher
+  vtkTrianglePolyReader)
+
+# The Core is compiled into the module: it is plain C++ with no VTK include.
+set(core_sources)
+foreach (source IN LISTS ADAPTIVE_REMESHING_CORE_SOURCES)
+  list(APPEND core_sources "${PROJECT_SOURCE_DIR}/${source}")
+endforeach ()
+
+vtk_module_add_module(AdaptiveRemeshing::Filters
+  CLASSES ${classes}
+  SOURCES ${core_sources})

@@ -1,0 +1,439 @@
+#include "AdvancingFront.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <sstream>
+
+namespace arm
+{
+namespace
+{
+
+constexpr int MaxLevel = 5; // a face that fails this many times stops the run
+
+struct Face
+{
+  std::int32_t A;
+  std::int32_t B;
+  double MidX;
+  double MidY;
+  std::uint8_t Level; // failed attempts so far
+  bool Active;
+};
+
+inline std::uint64_t edgeKey(std::int32_t a, std::int32_t b)
+{
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+    static_cast<std::uint32_t>(b);
+}
+
+class Front
+{
+public:
+  Front(std::vector<Vec2>&& points, std::vector<double>&& sizes, const SizeField& field,
+    const FrontOptions& options)
+    : Points(std::move(points))
+    , Sizes(std::move(sizes))
+    , Field(field)
+    , Options(options)
+  {
+  }
+
+  FrontResult run(const std::vector<std::array<std::int32_t, 2>>& initial, double domainArea);
+
+private:
+  std::int32_t addFace(std::int32_t a, std::int32_t b);
+  void removeFace(std::int32_t f);
+  bool tryFace(std::int32_t f);
+  bool triangleIsValid(std::int32_t ia, std::int32_t ib, std::int32_t ic, Vec2 c, double tol) const;
+  bool edgeConflicts(std::int32_t ip, std::int32_t iq, Vec2 p, Vec2 q) const;
+  void closeOrAdd(std::int32_t from, std::int32_t to);
+
+  std::vector<Vec2> Points;
+  std::vector<double> Sizes;
+  const SizeField& Field;
+  const FrontOptions& Options;
+  FrontTree Tree;
+  std::vector<Face> Faces;
+  std::unordered_map<std::uint64_t, std::int32_t> Edges; // active directed face -> id
+  std::deque<std::int32_t> Queue;
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+  std::int64_t ActiveCount = 0;
+  // Scratch space of one attempt.
+  std::vector<std::int32_t> Range;
+  std::vector<std::int32_t> RangePoints;
+  std::vector<std::pair<double, std::int32_t>> Candidates;
+};
+
+std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
+{
+  const Vec2 pa = this->Points[a];
+  const Vec2 pb = this->Points[b];
+  const auto id = static_cast<std::int32_t>(this->Faces.size());
+  this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true });
+  this->Tree.insert(id, this->Faces.back().MidX, this->Faces.back().MidY);
+  this->Edges.emplace(edgeKey(a, b), id);
+  this->Queue.push_back(id);
+  ++this->ActiveCount;
+  return id;
+}
+
+void Front::removeFace(std::int32_t f)
+{
+  Face& face = this->Faces[f];
+  face.Active = false;
+  this->Tree.erase(f, face.MidX, face.MidY);
+  this->Edges.erase(edgeKey(face.A, face.B));
+  --this->ActiveCount;
+}
+
+void Front::closeOrAdd(std::int32_t from, std::int32_t to)
+{
+  auto it = this->Edges.find(edgeKey(to, from));
+  if (it != this->Edges.end())
+  {
+    this->removeFace(it->second);
+  }
+  else
+  {
+    this->addFace(from, to);
+  }
+}
+
+// Whether the new edge p-q (indices -1 for a point not yet in the mesh) meets a
+// face of the current range anywhere but at a shared end point.
+bool Front::edgeConflicts(std::int32_t ip, std::int32_t iq, Vec2 p, Vec2 q) const
+{
+  for (std::int32_t g : this->Range)
+  {
+    const Face& face = this->Faces[g];
+    if (!face.Active)
+    {
+      continue;
+    }
+    const std::int32_t u = face.A;
+    const std::int32_t v = face.B;
+    const bool sharesU = (u == ip || u == iq);
+    const bool sharesV = (v == ip || v == iq);
+    if (sharesU && sharesV)
+    {
+      continue; // the same edge: closing it is handled by the caller
+    }
+    const Vec2 pu = this->Points[u];
+    const Vec2 pv = this->Points[v];
+    if (sharesU || sharesV)
+    {
+      // One shared end point: a conflict only when the two overlap along a line.
+      const Vec2 other = sharesU ? pv : pu;
+      const Vec2 otherNew = (sharesU ? (u == ip) : (v == ip)) ? q : p;
+      const Vec2 shared = sharesU ? pu : pv;
+      if (onSegment(shared, otherNew, other) || onSegment(shared, other, otherNew))
+      {
+        return true;
+      }
+      continue;
+    }
+    if (segmentsIntersect(p, q, pu, pv))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Front::triangleIsValid(
+  std::int32_t ia, std::int32_t ib, std::int32_t ic, Vec2 c, double tol) const
+{
+  const Vec2 a = this->Points[ia];
+  const Vec2 b = this->Points[ib];
+  if (orient(a, b, c) <= 0)
+  {
+    return false;
+  }
+  if (ic >= 0 &&
+    (this->Edges.count(edgeKey(ia, ic)) != 0 || this->Edges.count(edgeKey(ic, ib)) != 0))
+  {
+    return false; // the new face would duplicate an existing one
+  }
+  const Vec2 corners[3] = { a, b, c };
+  double lengths[3];
+  for (int e = 0; e < 3; ++e)
+  {
+    lengths[e] = dist(corners[(e + 1) % 3], corners[e]);
+  }
+  for (std::int32_t iq : this->RangePoints)
+  {
+    if (iq == ia || iq == ib || iq == ic)
+    {
+      continue;
+    }
+    const Vec2 q = this->Points[iq];
+    // Exact inclusion, closed triangle.
+    if (orient(a, b, q) >= 0 && orient(b, c, q) >= 0 && orient(c, a, q) >= 0)
+    {
+      return false;
+    }
+    if (tol > 0.0)
+    {
+      bool inside = true;
+      for (int e = 0; e < 3 && inside; ++e)
+      {
+        const Vec2 origin = corners[e];
+        const Vec2 edge = corners[(e + 1) % 3] - origin;
+        const Vec2 toQ = q - origin;
+        const double lq = norm(toQ);
+        inside = lq > 0.0 && cross(edge, toQ) > -tol * lengths[e] * lq;
+      }
+      if (inside)
+      {
+        return false;
+      }
+    }
+  }
+  return !this->edgeConflicts(ia, ic, a, c) && !this->edgeConflicts(ic, ib, c, b);
+}
+
+bool Front::tryFace(std::int32_t f)
+{
+  const Face face = this->Faces[f];
+  const int level = face.Level;
+  const Vec2 a = this->Points[face.A];
+  const Vec2 b = this->Points[face.B];
+  const Vec2 ab = b - a;
+  const double len = norm(ab);
+  const Vec2 mid{ face.MidX, face.MidY };
+  const Vec2 normal{ -ab.y / len, ab.x / len };
+
+  // Side length of the ideal triangle: the local size, kept within a factor of
+  // the base so the triangle stays well shaped.
+  const double h = this->Field(mid);
+  const double side = std::clamp(h, 0.6 * len, 1.6 * len);
+  const double heightScale = level >= 2 ? 0.5 : 1.0;
+  const double height =
+    heightScale * std::sqrt(std::max(side * side - 0.25 * len * len, 0.09 * len * len));
+  const Vec2 ideal = mid + height * normal;
+  const double reach = std::max(side, len);
+  const double halfWidth = this->Options.RangeFactor * reach * (level >= 3 ? (1 << (level - 2)) : 1);
+
+  this->Tree.rangeQuery(ideal.x - halfWidth, ideal.x + halfWidth, ideal.y - halfWidth,
+    ideal.y + halfWidth, this->Range);
+
+  this->RangePoints.clear();
+  for (std::int32_t g : this->Range)
+  {
+    this->RangePoints.push_back(this->Faces[g].A);
+    this->RangePoints.push_back(this->Faces[g].B);
+  }
+  std::sort(this->RangePoints.begin(), this->RangePoints.end());
+  this->RangePoints.erase(
+    std::unique(this->RangePoints.begin(), this->RangePoints.end()), this->RangePoints.end());
+
+  this->Candidates.clear();
+  double nearest = HUGE_VAL;
+  for (std::int32_t iq : this->RangePoints)
+  {
+    if (iq == face.A || iq == face.B)
+    {
+      continue;
+    }
+    const Vec2 q = this->Points[iq];
+    const double d = dist(q, ideal);
+    nearest = std::min(nearest, d);
+    if (orient(a, b, q) > 0 && (level > 0 || d <= this->Options.MaxDeviation * side))
+    {
+      this->Candidates.emplace_back(d, iq);
+    }
+  }
+  std::sort(this->Candidates.begin(), this->Candidates.end());
+
+  const double tol = level >= 2 ? 0.0 : this->Options.SineTolerance;
+  for (const auto& candidate : this->Candidates)
+  {
+    const std::int32_t ic = candidate.second;
+    if (this->triangleIsValid(face.A, face.B, ic, this->Points[ic], tol))
+    {
+      this->Triangles.push_back({ face.A, face.B, ic });
+      this->removeFace(f);
+      this->closeOrAdd(face.A, ic);
+      this->closeOrAdd(ic, face.B);
+      return true;
+    }
+  }
+
+  // The ideal point last, unless it would crowd an existing front point or face.
+  const double clearance = (level >= 2 ? 0.3 : this->Options.MaxDeviation) * height;
+  if (nearest < clearance)
+  {
+    return false;
+  }
+  for (std::int32_t g : this->Range)
+  {
+    const Face& other = this->Faces[g];
+    if (g != f && distToSegment(ideal, this->Points[other.A], this->Points[other.B]) < 0.5 * clearance)
+    {
+      return false;
+    }
+  }
+  if (!this->triangleIsValid(face.A, face.B, -1, ideal, tol))
+  {
+    return false;
+  }
+  const auto ic = static_cast<std::int32_t>(this->Points.size());
+  this->Points.push_back(ideal);
+  this->Sizes.push_back(this->Field(ideal));
+  this->Triangles.push_back({ face.A, face.B, ic });
+  this->removeFace(f);
+  this->addFace(face.A, ic);
+  this->addFace(ic, face.B);
+  return true;
+}
+
+FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, double domainArea)
+{
+  FrontResult result;
+  for (const auto& e : initial)
+  {
+    if (this->Edges.count(edgeKey(e[0], e[1])) != 0)
+    {
+      std::ostringstream msg;
+      msg << "the boundary holds the edge " << e[0] << "-" << e[1] << " twice";
+      result.Error = msg.str();
+      return result;
+    }
+    this->addFace(e[0], e[1]);
+  }
+  std::int64_t maxTriangles = this->Options.MaxTriangles;
+  if (maxTriangles <= 0)
+  {
+    // An equilateral triangle of the smallest size has area 0.433 h^2; ten times
+    // the count that fills the domain at that size, plus the boundary's share,
+    // is far more than any run that makes progress needs.
+    const double hMin = this->Field.minSize();
+    const double fill = domainArea / (0.433 * hMin * hMin);
+    maxTriangles = static_cast<std::int64_t>(std::min(10.0 * fill, 4e9)) +
+      4 * static_cast<std::int64_t>(initial.size()) + 1000;
+  }
+  this->Triangles.reserve(static_cast<std::size_t>(
+    std::min<double>(static_cast<double>(maxTriangles), 2.0 * domainArea /
+        (0.433 * this->Field.maxSize() * this->Field.maxSize()) + 2.0 * initial.size())));
+
+  double meshedArea = 0.0;
+  std::size_t lastReport = 0;
+  std::int32_t next = -1;
+  while (this->ActiveCount > 0)
+  {
+    if (static_cast<std::int64_t>(this->Triangles.size()) >= maxTriangles)
+    {
+      std::ostringstream msg;
+      msg << "the front did not close within " << maxTriangles
+          << " triangles; the size field may be too fine for the domain";
+      result.Error = msg.str();
+      return result;
+    }
+    std::int32_t f = next;
+    next = -1;
+    if (f < 0 || !this->Faces[f].Active)
+    {
+      f = -1;
+      while (!this->Queue.empty() && f < 0)
+      {
+        const std::int32_t g = this->Queue.front();
+        this->Queue.pop_front();
+        if (this->Faces[g].Active)
+        {
+          f = g;
+        }
+      }
+      if (f < 0)
+      {
+        result.Error = "internal error: active front faces are missing from the work queue";
+        return result;
+      }
+    }
+    const std::size_t before = this->Triangles.size();
+    if (this->tryFace(f))
+    {
+      const auto& t = this->Triangles.back();
+      meshedArea += 0.5 * cross(this->Points[t[1]] - this->Points[t[0]], this->Points[t[2]] - this->Points[t[0]]);
+      // Continue with the first (oldest) active, never-failed face of the range:
+      // the front advances as a spiral, as in the paper.
+      for (std::int32_t g : this->Range)
+      {
+        if (this->Faces[g].Active && this->Faces[g].Level == 0)
+        {
+          next = g;
+          break;
+        }
+      }
+    }
+    else
+    {
+      (void)before;
+      Face& face = this->Faces[f];
+      if (face.Level >= MaxLevel)
+      {
+        const Vec2 a = this->Points[face.A];
+        const Vec2 b = this->Points[face.B];
+        std::ostringstream msg;
+        msg.precision(17);
+        msg << "the front cannot close at the face (" << a.x << ", " << a.y << ") - (" << b.x
+            << ", " << b.y << "): no valid triangle was found after " << MaxLevel + 1
+            << " attempts; " << this->ActiveCount << " front faces remain";
+        result.Error = msg.str();
+        return result;
+      }
+      ++face.Level;
+      this->Queue.push_back(f);
+    }
+    if (this->Options.Progress && this->Triangles.size() - lastReport >= 8192)
+    {
+      lastReport = this->Triangles.size();
+      if (!this->Options.Progress(std::min(1.0, meshedArea / domainArea)))
+      {
+        result.Error = "meshing was aborted";
+        return result;
+      }
+    }
+  }
+
+  // Every triangle is positive and the front closed, so the triangles cover the
+  // domain a whole number of times; the area tells whether that number is one.
+  double sum = 0.0;
+  double compensation = 0.0;
+  for (const auto& t : this->Triangles)
+  {
+    const double area = 0.5 *
+      cross(this->Points[t[1]] - this->Points[t[0]], this->Points[t[2]] - this->Points[t[0]]);
+    const double y = area - compensation;
+    const double s = sum + y;
+    compensation = (s - sum) - y;
+    sum = s;
+  }
+  if (std::fabs(sum - domainArea) > 1e-9 * domainArea)
+  {
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "internal error: the triangles cover an area of " << sum << " but the domain has "
+        << domainArea;
+    result.Error = msg.str();
+    return result;
+  }
+  result.Ok = true;
+  result.Points = std::move(this->Points);
+  result.Sizes = std::move(this->Sizes);
+  result.Triangles = std::move(this->Triangles);
+  return result;
+}
+
+} // namespace
+
+FrontResult advanceFront(std::vector<Vec2> points, std::vector<double> sizes,
+  const std::vector<std::array<std::int32_t, 2>>& faces, const SizeField& field, double domainArea,
+  const FrontOptions& options)
+{
+  Front front(std::move(points), std::move(sizes), field, options);
+  return front.run(faces, domainArea);
+}
+
+} // namespace arm

@@ -1,0 +1,53 @@
+// The paper's advancing-front triangulation (section 4) of a domain bounded by
+// an initial front of directed faces (the domain lies on the left of each face).
+#pragma once
+
+#include "FrontTree.h"
+#include "Geometry.h"
+#include "SizeField.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace arm
+{
+
+struct FrontOptions
+{
+  /// The paper's inclusion tolerance: a front point q counts as inside a
+  /// candidate triangle when the sine of the angle between every oriented edge
+  /// and the vector from that edge's origin to q exceeds -SineTolerance.
+  double SineTolerance = 0.1;
+  /// Candidates farther than this (relative to the local size) from the ideal
+  /// point are not tried on a first attempt: the acceptable deviation.
+  double MaxDeviation = 0.6;
+  /// Half-width of the search range around the ideal point, relative to the local size.
+  double RangeFactor = 2.0;
+  /// Hard bound on the number of triangles; 0 derives one from area and sizes.
+  std::int64_t MaxTriangles = 0;
+  /// Called now and then with the meshed fraction of the area; return false to abort.
+  std::function<bool(double)> Progress;
+};
+
+struct FrontResult
+{
+  bool Ok = false;
+  std::string Error;
+  std::vector<Vec2> Points;
+  std::vector<double> Sizes;
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+};
+
+/// Meshes the region left of `faces`. `points` and `sizes` are the front nodes;
+/// new nodes are appended after them. `domainArea` is the exact area the faces
+/// enclose, used for progress and for the final check that the triangles tile
+/// the domain exactly once.
+FrontResult advanceFront(std::vector<Vec2> points, std::vector<double> sizes,
+  const std::vector<std::array<std::int32_t, 2>>& faces, const SizeField& field,
+  double domainArea, const FrontOptions& options);
+
+} // namespace arm

@@ -1,0 +1,44 @@
+// The advancing front's search structure (paper, sections 3.2 and 4): each front
+// face is stored in two balanced binary trees, one keyed on the x and one on the
+// y of its mid-point. An orthogonal range query collects the faces of each
+// one-dimensional slab, sorts both short lists and intersects them in one pass.
+#pragma once
+
+#include <cstdint>
+#include <memory_resource>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace arm
+{
+
+class FrontTree
+{
+public:
+  FrontTree();
+  FrontTree(const FrontTree&) = delete;
+  FrontTree& operator=(const FrontTree&) = delete;
+
+  void insert(std::int32_t face, double midX, double midY);
+  /// Removes a face; midX/midY must be the values it was inserted with.
+  void erase(std::int32_t face, double midX, double midY);
+
+  /// Faces whose mid-point lies in [x0,x1] x [y0,y1], in increasing face order.
+  void rangeQuery(double x0, double x1, double y0, double y1, std::vector<std::int32_t>& out);
+
+  std::size_t size() const { return this->X.size(); }
+
+private:
+  // Ties on a coordinate are broken by face number so every key is unique.
+  using Key = std::pair<double, std::int32_t>;
+  // The trees' nodes come from a pool: the front inserts and erases millions of
+  // nodes of one size, and a pool keeps that off the general allocator.
+  std::pmr::unsynchronized_pool_resource Pool;
+  std::pmr::set<Key> X;
+  std::pmr::set<Key> Y;
+  std::vector<std::int32_t> SlabX;
+  std::vector<std::int32_t> SlabY;
+};
+
+} // namespace arm

@@ -1,0 +1,544 @@
+#include "Mesher2D.h"
+
+#include "SizeField.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace arm
+{
+namespace
+{
+
+struct Segment
+{
+  std::int32_t U;
+  std::int32_t V;
+  std::int32_t Owner; // loop index, or loop count + constraint index
+};
+
+std::string where(Vec2 p)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+
+double signedArea(const std::vector<Vec2>& pts, const std::vector<std::int32_t>& loop)
+{
+  double sum = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    const Vec2 a = pts[loop[i]];
+    const Vec2 b = pts[loop[(i + 1) % loop.size()]];
+    sum += cross(a, b);
+  }
+  return 0.5 * sum;
+}
+
+// Exact crossing-number test; p must not lie on the loop.
+bool insideLoop(const std::vector<Vec2>& pts, const std::vector<std::int32_t>& loop, Vec2 p)
+{
+  bool inside = false;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    const Vec2 u = pts[loop[i]];
+    const Vec2 v = pts[loop[(i + 1) % loop.size()]];
+    if ((u.y > p.y) != (v.y > p.y))
+    {
+      const int o = orient(u, v, p);
+      if ((v.y > u.y && o > 0) || (v.y < u.y && o < 0))
+      {
+        inside = !inside;
+      }
+    }
+  }
+  return inside;
+}
+
+// Checks every pair of segments that share a bucket of a uniform grid.
+std::string findCrossing(const std::vector<Vec2>& pts, const std::vector<Segment>& segs)
+{
+  if (segs.empty())
+  {
+    return {};
+  }
+  Vec2 lo = pts[segs[0].U];
+  Vec2 hi = lo;
+  double totalLength = 0.0;
+  for (const Segment& s : segs)
+  {
+    for (Vec2 p : { pts[s.U], pts[s.V] })
+    {
+      lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
+      hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
+    }
+    totalLength += dist(pts[s.U], pts[s.V]);
+  }
+  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+  const double cell = std::max(totalLength / segs.size(), extent / 1024.0);
+  const int nx = std::max(1, static_cast<int>((hi.x - lo.x) / cell) + 1);
+  const int ny = std::max(1, static_cast<int>((hi.y - lo.y) / cell) + 1);
+  std::vector<std::pair<std::int64_t, std::int32_t>> entries;
+  for (std::size_t k = 0; k < segs.size(); ++k)
+  {
+    const Vec2 a = pts[segs[k].U];
+    const Vec2 b = pts[segs[k].V];
+    const int x0 = std::min(nx - 1, static_cast<int>((std::min(a.x, b.x) - lo.x) / cell));
+    const int x1 = std::min(nx - 1, static_cast<int>((std::max(a.x, b.x) - lo.x) / cell));
+    const int y0 = std::min(ny - 1, static_cast<int>((std::min(a.y, b.y) - lo.y) / cell));
+    const int y1 = std::min(ny - 1, static_cast<int>((std::max(a.y, b.y) - lo.y) / cell));
+    for (int iy = y0; iy <= y1; ++iy)
+    {
+      for (int ix = x0; ix <= x1; ++ix)
+      {
+        entries.emplace_back(static_cast<std::int64_t>(iy) * nx + ix, static_cast<std::int32_t>(k));
+      }
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  for (std::size_t i = 0; i < entries.size();)
+  {
+    std::size_t j = i;
+    while (j < entries.size() && entries[j].first == entries[i].first)
+    {
+      ++j;
+    }
+    for (std::size_t m = i; m < j; ++m)
+    {
+      for (std::size_t n = m + 1; n < j; ++n)
+      {
+        const Segment& s = segs[entries[m].second];
+        const Segment& t = segs[entries[n].second];
+        const int shared = (s.U == t.U || s.U == t.V) + (s.V == t.U || s.V == t.V);
+        const Vec2 p = pts[s.U];
+        const Vec2 q = pts[s.V];
+        const Vec2 u = pts[t.U];
+        const Vec2 v = pts[t.V];
+        bool bad = false;
+        if (shared == 2)
+        {
+          bad = true;
+        }
+        else if (shared == 1)
+        {
+          const std::int32_t common = (s.U == t.U || s.U == t.V) ? s.U : s.V;
+          const Vec2 c = pts[common];
+          const Vec2 sOther = common == s.U ? q : p;
+          const Vec2 tOther = common == t.U ? v : u;
+          bad = onSegment(c, sOther, tOther) || onSegment(c, tOther, sOther);
+        }
+        else
+        {
+          bad = segmentsIntersect(p, q, u, v);
+        }
+        if (bad)
+        {
+          std::ostringstream msg;
+          msg << "boundary edges cross or overlap: " << where(p) << " - " << where(q) << " and "
+              << where(u) << " - " << where(v);
+          return msg.str();
+        }
+      }
+    }
+    i = j;
+  }
+  return {};
+}
+
+MeshResult fail(const std::string& message)
+{
+  MeshResult r;
+  r.Error = message;
+  return r;
+}
+
+} // namespace
+
+MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
+{
+  const std::vector<Vec2>& pts = in.Points;
+  const bool hasSizes = !in.Sizes.empty();
+  if (!(options.TargetSize > 0.0) || !std::isfinite(options.TargetSize))
+  {
+    return fail("the target size must be a positive finite number");
+  }
+  if (!(options.Gradation > 1.0) || !std::isfinite(options.Gradation))
+  {
+    return fail("the gradation must be a finite number larger than 1");
+  }
+  if (hasSizes && in.Sizes.size() != pts.size())
+  {
+    return fail("the size array must have one value per point");
+  }
+  if (in.Loops.empty())
+  {
+    return fail("the input has no closed boundary loop");
+  }
+  if (in.ControlSizes.size() != in.ControlPoints.size())
+  {
+    return fail("each control point needs one size");
+  }
+
+  // Which points are used, by which loop, and the segments.
+  std::vector<std::int32_t> loopOf(pts.size(), -1);
+  std::vector<char> used(pts.size(), 0);
+  std::vector<Segment> segs;
+  const auto nLoops = static_cast<std::int32_t>(in.Loops.size());
+  auto checkIndex = [&](std::int32_t id, const char* what, std::size_t which) -> std::string {
+    if (id < 0 || static_cast<std::size_t>(id) >= pts.size())
+    {
+      std::ostringstream msg;
+      msg << what << " " << which << " refers to point " << id << ", which does not exist";
+      return msg.str();
+    }
+    return {};
+  };
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    const auto& loop = in.Loops[l];
+    if (loop.size() < 3)
+    {
+      std::ostringstream msg;
+      msg << "loop " << l << " has " << loop.size() << " vertices; a closed loop needs at least 3";
+      return fail(msg.str());
+    }
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const std::string bad = checkIndex(loop[i], "loop", l);
+      if (!bad.empty())
+      {
+        return fail(bad);
+      }
+      if (loopOf[loop[i]] >= 0)
+      {
+        std::ostringstream msg;
+        msg << "the point " << where(pts[loop[i]]) << " is used twice by loops " << loopOf[loop[i]]
+            << " and " << l << "; loops must be simple and must not touch";
+        return fail(msg.str());
+      }
+      loopOf[loop[i]] = static_cast<std::int32_t>(l);
+      used[loop[i]] = 1;
+    }
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      segs.push_back({ loop[i], loop[(i + 1) % loop.size()], static_cast<std::int32_t>(l) });
+    }
+  }
+  for (std::size_t c = 0; c < in.Constraints.size(); ++c)
+  {
+    const auto& line = in.Constraints[c];
+    if (line.size() < 2)
+    {
+      std::ostringstream msg;
+      msg << "constraint polyline " << c << " has fewer than 2 vertices";
+      return fail(msg.str());
+    }
+    for (std::size_t i = 0; i < line.size(); ++i)
+    {
+      const std::string bad = checkIndex(line[i], "constraint", c);
+      if (!bad.empty())
+      {
+        return fail(bad);
+      }
+      used[line[i]] = 1;
+      if (i + 1 < line.size())
+      {
+        if (line[i] == line[i + 1])
+        {
+          std::ostringstream msg;
+          msg << "constraint " << c << " has a zero-length edge at " << where(pts[line[i]]);
+          return fail(msg.str());
+        }
+        segs.push_back({ line[i], line[i + 1], nLoops + static_cast<std::int32_t>(c) });
+      }
+    }
+  }
+
+  // Coordinates and sizes of every used point.
+  std::vector<std::int32_t> usedIds;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    if (!used[i])
+    {
+      continue;
+    }
+    usedIds.push_back(static_cast<std::int32_t>(i));
+    if (!std::isfinite(pts[i].x) || !std::isfinite(pts[i].y))
+    {
+      std::ostringstream msg;
+      msg << "point " << i << " has a non-finite coordinate " << where(pts[i]);
+      return fail(msg.str());
+    }
+    if (hasSizes && (!(in.Sizes[i] > 0.0) || !std::isfinite(in.Sizes[i])))
+    {
+      std::ostringstream msg;
+      msg << "the size at point " << i << " " << where(pts[i]) << " is " << in.Sizes[i]
+          << "; sizes must be positive and finite";
+      return fail(msg.str());
+    }
+  }
+  for (std::size_t i = 0; i < in.ControlPoints.size(); ++i)
+  {
+    const Vec2 p = in.ControlPoints[i];
+    const double h = in.ControlSizes[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !(h > 0.0) || !std::isfinite(h))
+    {
+      std::ostringstream msg;
+      msg << "control point " << i << " " << where(p) << " with size " << h
+          << " needs finite coordinates and a positive finite size";
+      return fail(msg.str());
+    }
+  }
+  {
+    std::vector<std::int32_t> order = usedIds;
+    std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+      return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && pts[a].y < pts[b].y);
+    });
+    for (std::size_t k = 1; k < order.size(); ++k)
+    {
+      const Vec2 a = pts[order[k - 1]];
+      const Vec2 b = pts[order[k]];
+      if (a.x == b.x && a.y == b.y)
+      {
+        std::ostringstream msg;
+        msg << "points " << order[k - 1] << " and " << order[k] << " coincide at " << where(a);
+        return fail(msg.str());
+      }
+    }
+  }
+  {
+    const std::string crossing = findCrossing(pts, segs);
+    if (!crossing.empty())
+    {
+      return fail(crossing);
+    }
+  }
+
+  // Nesting decides which loops are holes: a loop inside an even number of
+  // other loops bounds the domain from outside, one inside an odd number is a hole.
+  std::vector<int> depth(in.Loops.size(), 0);
+  std::vector<double> area(in.Loops.size());
+  double domainArea = 0.0;
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    area[l] = signedArea(pts, in.Loops[l]);
+    const Vec2 probe = pts[in.Loops[l][0]];
+    for (std::size_t m = 0; m < in.Loops.size(); ++m)
+    {
+      if (m != l && insideLoop(pts, in.Loops[m], probe))
+      {
+        ++depth[l];
+      }
+    }
+    domainArea += (depth[l] % 2 == 0 ? 1.0 : -1.0) * std::fabs(area[l]);
+  }
+  if (!(domainArea > 0.0))
+  {
+    return fail("the loops enclose no area");
+  }
+  auto insideDomain = [&](Vec2 p) {
+    int count = 0;
+    for (const auto& loop : in.Loops)
+    {
+      count += insideLoop(pts, loop, p) ? 1 : 0;
+    }
+    return count % 2 == 1;
+  };
+  for (std::size_t c = 0; c < in.Constraints.size(); ++c)
+  {
+    const auto& line = in.Constraints[c];
+    Vec2 probe = 0.5 * (pts[line[0]] + pts[line[1]]);
+    for (std::int32_t id : line)
+    {
+      if (loopOf[id] < 0)
+      {
+        probe = pts[id];
+        break;
+      }
+    }
+    if (!insideDomain(probe))
+    {
+      std::ostringstream msg;
+      msg << "constraint polyline " << c << " lies outside the domain near " << where(probe);
+      return fail(msg.str());
+    }
+  }
+
+  Vec2 lo = pts[usedIds[0]];
+  Vec2 hi = lo;
+  for (std::int32_t id : usedIds)
+  {
+    lo = { std::min(lo.x, pts[id].x), std::min(lo.y, pts[id].y) };
+    hi = { std::max(hi.x, pts[id].x), std::max(hi.y, pts[id].y) };
+  }
+  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+
+  // The size field of the boundary: input vertices and control points.
+  double hMax = hasSizes ? 0.0 : options.TargetSize;
+  std::vector<Vec2> sourcePoints;
+  std::vector<double> sourceSizes;
+  for (std::int32_t id : usedIds)
+  {
+    sourcePoints.push_back(pts[id]);
+    sourceSizes.push_back(hasSizes ? in.Sizes[id] : options.TargetSize);
+    hMax = std::max(hMax, sourceSizes.back());
+  }
+  for (std::size_t i = 0; i < in.ControlPoints.size(); ++i)
+  {
+    sourcePoints.push_back(in.ControlPoints[i]);
+    sourceSizes.push_back(in.ControlSizes[i]);
+  }
+  if (!hasSizes && options.TargetSize > extent)
+  {
+    std::ostringstream msg;
+    msg << "the target size " << options.TargetSize << " is larger than the domain, which spans "
+        << extent;
+    return fail(msg.str());
+  }
+  const SizeField boundaryField(sourcePoints, sourceSizes, options.Gradation, hMax);
+  if (!(boundaryField.minSize() > 1e-9 * extent))
+  {
+    return fail("the smallest size is below 1e-9 of the domain's extent");
+  }
+
+  MeshResult result;
+  result.DomainArea = domainArea;
+  result.InputToMesh.assign(pts.size(), -1);
+  auto nodeSizeAtInput = [&](std::int32_t id) {
+    return std::min(hasSizes ? in.Sizes[id] : options.TargetSize, boundaryField(pts[id]));
+  };
+  for (std::int32_t id : usedIds)
+  {
+    result.InputToMesh[id] = static_cast<std::int32_t>(result.Points.size());
+    result.Points.push_back(pts[id]);
+    result.Sizes.push_back(nodeSizeAtInput(id));
+    result.Markers.push_back(loopOf[id] >= 0 ? loopOf[id] : -2);
+  }
+
+  // Split each segment so that edge lengths follow the size, interpolated
+  // between the end sizes and limited by the field: n = round(integral of 1/h).
+  std::vector<std::vector<std::int32_t>> chains(segs.size());
+  std::vector<double> cumulative;
+  std::vector<double> params;
+  for (std::size_t k = 0; k < segs.size(); ++k)
+  {
+    const Segment& s = segs[k];
+    const std::int32_t mu = result.InputToMesh[s.U];
+    const std::int32_t mv = result.InputToMesh[s.V];
+    if (result.Markers[mu] == -2)
+    {
+      result.Markers[mu] = s.Owner;
+    }
+    if (result.Markers[mv] == -2)
+    {
+      result.Markers[mv] = s.Owner;
+    }
+    chains[k] = { mu };
+    if (!options.KeepBoundaryVertices)
+    {
+      const Vec2 a = pts[s.U];
+      const Vec2 b = pts[s.V];
+      const double len = dist(a, b);
+      const double ha = result.Sizes[mu];
+      const double hb = result.Sizes[mv];
+      auto sizeAt = [&](double t) {
+        return std::min(ha + (hb - ha) * t, boundaryField(a + t * (b - a)));
+      };
+      cumulative.assign(1, 0.0);
+      params.assign(1, 0.0);
+      double t = 0.0;
+      while (t < 1.0)
+      {
+        const double step = std::min(1.0 - t, 0.2 * sizeAt(t) / len);
+        const double tm = t + 0.5 * step;
+        t = (1.0 - t - step <= 1e-12) ? 1.0 : t + step;
+        cumulative.push_back(cumulative.back() + step * len / sizeAt(tm));
+        params.push_back(t);
+        if (cumulative.size() > 50000000)
+        {
+          return fail("the boundary would need more than ten million nodes; check the sizes");
+        }
+      }
+      const double total = cumulative.back();
+      const auto n = static_cast<std::size_t>(std::max(1.0, std::round(total)));
+      std::size_t j = 0;
+      for (std::size_t i = 1; i < n; ++i)
+      {
+        const double target = total * static_cast<double>(i) / static_cast<double>(n);
+        while (cumulative[j + 1] < target)
+        {
+          ++j;
+        }
+        const double w = (target - cumulative[j]) / (cumulative[j + 1] - cumulative[j]);
+        const double tt = params[j] + w * (params[j + 1] - params[j]);
+        const Vec2 p = a + tt * (b - a);
+        chains[k].push_back(static_cast<std::int32_t>(result.Points.size()));
+        result.Points.push_back(p);
+        result.Sizes.push_back(sizeAt(tt));
+        result.Markers.push_back(s.Owner);
+      }
+    }
+    chains[k].push_back(mv);
+  }
+
+  // The initial front: outer loops counter-clockwise and holes clockwise, so
+  // the domain lies on the left of every face; constraints in both directions.
+  std::vector<std::array<std::int32_t, 2>> faces;
+  for (std::size_t k = 0; k < segs.size(); ++k)
+  {
+    const auto& chain = chains[k];
+    const Segment& s = segs[k];
+    bool forward = true;
+    bool backward = false;
+    if (s.Owner < nLoops)
+    {
+      const bool ccw = area[s.Owner] > 0.0;
+      const bool outer = depth[s.Owner] % 2 == 0;
+      forward = (ccw == outer);
+      backward = !forward;
+    }
+    else
+    {
+      backward = true;
+    }
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+    {
+      if (forward)
+      {
+        faces.push_back({ chain[i], chain[i + 1] });
+      }
+      if (backward)
+      {
+        faces.push_back({ chain[i + 1], chain[i] });
+      }
+    }
+  }
+
+  // The interior size field: every boundary node and the control points.
+  std::vector<Vec2> nodePoints = result.Points;
+  std::vector<double> nodeSizes = result.Sizes;
+  nodePoints.insert(nodePoints.end(), in.ControlPoints.begin(), in.ControlPoints.end());
+  nodeSizes.insert(nodeSizes.end(), in.ControlSizes.begin(), in.ControlSizes.end());
+  const SizeField field(std::move(nodePoints), std::move(nodeSizes), options.Gradation, hMax);
+
+  const std::size_t boundaryNodes = result.Points.size();
+  FrontResult front = advanceFront(
+    std::move(result.Points), std::move(result.Sizes), faces, field, domainArea, options.Front);
+  if (!front.Ok)
+  {
+    return fail(front.Error);
+  }
+  result.Points = std::move(front.Points);
+  result.Sizes = std::move(front.Sizes);
+  result.Triangles = std::move(front.Triangles);
+  result.Markers.resize(result.Points.size(), -1);
+  (void)boundaryNodes;
+  result.Ok = true;
+  return result;
+}
+
+} // namespace arm

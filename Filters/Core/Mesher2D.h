@@ -1,0 +1,61 @@
+// From boundary polylines to a graded triangle mesh: checks the input, finds
+// which loops are holes from their nesting, subdivides the boundary by the size
+// field and runs the advancing front.
+#pragma once
+
+#include "AdvancingFront.h"
+#include "Geometry.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace arm
+{
+
+struct BoundaryInput
+{
+  std::vector<Vec2> Points;
+  /// Target size at each point; empty means MesherOptions::TargetSize everywhere.
+  std::vector<double> Sizes;
+  /// Closed loops as point indices, the closing edge implied (last back to first).
+  /// Orientation and order do not matter: holes are found from nesting.
+  std::vector<std::vector<std::int32_t>> Loops;
+  /// Open polylines inside the domain that the mesh must conform to.
+  std::vector<std::vector<std::int32_t>> Constraints;
+  /// Interior size control points.
+  std::vector<Vec2> ControlPoints;
+  std::vector<double> ControlSizes;
+};
+
+struct MesherOptions
+{
+  double TargetSize = 0.1;
+  /// Largest ratio between the sizes of neighbouring elements (> 1).
+  double Gradation = 1.25;
+  /// Keep the input boundary vertices as the only boundary nodes.
+  bool KeepBoundaryVertices = false;
+  FrontOptions Front;
+};
+
+struct MeshResult
+{
+  bool Ok = false;
+  std::string Error;
+  std::vector<Vec2> Points;
+  std::vector<double> Sizes;
+  /// Loop index (or loop count + constraint index) of each boundary node, -1 inside.
+  std::vector<std::int32_t> Markers;
+  /// Counter-clockwise triangles.
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+  /// Index in Points of each input point used by a loop or constraint (-1 if unused).
+  std::vector<std::int32_t> InputToMesh;
+  /// Domain area: outer loops minus holes.
+  double DomainArea = 0.0;
+};
+
+MeshResult generateMesh(const BoundaryInput& input, const MesherOptions& options);
+
+} // namespace arm

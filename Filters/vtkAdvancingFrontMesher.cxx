@@ -1,0 +1,256 @@
+#include "vtkAdvancingFrontMesher.h"
+
+#include "Core/BoundaryGraph.h"
+#include "Core/Mesher2D.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkAdvancingFrontMesher);
+
+vtkAdvancingFrontMesher::vtkAdvancingFrontMesher()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MeshSize");
+  this->SetInputArrayToProcess(
+    1, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MeshSize");
+}
+
+void vtkAdvancingFrontMesher::SetSourceConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+int vtkAdvancingFrontMesher::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+namespace
+{
+void appendCellEdges(vtkCellArray* cells, bool closed, std::vector<std::array<std::int32_t, 2>>& edges)
+{
+  if (!cells)
+  {
+    return;
+  }
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (cells->InitTraversal(); cells->GetNextCell(npts, ids);)
+  {
+    for (vtkIdType i = 0; i + 1 < npts; ++i)
+    {
+      edges.push_back({ static_cast<std::int32_t>(ids[i]), static_cast<std::int32_t>(ids[i + 1]) });
+    }
+    if (closed && npts > 2)
+    {
+      edges.push_back({ static_cast<std::int32_t>(ids[npts - 1]), static_cast<std::int32_t>(ids[0]) });
+    }
+  }
+}
+} // namespace
+
+int vtkAdvancingFrontMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPointSet* controls = vtkPointSet::GetData(inputVector[1], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  output->Initialize();
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input has no points: connect closed boundary polylines to input 0.");
+    return 1;
+  }
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  if (nPoints >= std::numeric_limits<std::int32_t>::max() / 4)
+  {
+    vtkErrorMacro("The input has " << nPoints << " points, more than this mesher indexes.");
+    return 1;
+  }
+
+  std::vector<std::array<std::int32_t, 2>> edges;
+  appendCellEdges(input->GetLines(), false, edges);
+  appendCellEdges(input->GetPolys(), true, edges);
+  const arm::BoundaryChains chains = arm::assembleChains(nPoints, edges);
+
+  arm::BoundaryInput boundary;
+  boundary.Points.resize(nPoints);
+  boundary.Loops = chains.Loops;
+  boundary.Constraints = chains.Chains;
+  double z0 = 0.0;
+  bool haveZ = false;
+  double bounds[6];
+  input->GetBounds(bounds);
+  const double extent = std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
+  std::vector<char> used(nPoints, 0);
+  for (const auto& e : edges)
+  {
+    used[e[0]] = used[e[1]] = 1;
+  }
+  for (vtkIdType i = 0; i < nPoints; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    boundary.Points[i] = { p[0], p[1] };
+    if (!used[i])
+    {
+      continue;
+    }
+    if (!std::isfinite(p[2]))
+    {
+      vtkErrorMacro("Point " << i << " has a non-finite z coordinate.");
+      return 1;
+    }
+    if (!haveZ)
+    {
+      z0 = p[2];
+      haveZ = true;
+    }
+    else if (std::fabs(p[2] - z0) > 1e-9 * extent)
+    {
+      vtkErrorMacro("Point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
+                             << ") is off the plane z = " << z0
+                             << ": the boundary must lie in a plane of constant z.");
+      return 1;
+    }
+  }
+  if (chains.Loops.empty())
+  {
+    vtkErrorMacro("The input has no closed loop: every outer boundary must be a closed polyline "
+                  "(last point equal to the first, or a polygon).");
+    return 1;
+  }
+
+  vtkDataArray* sizes = this->GetInputArrayToProcess(0, inputVector);
+  if (sizes)
+  {
+    boundary.Sizes.resize(nPoints);
+    for (vtkIdType i = 0; i < nPoints; ++i)
+    {
+      boundary.Sizes[i] = sizes->GetComponent(i, 0);
+    }
+  }
+  if (controls && controls->GetNumberOfPoints() > 0)
+  {
+    vtkDataArray* controlSizes = this->GetInputArrayToProcess(1, inputVector);
+    if (!controlSizes)
+    {
+      vtkErrorMacro("The size control points (input 1) carry no size array; name it with "
+                    "SetInputArrayToProcess(1, ...) (default \"MeshSize\").");
+      return 1;
+    }
+    for (vtkIdType i = 0; i < controls->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      controls->GetPoint(i, p);
+      boundary.ControlPoints.push_back({ p[0], p[1] });
+      boundary.ControlSizes.push_back(controlSizes->GetComponent(i, 0));
+    }
+  }
+
+  arm::MesherOptions options;
+  options.TargetSize = this->TargetSize;
+  options.Gradation = this->Gradation;
+  options.KeepBoundaryVertices = this->KeepBoundaryVertices;
+  options.Front.SineTolerance = this->SineTolerance;
+  options.Front.Progress = [this](double fraction) {
+    this->UpdateProgress(fraction);
+    return !this->CheckAbort();
+  };
+
+  const arm::MeshResult mesh = arm::generateMesh(boundary, options);
+  if (!mesh.Ok)
+  {
+    vtkErrorMacro("Meshing failed: " << mesh.Error);
+    return 1;
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.Points.size()));
+  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.Points[i].x, mesh.Points[i].y, z0);
+  }
+  const auto nTri = static_cast<vtkIdType>(mesh.Triangles.size());
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(3 * nTri);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(nTri + 1);
+  vtkNew<vtkDoubleArray> quality;
+  quality->SetName("Quality");
+  quality->SetNumberOfValues(nTri);
+  vtkNew<vtkDoubleArray> minAngle;
+  minAngle->SetName("MinAngle");
+  minAngle->SetNumberOfValues(nTri);
+  for (vtkIdType t = 0; t < nTri; ++t)
+  {
+    const auto& tri = mesh.Triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      connectivity->SetValue(3 * t + k, tri[k]);
+    }
+    offsets->SetValue(t, 3 * t);
+    const arm::Vec2 a = mesh.Points[tri[0]];
+    const arm::Vec2 b = mesh.Points[tri[1]];
+    const arm::Vec2 c = mesh.Points[tri[2]];
+    quality->SetValue(t, arm::radiusRatio(a, b, c));
+    minAngle->SetValue(t, arm::minAngleDeg(a, b, c));
+  }
+  offsets->SetValue(nTri, 3 * nTri);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  output->SetPoints(points);
+  output->SetCells(VTK_TRIANGLE, cells);
+
+  vtkNew<vtkDoubleArray> meshSize;
+  meshSize->SetName("MeshSize");
+  meshSize->SetNumberOfValues(static_cast<vtkIdType>(mesh.Sizes.size()));
+  vtkNew<vtkIntArray> marker;
+  marker->SetName("BoundaryMarker");
+  marker->SetNumberOfValues(static_cast<vtkIdType>(mesh.Markers.size()));
+  for (std::size_t i = 0; i < mesh.Sizes.size(); ++i)
+  {
+    meshSize->SetValue(static_cast<vtkIdType>(i), mesh.Sizes[i]);
+    marker->SetValue(static_cast<vtkIdType>(i), mesh.Markers[i]);
+  }
+  output->GetPointData()->AddArray(meshSize);
+  output->GetPointData()->AddArray(marker);
+  output->GetCellData()->AddArray(quality);
+  output->GetCellData()->AddArray(minAngle);
+  return 1;
+}
+
+void vtkAdvancingFrontMesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TargetSize: " << this->TargetSize << "\n";
+  os << indent << "Gradation: " << this->Gradation << "\n";
+  os << indent << "KeepBoundaryVertices: " << this->KeepBoundaryVertices << "\n";
+  os << indent << "SineTolerance: " << this->SineTolerance << "\n";
+}

@@ -1,0 +1,96 @@
+/**
+ * @class   vtkAdvancingFrontMesher
+ * @brief   Graded triangle mesh of a planar domain bounded by closed polylines.
+ *
+ * The filter implements the advancing-front mesher of "Efficient Data
+ * Structures for Adaptive Remeshing with the FEM": the front is kept in two
+ * balanced binary trees keyed on the x and y of face mid-points, and each new
+ * triangle is found from an orthogonal range query around its ideal point.
+ *
+ * Input 0 is a vtkPolyData whose lines, polylines or polygons form closed loops
+ * in a plane of constant z. Any number of loops is accepted; which are holes is
+ * found from their nesting, not from order or orientation. Open polylines inside
+ * the domain are internal constraints: the mesh conforms to them on both sides.
+ * The target edge length at boundary vertices comes from the point array chosen
+ * with SetInputArrayToProcess(0, ...) (default "MeshSize"); where that array is
+ * absent, TargetSize applies. Boundary edges are split into segments graded
+ * between their end sizes unless KeepBoundaryVertices is on.
+ *
+ * Input 1 (optional) holds size control points: any vtkPointSet with a point
+ * array (SetInputArrayToProcess(1, ...), default "MeshSize") that refines the
+ * interior. The interior size field follows boundary and control sizes, limited
+ * by Gradation, the largest ratio between neighbouring sizes.
+ *
+ * The output is a vtkUnstructuredGrid of counter-clockwise VTK_TRIANGLE cells
+ * with point arrays "MeshSize" and "BoundaryMarker" (index of the loop, or loop
+ * count plus constraint index, a boundary node lies on; -1 inside) and cell
+ * arrays "Quality" (2 r / R, 1 for equilateral) and "MinAngle" (degrees).
+ *
+ * Bad input (no loops, open outer boundaries, crossing edges, coincident points,
+ * points off the plane, non-finite coordinates, bad sizes) gives an error
+ * message and an empty output.
+ *
+ * The class derives from vtkUnstructuredGridAlgorithm rather than
+ * vtkPolyDataAlgorithm so that GetOutput() returns the vtkUnstructuredGrid it
+ * produces; its input is still vtkPolyData.
+ */
+#ifndef vtkAdvancingFrontMesher_h
+#define vtkAdvancingFrontMesher_h
+
+#include "AdaptiveRemeshingFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class ADAPTIVEREMESHINGFILTERS_EXPORT vtkAdvancingFrontMesher : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkAdvancingFrontMesher* New();
+  vtkTypeMacro(vtkAdvancingFrontMesher, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Target edge length where no size array gives one. Default 0.05.
+  vtkSetClampMacro(TargetSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetSize, double);
+  ///@}
+
+  ///@{
+  /// Largest ratio between the sizes of neighbouring elements. Default 1.25.
+  vtkSetClampMacro(Gradation, double, 1.01, 10.0);
+  vtkGetMacro(Gradation, double);
+  ///@}
+
+  ///@{
+  /// Keep the input boundary vertices as the only boundary nodes. Default off.
+  vtkSetMacro(KeepBoundaryVertices, bool);
+  vtkGetMacro(KeepBoundaryVertices, bool);
+  vtkBooleanMacro(KeepBoundaryVertices, bool);
+  ///@}
+
+  ///@{
+  /// The paper's inclusion tolerance on the sine between a triangle edge and a
+  /// front point; larger rejects more nearly-touching triangles. Default 0.1.
+  vtkSetClampMacro(SineTolerance, double, 0.0, 0.5);
+  vtkGetMacro(SineTolerance, double);
+  ///@}
+
+  /// Connect the optional size control points (input port 1).
+  void SetSourceConnection(vtkAlgorithmOutput* output);
+
+protected:
+  vtkAdvancingFrontMesher();
+  ~vtkAdvancingFrontMesher() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TargetSize = 0.05;
+  double Gradation = 1.25;
+  bool KeepBoundaryVertices = false;
+  double SineTolerance = 0.1;
+
+private:
+  vtkAdvancingFrontMesher(const vtkAdvancingFrontMesher&) = delete;
+  void operator=(const vtkAdvancingFrontMesher&) = delete;
+};
+
+#endif

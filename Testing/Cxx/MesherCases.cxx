@@ -1,0 +1,169 @@
+#include "MesherCases.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace armtest
+{
+
+std::vector<arm::Vec2> circleLoop(double cx, double cy, double r, int n, bool clockwise)
+{
+  std::vector<arm::Vec2> pts;
+  for (int i = 0; i < n; ++i)
+  {
+    const double t = 2.0 * M_PI * i / n * (clockwise ? -1.0 : 1.0);
+    pts.push_back({ cx + r * std::cos(t), cy + r * std::sin(t) });
+  }
+  return pts;
+}
+
+std::vector<arm::Vec2> rectLoop(double x0, double y0, double x1, double y1, bool clockwise)
+{
+  std::vector<arm::Vec2> pts{ { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } };
+  if (clockwise)
+  {
+    std::reverse(pts.begin(), pts.end());
+  }
+  return pts;
+}
+
+arm::BoundaryInput toInput(const Shape& shape)
+{
+  arm::BoundaryInput in;
+  const bool sized = !shape.Sizes.empty();
+  for (std::size_t l = 0; l < shape.Loops.size(); ++l)
+  {
+    std::vector<std::int32_t> ids;
+    for (std::size_t i = 0; i < shape.Loops[l].size(); ++i)
+    {
+      ids.push_back(static_cast<std::int32_t>(in.Points.size()));
+      in.Points.push_back(shape.Loops[l][i]);
+      if (sized)
+      {
+        in.Sizes.push_back(shape.Sizes[l][i]);
+      }
+    }
+    in.Loops.push_back(ids);
+  }
+  for (const auto& line : shape.Constraints)
+  {
+    std::vector<std::int32_t> ids;
+    for (const auto& p : line)
+    {
+      ids.push_back(static_cast<std::int32_t>(in.Points.size()));
+      in.Points.push_back(p);
+      if (sized)
+      {
+        in.Sizes.push_back(0.05);
+      }
+    }
+    in.Constraints.push_back(ids);
+  }
+  in.ControlPoints = shape.ControlPoints;
+  in.ControlSizes = shape.ControlSizes;
+  return in;
+}
+
+double shapeArea(const Shape& shape)
+{
+  double a = 0.0;
+  for (const auto& loop : shape.Loops)
+  {
+    double s = 0.0;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      s += arm::cross(loop[i], loop[(i + 1) % loop.size()]);
+    }
+    a += 0.5 * s;
+  }
+  return a;
+}
+
+Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::MeshResult* out)
+{
+  Report report;
+  const arm::MeshResult mesh = arm::generateMesh(toInput(shape), options);
+  if (!mesh.Ok)
+  {
+    report.Validity = "the mesher failed: " + mesh.Error;
+    return report;
+  }
+  CheckInput check;
+  check.Points = mesh.Points;
+  for (const auto& t : mesh.Triangles)
+  {
+    check.Triangles.push_back({ t[0], t[1], t[2] });
+  }
+  std::map<std::pair<double, double>, double> cornerAngle;
+  for (const auto& loop : shape.Loops)
+  {
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const arm::Vec2 u = loop[(i + loop.size() - 1) % loop.size()];
+      const arm::Vec2 v = loop[i];
+      const arm::Vec2 w = loop[(i + 1) % loop.size()];
+      check.BoundaryEdges.push_back({ v, w });
+      check.InputVertices.push_back(v);
+      double angle = std::atan2(arm::cross(w - v, u - v), arm::dot(w - v, u - v));
+      if (angle < 0.0)
+      {
+        angle += 2.0 * M_PI;
+      }
+      cornerAngle[{ v.x, v.y }] = angle * 180.0 / M_PI;
+    }
+  }
+  for (const auto& line : shape.Constraints)
+  {
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    {
+      check.ConstraintEdges.push_back({ line[i], line[i + 1] });
+    }
+    for (const auto& p : line)
+    {
+      check.InputVertices.push_back(p);
+      cornerAngle[{ p.x, p.y }] = 0.0; // a constraint end is as sharp as it gets
+    }
+  }
+  check.DomainArea = shapeArea(shape);
+  report.Validity = checkMesh(check);
+  report.Quality = qualityOf(check.Points, check.Triangles);
+  report.Triangles = mesh.Triangles.size();
+
+  report.AngleShortfall = -180.0;
+  std::set<std::pair<std::int64_t, std::int64_t>> edges;
+  for (const auto& t : check.Triangles)
+  {
+    double required = 30.0;
+    for (auto v : t)
+    {
+      auto it = cornerAngle.find({ mesh.Points[v].x, mesh.Points[v].y });
+      if (it != cornerAngle.end() && it->second < 60.0)
+      {
+        required = std::min(required, 0.5 * it->second);
+      }
+    }
+    const double actual =
+      arm::minAngleDeg(mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]);
+    report.AngleShortfall = std::max(report.AngleShortfall, required - actual);
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.insert({ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) });
+    }
+  }
+  std::size_t inRange = 0;
+  for (const auto& e : edges)
+  {
+    const double target = 0.5 * (mesh.Sizes[e.first] + mesh.Sizes[e.second]);
+    const double ratio = arm::dist(mesh.Points[e.first], mesh.Points[e.second]) / target;
+    inRange += (ratio >= 1.0 / std::sqrt(2.0) && ratio <= std::sqrt(2.0)) ? 1 : 0;
+  }
+  report.EdgeFractionInRange = edges.empty() ? 0.0 : static_cast<double>(inRange) / edges.size();
+  if (out)
+  {
+    *out = mesh;
+  }
+  return report;
+}
+
+} // namespace armtest

@@ -1,0 +1,48 @@
+// Shared helpers of the mesher tests: build inputs, run the mesher, check the
+// result with the independent checker and measure quality.
+#pragma once
+
+#include "MeshChecker.h"
+#include "Mesher2D.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace armtest
+{
+
+/// A boundary given as loops with the domain on their left (outer loops
+/// counter-clockwise, holes clockwise), so the tests know the interior angles.
+struct Shape
+{
+  std::vector<std::vector<arm::Vec2>> Loops;
+  std::vector<std::vector<double>> Sizes; // per loop vertex; empty = uniform
+  std::vector<std::vector<arm::Vec2>> Constraints;
+  std::vector<arm::Vec2> ControlPoints;
+  std::vector<double> ControlSizes;
+};
+
+std::vector<arm::Vec2> circleLoop(double cx, double cy, double r, int n, bool clockwise);
+std::vector<arm::Vec2> rectLoop(double x0, double y0, double x1, double y1, bool clockwise);
+
+arm::BoundaryInput toInput(const Shape& shape);
+
+/// The domain's area from the shape alone: signed shoelace sum of the loops.
+double shapeArea(const Shape& shape);
+
+struct Report
+{
+  std::string Validity; // empty when valid
+  QualityStats Quality;
+  double AngleShortfall = 0.0; // worst (required - actual) min angle, <= 0 when all pass
+  double EdgeFractionInRange = 0.0;
+  std::size_t Triangles = 0;
+};
+
+/// Checks validity and the quality bars: min angle >= 30 degrees except at an
+/// input corner sharper than 60 degrees (then half the corner), and the share of
+/// edges within [1/sqrt 2, sqrt 2] of the target size at their mid-point.
+Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::MeshResult* out = nullptr);
+
+} // namespace armtest

@@ -1,0 +1,187 @@
+#include "MeshChecker.h"
+#include "vtkAdvancingFrontMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace
+{
+// Checks a filter output against its boundary input with the independent checker.
+std::string checkOutput(vtkPolyData* boundary, vtkUnstructuredGrid* mesh, double area)
+{
+  armtest::CheckInput check;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    check.Points.push_back({ p[0], p[1] });
+  }
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    if (mesh->GetCellType(c) != VTK_TRIANGLE)
+    {
+      return "cell " + std::to_string(c) + " is not a triangle";
+    }
+    vtkIdType npts;
+    const vtkIdType* ids;
+    mesh->GetCells()->GetCellAtId(c, npts, ids);
+    check.Triangles.push_back({ ids[0], ids[1], ids[2] });
+  }
+  vtkCellArray* lines = boundary->GetLines();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (lines->InitTraversal(); lines->GetNextCell(npts, ids);)
+  {
+    for (vtkIdType i = 0; i + 1 < npts; ++i)
+    {
+      double a[3], b[3];
+      boundary->GetPoint(ids[i], a);
+      boundary->GetPoint(ids[i + 1], b);
+      check.BoundaryEdges.push_back({ arm::Vec2{ a[0], a[1] }, arm::Vec2{ b[0], b[1] } });
+      check.InputVertices.push_back({ a[0], a[1] });
+    }
+  }
+  check.DomainArea = area;
+  return armtest::checkMesh(check);
+}
+
+vtkSmartPointer<vtkPolyData> readData(const std::string& name)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((std::string(ARM_DATA_DIR) + "/" + name).c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+struct DataCase
+{
+  const char* File;
+  double TargetSize;
+  double Area;
+};
+
+class DataFiles : public ::testing::TestWithParam<DataCase>
+{
+};
+} // namespace
+
+TEST_P(DataFiles, MeshesValidlyWithGoodQuality)
+{
+  const DataCase c = GetParam();
+  auto boundary = readData(c.File);
+  ASSERT_GT(boundary->GetNumberOfPoints(), 0) << c.File;
+  vtkNew<vtkAdvancingFrontMesher> mesher;
+  mesher->SetInputData(boundary);
+  mesher->SetTargetSize(c.TargetSize);
+  mesher->Update();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  ASSERT_GT(mesh->GetNumberOfCells(), 0);
+  EXPECT_EQ(checkOutput(boundary, mesh, c.Area), "");
+  vtkDataArray* quality = mesh->GetCellData()->GetArray("Quality");
+  ASSERT_NE(quality, nullptr);
+  ASSERT_NE(mesh->GetCellData()->GetArray("MinAngle"), nullptr);
+  ASSERT_NE(mesh->GetPointData()->GetArray("MeshSize"), nullptr);
+  ASSERT_NE(mesh->GetPointData()->GetArray("BoundaryMarker"), nullptr);
+  double mean = 0.0;
+  for (vtkIdType i = 0; i < quality->GetNumberOfTuples(); ++i)
+  {
+    mean += quality->GetTuple1(i);
+  }
+  EXPECT_GE(mean / quality->GetNumberOfTuples(), 0.9);
+}
+
+// Areas from the geometry written by Data/make_data.py.
+INSTANTIATE_TEST_SUITE_P(AdvancingFrontMesher, DataFiles,
+  ::testing::Values(DataCase{ "square.vtp", 0.05, 1.0 },
+    DataCase{ "lshape.vtp", 0.04, 1.0 - 0.36 },
+    DataCase{ "contraction.vtp", 0.5, 20.0 * 1.0 + 10.0 * 3.0 },
+    DataCase{ "letter.vtp", 0.03, 0.5359 - 0.0934 }, DataCase{ "comb.vtp", 0.05, 0.5 - 4 * 0.04 * 0.4 }),
+  [](const auto& info) {
+    std::string name = info.param.File;
+    return name.substr(0, name.find('.'));
+  });
+
+TEST(AdvancingFrontMesher, EmptyInputGivesErrorAndEmptyOutput)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkAdvancingFrontMesher> mesher;
+  mesher->SetInputData(empty);
+  mesher->Update();
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(AdvancingFrontMesher, PointOffThePlaneIsRejected)
+{
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  pts->InsertNextPoint(1, 1, 0.5);
+  pts->InsertNextPoint(0, 1, 0);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType ids[5] = { 0, 1, 2, 3, 0 };
+  lines->InsertNextCell(5, ids);
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  vtkNew<vtkAdvancingFrontMesher> mesher;
+  mesher->SetInputData(pd);
+  mesher->Update();
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(AdvancingFrontMesher, SizeArrayAndControlPointsRefine)
+{
+  auto boundary = readData("square.vtp");
+  vtkNew<vtkAdvancingFrontMesher> uniform;
+  uniform->SetInputData(boundary);
+  uniform->SetTargetSize(0.1);
+  uniform->Update();
+
+  vtkNew<vtkPoints> cp;
+  cp->InsertNextPoint(0.5, 0.5, 0);
+  vtkNew<vtkDoubleArray> cs;
+  cs->SetName("MeshSize");
+  cs->InsertNextValue(0.01);
+  vtkNew<vtkPolyData> controls;
+  controls->SetPoints(cp);
+  controls->GetPointData()->AddArray(cs);
+  vtkNew<vtkAdvancingFrontMesher> refined;
+  refined->SetInputData(0, boundary);
+  refined->SetInputData(1, controls);
+  refined->SetTargetSize(0.1);
+  refined->Update();
+  vtkUnstructuredGrid* mesh = refined->GetOutput();
+  EXPECT_EQ(checkOutput(boundary, mesh, 1.0), "");
+  EXPECT_GT(mesh->GetNumberOfCells(), 3 * uniform->GetOutput()->GetNumberOfCells());
+  // The smallest triangle sits at the control point.
+  double best = 1e300;
+  arm::Vec2 at{ 0, 0 };
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    double bounds[6];
+    mesh->GetCellBounds(c, bounds);
+    const double diag = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
+    if (diag < best)
+    {
+      best = diag;
+      at = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]) };
+    }
+  }
+  EXPECT_LT(arm::dist(at, { 0.5, 0.5 }), 0.05);
+}

@@ -1,0 +1,60 @@
+#include "FrontTree.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+TEST(FrontTree, RangeQueryMatchesBruteForceUnderInsertAndErase)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(0.0, 1.0);
+  arm::FrontTree tree;
+  struct Item
+  {
+    double X, Y;
+    bool Live;
+  };
+  std::vector<Item> items;
+  std::vector<std::int32_t> answer;
+  for (int step = 0; step < 20000; ++step)
+  {
+    const int action = static_cast<int>(rng() % 3);
+    if (action < 2 || items.empty())
+    {
+      // Coordinates on a coarse lattice too, so ties on x or y are common.
+      const double x = (step % 5 == 0) ? std::floor(coord(rng) * 10) / 10 : coord(rng);
+      const double y = (step % 7 == 0) ? std::floor(coord(rng) * 10) / 10 : coord(rng);
+      tree.insert(static_cast<std::int32_t>(items.size()), x, y);
+      items.push_back({ x, y, true });
+    }
+    else
+    {
+      const auto k = rng() % items.size();
+      if (items[k].Live)
+      {
+        tree.erase(static_cast<std::int32_t>(k), items[k].X, items[k].Y);
+        items[k].Live = false;
+      }
+    }
+    if (step % 50 == 0)
+    {
+      const double x0 = coord(rng), y0 = coord(rng);
+      const double x1 = x0 + 0.2 * coord(rng), y1 = y0 + 0.2 * coord(rng);
+      tree.rangeQuery(x0, x1, y0, y1, answer);
+      std::vector<std::int32_t> expected;
+      for (std::size_t k = 0; k < items.size(); ++k)
+      {
+        if (items[k].Live && items[k].X >= x0 && items[k].X <= x1 && items[k].Y >= y0 &&
+          items[k].Y <= y1)
+        {
+          expected.push_back(static_cast<std::int32_t>(k));
+        }
+      }
+      ASSERT_EQ(answer, expected) << "at step " << step;
+    }
+  }
+  const auto live = std::count_if(items.begin(), items.end(), [](const Item& i) { return i.Live; });
+  EXPECT_EQ(tree.size(), static_cast<std::size_t>(live));
+}

@@ -1,0 +1,181 @@
+#include "MesherCases.h"
+
+#include <gtest/gtest.h>
+
+using armtest::circleLoop;
+using armtest::rectLoop;
+using armtest::Shape;
+
+namespace
+{
+void expectGoodMesh(const Shape& shape, const arm::MesherOptions& options, double minMeanQuality = 0.90)
+{
+  const armtest::Report r = armtest::meshAndCheck(shape, options);
+  ASSERT_EQ(r.Validity, "");
+  EXPECT_LE(r.AngleShortfall, 0.0) << "min angle " << r.Quality.MinAngle << " over "
+                                   << r.Triangles << " triangles";
+  EXPECT_GE(r.Quality.MeanQuality, minMeanQuality);
+  EXPECT_GE(r.EdgeFractionInRange, 0.95);
+}
+
+arm::MesherOptions withSize(double h)
+{
+  arm::MesherOptions o;
+  o.TargetSize = h;
+  return o;
+}
+
+Shape square()
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false) };
+  return s;
+}
+} // namespace
+
+TEST(Mesher, UnitSquare)
+{
+  expectGoodMesh(square(), withSize(0.05));
+}
+
+TEST(Mesher, UnitSquareFine)
+{
+  expectGoodMesh(square(), withSize(0.01));
+}
+
+TEST(Mesher, Circle)
+{
+  Shape s;
+  s.Loops = { circleLoop(0, 0, 1, 96, false) };
+  expectGoodMesh(s, withSize(0.05));
+}
+
+TEST(Mesher, SquareWithHoles)
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false), circleLoop(0.3, 0.3, 0.12, 40, true),
+    circleLoop(0.7, 0.3, 0.1, 36, true), rectLoop(0.25, 0.6, 0.75, 0.8, true) };
+  expectGoodMesh(s, withSize(0.03));
+}
+
+TEST(Mesher, HolesAreFoundFromNestingNotOrientation)
+{
+  // Every loop counter-clockwise and the hole listed first: the result must
+  // still have the hole's area removed.
+  Shape s;
+  s.Loops = { rectLoop(0.4, 0.4, 0.6, 0.6, false), rectLoop(0, 0, 1, 1, false) };
+  arm::MesherOptions o = withSize(0.05);
+  const arm::MeshResult mesh = arm::generateMesh(armtest::toInput(s), o);
+  ASSERT_TRUE(mesh.Ok) << mesh.Error;
+  EXPECT_NEAR(mesh.DomainArea, 0.96, 1e-12);
+  double area = 0.0;
+  for (const auto& t : mesh.Triangles)
+  {
+    area += 0.5 * arm::cross(mesh.Points[t[1]] - mesh.Points[t[0]], mesh.Points[t[2]] - mesh.Points[t[0]]);
+  }
+  EXPECT_NEAR(area, 0.96, 1e-12);
+}
+
+TEST(Mesher, IslandInsideHole)
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false), rectLoop(0.2, 0.2, 0.8, 0.8, true),
+    rectLoop(0.4, 0.4, 0.6, 0.6, false) };
+  expectGoodMesh(s, withSize(0.04));
+}
+
+TEST(Mesher, LShape)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 1, 0 }, { 1, 0.4 }, { 0.4, 0.4 }, { 0.4, 1 }, { 0, 1 } } };
+  expectGoodMesh(s, withSize(0.04));
+}
+
+TEST(Mesher, CombWithThinSlots)
+{
+  std::vector<arm::Vec2> comb{ { 0, 0 }, { 1, 0 }, { 1, 0.5 } };
+  std::vector<double> sizes{ 0.05, 0.05, 0.05 };
+  for (int k = 0; k < 4; ++k)
+  {
+    const double x = 0.8 - 0.2 * k;
+    comb.insert(comb.end(), { { x + 0.02, 0.5 }, { x + 0.02, 0.1 }, { x - 0.02, 0.1 }, { x - 0.02, 0.5 } });
+    sizes.insert(sizes.end(), { 0.02, 0.02, 0.02, 0.02 });
+  }
+  comb.push_back({ 0, 0.5 });
+  sizes.push_back(0.05);
+  Shape s;
+  s.Loops = { comb };
+  s.Sizes = { sizes };
+  expectGoodMesh(s, withSize(0.05));
+}
+
+TEST(Mesher, ContractionGradedBySizesAndControlPoints)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } } };
+  s.Sizes = { { 0.5, 0.3, 0.3, 0.05, 0.4, 0.6 } };
+  s.ControlPoints = { { 12, 0.5 }, { 5, 2 } };
+  s.ControlSizes = { 0.08, 0.2 };
+  expectGoodMesh(s, withSize(0.5));
+}
+
+TEST(Mesher, NacaAirfoilInFarField)
+{
+  std::vector<arm::Vec2> foil;
+  const int n = 200;
+  for (int i = 0; i < n; ++i)
+  {
+    const double beta = 2.0 * M_PI * i / n;
+    const double x = 0.5 * (1.0 + std::cos(beta));
+    const double t = 0.6 * (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x +
+                             0.2843 * x * x * x - 0.1036 * x * x * x * x);
+    foil.push_back({ x, i == n / 2 ? 0.0 : (i < n / 2 ? t : -t) });
+  }
+  Shape s;
+  s.Loops = { rectLoop(-5, -5, 6, 5, false), foil };
+  s.Sizes = { { 0.4, 0.4, 0.4, 0.4 }, std::vector<double>(n, 0.002) };
+  expectGoodMesh(s, withSize(0.4));
+}
+
+TEST(Mesher, InternalConstraintIsMeshedOnBothSides)
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false) };
+  s.Constraints = { { { 0.3, 0.5 }, { 0.7, 0.5 } } };
+  const armtest::Report r = armtest::meshAndCheck(s, withSize(0.05));
+  EXPECT_EQ(r.Validity, "");
+}
+
+TEST(Mesher, KeepBoundaryVertices)
+{
+  arm::MesherOptions o = withSize(0.1);
+  o.KeepBoundaryVertices = true;
+  Shape s;
+  s.Loops = { circleLoop(0, 0, 1, 64, false) };
+  arm::MeshResult mesh;
+  const armtest::Report r = armtest::meshAndCheck(s, o, &mesh);
+  EXPECT_EQ(r.Validity, "");
+  int boundaryNodes = 0;
+  for (auto m : mesh.Markers)
+  {
+    boundaryNodes += m >= 0;
+  }
+  EXPECT_EQ(boundaryNodes, 64);
+}
+
+TEST(Mesher, BoundaryMarkersNameTheLoop)
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false), rectLoop(0.4, 0.4, 0.6, 0.6, true) };
+  arm::MeshResult mesh;
+  const armtest::Report r = armtest::meshAndCheck(s, withSize(0.05), &mesh);
+  ASSERT_EQ(r.Validity, "");
+  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    const arm::Vec2 p = mesh.Points[i];
+    const bool onOuter = p.x == 0 || p.x == 1 || p.y == 0 || p.y == 1;
+    const bool onHole = (p.x == 0.4 || p.x == 0.6) ? (p.y >= 0.4 && p.y <= 0.6)
+                                                   : ((p.y == 0.4 || p.y == 0.6) && p.x >= 0.4 && p.x <= 0.6);
+    EXPECT_EQ(mesh.Markers[i], onOuter ? 0 : (onHole ? 1 : -1)) << "at " << p.x << ", " << p.y;
+  }
+}

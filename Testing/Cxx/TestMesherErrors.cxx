@@ -1,0 +1,136 @@
+// Bad input: every case must end with Ok == false, an error that says what is
+// wrong, and no triangles.
+#include "MesherCases.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace
+{
+void expectError(const arm::BoundaryInput& in, const std::string& words, double size = 0.1)
+{
+  arm::MesherOptions o;
+  o.TargetSize = size;
+  const arm::MeshResult r = arm::generateMesh(in, o);
+  EXPECT_FALSE(r.Ok);
+  EXPECT_TRUE(r.Triangles.empty());
+  EXPECT_NE(r.Error.find(words), std::string::npos) << "the error was: " << r.Error;
+}
+
+arm::BoundaryInput square()
+{
+  arm::BoundaryInput in;
+  in.Points = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  in.Loops = { { 0, 1, 2, 3 } };
+  return in;
+}
+} // namespace
+
+TEST(MesherErrors, EmptyInput)
+{
+  expectError(arm::BoundaryInput{}, "no closed boundary loop");
+}
+
+TEST(MesherErrors, OpenOuterBoundaryIsNotALoop)
+{
+  arm::BoundaryInput in;
+  in.Points = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  in.Constraints = { { 0, 1, 2, 3 } };
+  expectError(in, "no closed boundary loop");
+}
+
+TEST(MesherErrors, SelfIntersectingLoop)
+{
+  arm::BoundaryInput in;
+  in.Points = { { 0, 0 }, { 1, 1 }, { 1, 0 }, { 0, 1 } }; // a bow tie
+  in.Loops = { { 0, 1, 2, 3 } };
+  expectError(in, "cross or overlap");
+}
+
+TEST(MesherErrors, CrossingLoops)
+{
+  arm::BoundaryInput in = square();
+  in.Points.insert(in.Points.end(), { { 0.5, 0.5 }, { 1.5, 0.5 }, { 1.5, 1.5 }, { 0.5, 1.5 } });
+  in.Loops.push_back({ 4, 5, 6, 7 });
+  expectError(in, "cross or overlap");
+}
+
+TEST(MesherErrors, LoopTouchingAnotherAtAnEdge)
+{
+  arm::BoundaryInput in = square();
+  in.Points.insert(in.Points.end(), { { 0.5, 0.0 }, { 0.7, 0.2 }, { 0.3, 0.2 } });
+  in.Loops.push_back({ 4, 5, 6 });
+  expectError(in, "cross or overlap");
+}
+
+TEST(MesherErrors, CoincidentVertices)
+{
+  arm::BoundaryInput in = square();
+  in.Points.push_back({ 1, 1 });
+  in.Loops = { { 0, 1, 2, 4, 3 } };
+  expectError(in, "coincide");
+}
+
+TEST(MesherErrors, RepeatedVertexInLoop)
+{
+  arm::BoundaryInput in = square();
+  in.Loops = { { 0, 1, 2, 2, 3 } };
+  expectError(in, "used twice");
+}
+
+TEST(MesherErrors, NonFiniteCoordinates)
+{
+  for (double bad : { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  {
+    arm::BoundaryInput in = square();
+    in.Points[2].x = bad;
+    expectError(in, "non-finite");
+  }
+}
+
+TEST(MesherErrors, BadSizes)
+{
+  for (double bad : { 0.0, -0.1, std::numeric_limits<double>::quiet_NaN() })
+  {
+    arm::BoundaryInput in = square();
+    in.Sizes = { 0.1, 0.1, bad, 0.1 };
+    expectError(in, "sizes must be positive");
+  }
+}
+
+TEST(MesherErrors, BadTargetSize)
+{
+  expectError(square(), "target size", 0.0);
+  expectError(square(), "target size", -1.0);
+  expectError(square(), "target size", std::numeric_limits<double>::quiet_NaN());
+}
+
+TEST(MesherErrors, TargetSizeLargerThanTheDomain)
+{
+  expectError(square(), "larger than the domain", 5.0);
+}
+
+TEST(MesherErrors, ConstraintOutsideTheDomain)
+{
+  arm::BoundaryInput in = square();
+  in.Points.insert(in.Points.end(), { { 2, 2 }, { 3, 3 } });
+  in.Constraints = { { 4, 5 } };
+  expectError(in, "outside the domain");
+}
+
+TEST(MesherErrors, BadControlPoint)
+{
+  arm::BoundaryInput in = square();
+  in.ControlPoints = { { 0.5, 0.5 } };
+  in.ControlSizes = { -1.0 };
+  expectError(in, "control point 0");
+}
+
+TEST(MesherErrors, DegenerateLoop)
+{
+  arm::BoundaryInput in;
+  in.Points = { { 0, 0 }, { 1, 0 }, { 2, 0 } };
+  in.Loops = { { 0, 1, 2 } };
+  expectError(in, "cross or overlap");
+}

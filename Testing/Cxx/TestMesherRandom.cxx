@@ -1,0 +1,91 @@
+// Hundreds of random star-shaped polygons with random circular holes and random
+// vertex sizes; every mesh must pass the validity checker.
+#include "MesherCases.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+namespace
+{
+armtest::Shape randomShape(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  armtest::Shape s;
+  const int n = 5 + static_cast<int>(rng() % 40);
+  std::vector<double> angles;
+  for (int i = 0; i < n; ++i)
+  {
+    angles.push_back(2.0 * M_PI * u(rng));
+  }
+  std::sort(angles.begin(), angles.end());
+  angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
+  std::vector<arm::Vec2> outer;
+  std::vector<double> sizes;
+  const double hBase = 0.03 + 0.1 * u(rng);
+  for (double a : angles)
+  {
+    const double r = 0.6 + 0.4 * u(rng);
+    outer.push_back({ r * std::cos(a), r * std::sin(a) });
+    sizes.push_back(hBase * (0.3 + 0.7 * u(rng)));
+  }
+  s.Loops.push_back(outer);
+  s.Sizes.push_back(sizes);
+  // Holes inside the disc of radius 0.5, which the star always contains when
+  // its angular gaps are small; keep them apart from each other.
+  bool convexEnough = true;
+  for (std::size_t i = 0; i < angles.size(); ++i)
+  {
+    const double gap = (i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * M_PI) - angles[i];
+    convexEnough = convexEnough && gap < 2.0 * std::acos(0.5 / 0.6);
+  }
+  if (convexEnough)
+  {
+    const int holes = static_cast<int>(rng() % 4);
+    std::vector<std::pair<arm::Vec2, double>> placed;
+    for (int h = 0; h < holes; ++h)
+    {
+      const double r = 0.04 + 0.08 * u(rng);
+      const double rho = (0.45 - r) * u(rng);
+      const double phi = 2.0 * M_PI * u(rng);
+      const arm::Vec2 c{ rho * std::cos(phi), rho * std::sin(phi) };
+      bool apart = true;
+      for (const auto& p : placed)
+      {
+        apart = apart && arm::dist(p.first, c) > p.second + r + 0.03;
+      }
+      if (!apart)
+      {
+        continue;
+      }
+      placed.emplace_back(c, r);
+      const int m = 6 + static_cast<int>(rng() % 20);
+      s.Loops.push_back(armtest::circleLoop(c.x, c.y, r, m, true));
+      s.Sizes.push_back(std::vector<double>(m, hBase * (0.2 + 0.8 * u(rng))));
+    }
+  }
+  return s;
+}
+} // namespace
+
+TEST(MesherRandom, RandomPolygonsWithHolesAreValid)
+{
+  const unsigned base = 20261213;
+  int failures = 0;
+  for (unsigned k = 0; k < 300 && failures < 5; ++k)
+  {
+    const unsigned seed = base + k;
+    std::mt19937 rng(seed);
+    const armtest::Shape shape = randomShape(rng);
+    arm::MesherOptions o;
+    o.TargetSize = 0.1;
+    const armtest::Report r = armtest::meshAndCheck(shape, o);
+    if (!r.Validity.empty())
+    {
+      ++failures;
+      ADD_FAILURE() << "seed " << seed << ": " << r.Validity;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
