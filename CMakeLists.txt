@@ -50,7 +50,7 @@ if (ADAPTIVE_REMESHING_PARAVIEW)
     PLUGINS ${plugins}
     AUTOLOAD ${plugins})
 else ()
-  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel)
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML)
   vtk_module_scan(
     MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
     REQUEST_MODULES  AdaptiveRemeshing::Filters

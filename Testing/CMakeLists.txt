@@ -32,3 +32,16 @@ if (ADAPTIVE_REMESHING_PARAVIEW)
       "$<TARGET_FILE:AdaptiveRemeshing>" "${PROJECT_SOURCE_DIR}/Data")
   set_tests_properties(pvpython.MeshPolyFile PROPERTIES TIMEOUT 300)
 endif ()
+
+# The Filters module on its own, with find_package(VTK) against ParaView's VTK,
+# as a plain VTK C++ project would build it.
+if (ADAPTIVE_REMESHING_PARAVIEW AND DEFINED VTK_DIR)
+  add_test(NAME build.PlainVTK
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${PROJECT_SOURCE_DIR}"
+      "${CMAKE_BINARY_DIR}/plain-vtk" --build-generator "${CMAKE_GENERATOR}"
+      --build-options -DADAPTIVE_REMESHING_PARAVIEW=OFF -DBUILD_TESTING=OFF
+        "-DVTK_DIR=${VTK_DIR}" -DCMAKE_BUILD_TYPE=Release
+      --test-command "${CMAKE_BINARY_DIR}/plain-vtk/bin/arm_mesh"
+        "${PROJECT_SOURCE_DIR}/Data/square.vtp" "${CMAKE_BINARY_DIR}/plain-vtk/square.vtu")
+  set_tests_properties(build.PlainVTK PROPERTIES TIMEOUT 900)
+endif ()

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
+#include <queue>
 #include <sstream>
 
 namespace arm
@@ -46,6 +46,7 @@ private:
   std::int32_t addFace(std::int32_t a, std::int32_t b);
   void removeFace(std::int32_t f);
   bool tryFace(std::int32_t f);
+  bool closeSmallLoop(std::int32_t f, double h, double minimumAngle);
   bool triangleIsValid(std::int32_t ia, std::int32_t ib, std::int32_t ic, Vec2 c, double tol) const;
   bool edgeConflicts(std::int32_t ip, std::int32_t iq, Vec2 p, Vec2 q) const;
   void closeOrAdd(std::int32_t from, std::int32_t to);
@@ -57,7 +58,11 @@ private:
   FrontTree Tree;
   std::vector<Face> Faces;
   std::unordered_map<std::uint64_t, std::int32_t> Edges; // active directed face -> id
-  std::deque<std::int32_t> Queue;
+  // Work list: shortest face first, failed faces pushed back with a larger key.
+  using Work = std::pair<double, std::int32_t>;
+  std::priority_queue<Work, std::vector<Work>, std::greater<Work>> Queue;
+  void schedule(std::int32_t f);
+  double keyOf(std::int32_t f) const;
   std::vector<std::array<std::int32_t, 3>> Triangles;
   std::int64_t ActiveCount = 0;
   // Scratch space of one attempt.
@@ -74,9 +79,21 @@ std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
   this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true });
   this->Tree.insert(id, this->Faces.back().MidX, this->Faces.back().MidY);
   this->Edges.emplace(edgeKey(a, b), id);
-  this->Queue.push_back(id);
+  this->schedule(id);
   ++this->ActiveCount;
   return id;
+}
+
+void Front::schedule(std::int32_t f)
+{
+  this->Queue.emplace(this->keyOf(f), f);
+}
+
+double Front::keyOf(std::int32_t f) const
+{
+  const Face& face = this->Faces[f];
+  // Each failure quadruples the key so the rest of the front moves first.
+  return dist(this->Points[face.A], this->Points[face.B]) * (1 << (2 * face.Level));
 }
 
 void Front::removeFace(std::int32_t f)
@@ -194,6 +211,205 @@ bool Front::triangleIsValid(
   return !this->edgeConflicts(ia, ic, a, c) && !this->edgeConflicts(ic, ib, c, b);
 }
 
+// When face f belongs to a closed front loop of at most MaxLoop faces whose
+// edges are not longer than about the local size, the loop is a last small
+// cavity: greedy triangles would close it with whatever angles are left, so it
+// is triangulated at once in the way that maximises the smallest angle, with or
+// without one new point at its centroid. Faces of the loop must be in Range.
+bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
+{
+  constexpr int MaxLoop = 8;
+  std::int32_t loop[MaxLoop];
+  std::int32_t faceOf[MaxLoop];
+  int n = 0;
+  bool closed = false;
+  std::int32_t cur = f;
+  while (n < MaxLoop && !closed)
+  {
+    loop[n] = this->Faces[cur].A;
+    faceOf[n] = cur;
+    ++n;
+    const std::int32_t tip = this->Faces[cur].B;
+    closed = (tip == this->Faces[f].A);
+    if (closed)
+    {
+      break;
+    }
+    std::int32_t next = -1;
+    for (std::int32_t g : this->Range)
+    {
+      if (this->Faces[g].Active && this->Faces[g].A == tip)
+      {
+        if (next >= 0)
+        {
+          return false; // a pinch point: the loop is not simple here
+        }
+        next = g;
+      }
+    }
+    if (next < 0)
+    {
+      return false;
+    }
+    cur = next;
+  }
+  if (!closed || n < 4)
+  {
+    return false; // the loop is long, or a triangle that closes by itself
+  }
+  Vec2 p[MaxLoop];
+  double longest = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    p[i] = this->Points[loop[i]];
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    longest = std::max(longest, dist(p[i], p[(i + 1) % n]));
+  }
+  double twiceArea = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    twiceArea += cross(p[i], p[(i + 1) % n]);
+  }
+  // A clockwise loop surrounds a hole, not a cavity of the domain.
+  if (longest > 1.5 * h || twiceArea <= 0.0)
+  {
+    return false;
+  }
+  // Nothing else of the front may lie inside the loop.
+  for (std::int32_t iq : this->RangePoints)
+  {
+    if (std::find(loop, loop + n, iq) != loop + n)
+    {
+      continue;
+    }
+    const Vec2 q = this->Points[iq];
+    bool inside = false;
+    for (int i = 0; i < n; ++i)
+    {
+      const Vec2 u = p[i];
+      const Vec2 v = p[(i + 1) % n];
+      if ((u.y > q.y) != (v.y > q.y))
+      {
+        const int o = orient(u, v, q);
+        inside ^= (v.y > u.y && o > 0) || (v.y < u.y && o < 0);
+      }
+      if (onSegment(u, v, q))
+      {
+        return false;
+      }
+    }
+    if (inside)
+    {
+      return false;
+    }
+  }
+
+  // Max-min-angle triangulation of the polygon by dynamic programming over
+  // sub-chains i..j; a triangle is usable when counter-clockwise and empty.
+  auto usable = [&](int i, int k, int j) {
+    if (orient(p[i], p[k], p[j]) <= 0)
+    {
+      return false;
+    }
+    for (int m = 0; m < n; ++m)
+    {
+      if (m != i && m != j && m != k && orient(p[i], p[k], p[m]) >= 0 &&
+        orient(p[k], p[j], p[m]) >= 0 && orient(p[j], p[i], p[m]) >= 0)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  double best[MaxLoop][MaxLoop];
+  int split[MaxLoop][MaxLoop];
+  for (int gap = 1; gap < n; ++gap)
+  {
+    for (int i = 0; i + gap < n; ++i)
+    {
+      const int j = i + gap;
+      best[i][j] = gap == 1 ? 180.0 : -1.0;
+      split[i][j] = -1;
+      for (int k = i + 1; k < j; ++k)
+      {
+        if (best[i][k] < 0.0 || best[k][j] < 0.0 || !usable(i, k, j))
+        {
+          continue;
+        }
+        const double v = std::min({ best[i][k], best[k][j], minAngleDeg(p[i], p[k], p[j]) });
+        if (v > best[i][j])
+        {
+          best[i][j] = v;
+          split[i][j] = k;
+        }
+      }
+    }
+  }
+  const double withoutPoint = best[0][n - 1];
+
+  // The fan around the centroid, when the cavity is big enough for a point.
+  Vec2 centroid{ 0.0, 0.0 };
+  for (int i = 0; i < n; ++i)
+  {
+    centroid = centroid + (1.0 / n) * p[i];
+  }
+  double withPoint = -1.0;
+  double shortestSpoke = HUGE_VAL;
+  for (int i = 0; i < n; ++i)
+  {
+    shortestSpoke = std::min(shortestSpoke, dist(centroid, p[i]));
+  }
+  if (shortestSpoke > 0.6 * h)
+  {
+    withPoint = 180.0;
+    for (int i = 0; i < n && withPoint > 0.0; ++i)
+    {
+      withPoint = orient(p[i], p[(i + 1) % n], centroid) > 0
+        ? std::min(withPoint, minAngleDeg(p[i], p[(i + 1) % n], centroid))
+        : -1.0;
+    }
+  }
+  // Take the cavity's best when it is good, or after this face has failed.
+  if (std::max(withoutPoint, withPoint) < minimumAngle)
+  {
+    return false;
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    this->removeFace(faceOf[i]);
+  }
+  if (withPoint > withoutPoint)
+  {
+    const auto ic = static_cast<std::int32_t>(this->Points.size());
+    this->Points.push_back(centroid);
+    this->Sizes.push_back(this->Field(centroid));
+    for (int i = 0; i < n; ++i)
+    {
+      this->Triangles.push_back({ loop[i], loop[(i + 1) % n], ic });
+    }
+    return true;
+  }
+  // Emit the DP triangulation with an explicit stack of sub-chains.
+  std::pair<int, int> stack[2 * MaxLoop];
+  int top = 0;
+  stack[top++] = { 0, n - 1 };
+  while (top > 0)
+  {
+    const auto [i, j] = stack[--top];
+    if (j - i < 2)
+    {
+      continue;
+    }
+    const int k = split[i][j];
+    this->Triangles.push_back({ loop[i], loop[k], loop[j] });
+    stack[top++] = { i, k };
+    stack[top++] = { k, j };
+  }
+  return true;
+}
+
 bool Front::tryFace(std::int32_t f)
 {
   const Face face = this->Faces[f];
@@ -208,7 +424,7 @@ bool Front::tryFace(std::int32_t f)
   // Side length of the ideal triangle: the local size, kept within a factor of
   // the base so the triangle stays well shaped.
   const double h = this->Field(mid);
-  const double side = std::clamp(h, 0.6 * len, 1.6 * len);
+  const double side = std::clamp(h, 0.6 * len, this->Options.MaxStretch * len);
   const double heightScale = level >= 2 ? 0.5 : 1.0;
   const double height =
     heightScale * std::sqrt(std::max(side * side - 0.25 * len * len, 0.09 * len * len));
@@ -229,6 +445,12 @@ bool Front::tryFace(std::int32_t f)
   this->RangePoints.erase(
     std::unique(this->RangePoints.begin(), this->RangePoints.end()), this->RangePoints.end());
 
+  static const double fallbackFloor[MaxLevel + 1] = { 20.0, 15.0, 10.0, 0.0, 0.0, 0.0 };
+  if (this->closeSmallLoop(f, h, level == 0 ? this->Options.AcceptAngle : fallbackFloor[level]))
+  {
+    return true;
+  }
+
   this->Candidates.clear();
   double nearest = HUGE_VAL;
   for (std::int32_t iq : this->RangePoints)
@@ -248,36 +470,60 @@ bool Front::tryFace(std::int32_t f)
   std::sort(this->Candidates.begin(), this->Candidates.end());
 
   const double tol = level >= 2 ? 0.0 : this->Options.SineTolerance;
+  auto accept = [&](std::int32_t ic) {
+    this->Triangles.push_back({ face.A, face.B, ic });
+    this->removeFace(f);
+    this->closeOrAdd(face.A, ic);
+    this->closeOrAdd(ic, face.B);
+    return true;
+  };
+  // Existing points by increasing distance from the ideal point: the first that
+  // makes a valid triangle with no angle below AcceptAngle is taken. The best
+  // of the rest is kept for a fallback.
+  std::int32_t fallback = -1;
+  double fallbackAngle = -1.0;
   for (const auto& candidate : this->Candidates)
   {
     const std::int32_t ic = candidate.second;
-    if (this->triangleIsValid(face.A, face.B, ic, this->Points[ic], tol))
+    const Vec2 c = this->Points[ic];
+    const double angle = minAngleDeg(a, b, c);
+    if (angle <= fallbackAngle && angle < this->Options.AcceptAngle)
     {
-      this->Triangles.push_back({ face.A, face.B, ic });
-      this->removeFace(f);
-      this->closeOrAdd(face.A, ic);
-      this->closeOrAdd(ic, face.B);
-      return true;
+      continue;
+    }
+    if (this->triangleIsValid(face.A, face.B, ic, c, tol))
+    {
+      if (angle >= this->Options.AcceptAngle)
+      {
+        return accept(ic);
+      }
+      fallback = ic;
+      fallbackAngle = angle;
     }
   }
+  // Below the accept angle, an existing point is still taken when the ideal
+  // point cannot be, and more readily after each failure of this face.
+  auto useFallback = [&]() {
+    return fallback >= 0 && fallbackAngle > fallbackFloor[level] ? accept(fallback) : false;
+  };
 
   // The ideal point last, unless it would crowd an existing front point or face.
-  const double clearance = (level >= 2 ? 0.3 : this->Options.MaxDeviation) * height;
+  const double clearance = (level >= 2 ? 0.3 : this->Options.MaxDeviation) * side;
   if (nearest < clearance)
   {
-    return false;
+    return useFallback();
   }
   for (std::int32_t g : this->Range)
   {
     const Face& other = this->Faces[g];
     if (g != f && distToSegment(ideal, this->Points[other.A], this->Points[other.B]) < 0.5 * clearance)
     {
-      return false;
+      return useFallback();
     }
   }
   if (!this->triangleIsValid(face.A, face.B, -1, ideal, tol))
   {
-    return false;
+    return useFallback();
   }
   const auto ic = static_cast<std::int32_t>(this->Points.size());
   this->Points.push_back(ideal);
@@ -338,11 +584,12 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       f = -1;
       while (!this->Queue.empty() && f < 0)
       {
-        const std::int32_t g = this->Queue.front();
-        this->Queue.pop_front();
-        if (this->Faces[g].Active)
+        const Work top = this->Queue.top();
+        this->Queue.pop();
+        // Entries of removed faces, or from before a failure, are stale.
+        if (this->Faces[top.second].Active && top.first == this->keyOf(top.second))
         {
-          f = g;
+          f = top.second;
         }
       }
       if (f < 0)
@@ -351,25 +598,30 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
         return result;
       }
     }
-    const std::size_t before = this->Triangles.size();
     if (this->tryFace(f))
     {
       const auto& t = this->Triangles.back();
       meshedArea += 0.5 * cross(this->Points[t[1]] - this->Points[t[0]], this->Points[t[2]] - this->Points[t[0]]);
-      // Continue with the first (oldest) active, never-failed face of the range:
-      // the front advances as a spiral, as in the paper.
+      // As in the paper, continue with the first active face of the range, so
+      // the front advances as a spiral without a search for the next face, but
+      // only while that face is about as short as the shortest of the front:
+      // on graded meshes shortest-first keeps fine and coarse fronts from
+      // meeting at very different sizes.
+      const double shortest = this->Queue.empty() ? HUGE_VAL : this->Queue.top().first;
       for (std::int32_t g : this->Range)
       {
         if (this->Faces[g].Active && this->Faces[g].Level == 0)
         {
-          next = g;
+          if (this->keyOf(g) <= this->Options.SpiralSlack * shortest)
+          {
+            next = g;
+          }
           break;
         }
       }
     }
     else
     {
-      (void)before;
       Face& face = this->Faces[f];
       if (face.Level >= MaxLevel)
       {
@@ -384,7 +636,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
         return result;
       }
       ++face.Level;
-      this->Queue.push_back(f);
+      this->schedule(f);
     }
     if (this->Options.Progress && this->Triangles.size() - lastReport >= 8192)
     {

@@ -25,8 +25,19 @@ struct FrontOptions
   /// Candidates farther than this (relative to the local size) from the ideal
   /// point are not tried on a first attempt: the acceptable deviation.
   double MaxDeviation = 0.6;
+  /// An existing front point is taken as apex at once when the triangle's
+  /// smallest angle is at least this (degrees); below it the ideal point is
+  /// preferred.
+  double AcceptAngle = 30.0;
+  /// The ideal triangle's sides are at most this many times its base, so a
+  /// front of short faces grows toward a larger size over a few layers.
+  double MaxStretch = 2.0;
   /// Half-width of the search range around the ideal point, relative to the local size.
   double RangeFactor = 2.0;
+  /// The next face is taken from the last range (the paper's spiral) while it
+  /// is at most this factor longer than the shortest front face; otherwise the
+  /// shortest face is next. 1 is pure shortest-first, a huge value the paper's order.
+  double SpiralSlack = 1.1;
   /// Hard bound on the number of triangles; 0 derives one from area and sizes.
   std::int64_t MaxTriangles = 0;
   /// Called now and then with the meshed fraction of the area; return false to abort.

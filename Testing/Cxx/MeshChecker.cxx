@@ -22,10 +22,13 @@ bool lessXY(arm::Vec2 a, arm::Vec2 b)
   return a.x < b.x || (a.x == b.x && a.y < b.y);
 }
 
-// Whether edge [p,q] lies on segment [a,b] (both end points on it, exactly).
+// Whether edge [p,q] lies on segment [a,b]: both end points within 1e-12 of its
+// length from it. Points that split a segment are rounded to doubles, so they
+// cannot lie on it exactly; the input vertices themselves are checked exactly.
 bool edgeOnSegment(arm::Vec2 p, arm::Vec2 q, arm::Vec2 a, arm::Vec2 b)
 {
-  return arm::onSegment(a, b, p) && arm::onSegment(a, b, q);
+  const double tol = 1e-12 * arm::dist(a, b);
+  return arm::distToSegment(p, a, b) <= tol && arm::distToSegment(q, a, b) <= tol;
 }
 } // namespace
 

@@ -145,7 +145,8 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
     }
     const double actual =
       arm::minAngleDeg(mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]);
-    report.AngleShortfall = std::max(report.AngleShortfall, required - actual);
+    // 1e-9 degrees absorbs the rounding of an exact 30-degree angle.
+    report.AngleShortfall = std::max(report.AngleShortfall, required - actual - 1e-9);
     for (int k = 0; k < 3; ++k)
     {
       edges.insert({ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) });

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using armtest::circleLoop;
 using armtest::rectLoop;
 using armtest::Shape;
@@ -132,6 +134,7 @@ TEST(Mesher, NacaAirfoilInFarField)
     foil.push_back({ x, i == n / 2 ? 0.0 : (i < n / 2 ? t : -t) });
   }
   Shape s;
+  std::reverse(foil.begin(), foil.end()); // a hole: clockwise
   s.Loops = { rectLoop(-5, -5, 6, 5, false), foil };
   s.Sizes = { { 0.4, 0.4, 0.4, 0.4 }, std::vector<double>(n, 0.002) };
   expectGoodMesh(s, withSize(0.4));
