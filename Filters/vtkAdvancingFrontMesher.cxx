@@ -178,6 +178,7 @@ int vtkAdvancingFrontMesher::RequestData(
   options.Gradation = this->Gradation;
   options.KeepBoundaryVertices = this->KeepBoundaryVertices;
   options.Front.SineTolerance = this->SineTolerance;
+  options.OptimizePasses = this->OptimizationPasses;
   options.Front.Progress = [this](double fraction) {
     this->UpdateProgress(fraction);
     return !this->CheckAbort();
@@ -253,4 +254,5 @@ void vtkAdvancingFrontMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Gradation: " << this->Gradation << "\n";
   os << indent << "KeepBoundaryVertices: " << this->KeepBoundaryVertices << "\n";
   os << indent << "SineTolerance: " << this->SineTolerance << "\n";
+  os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
 }

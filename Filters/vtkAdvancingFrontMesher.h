@@ -73,6 +73,15 @@ public:
   vtkGetMacro(SineTolerance, double);
   ///@}
 
+  ///@{
+  /// Rounds of local optimisation after the front closes: edge flips that raise
+  /// the smallest angle and node moves kept only when they raise it; boundary
+  /// nodes and edges never change. 0 gives the advancing front's mesh as it is.
+  /// Default 2.
+  vtkSetClampMacro(OptimizationPasses, int, 0, 100);
+  vtkGetMacro(OptimizationPasses, int);
+  ///@}
+
   /// Connect the optional size control points (input port 1).
   void SetSourceConnection(vtkAlgorithmOutput* output);
 
@@ -87,6 +96,7 @@ protected:
   double Gradation = 1.25;
   bool KeepBoundaryVertices = false;
   double SineTolerance = 0.1;
+  int OptimizationPasses = 2;
 
 private:
   vtkAdvancingFrontMesher(const vtkAdvancingFrontMesher&) = delete;

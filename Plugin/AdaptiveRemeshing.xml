@@ -97,6 +97,17 @@
           triangle, which avoids very acute neighbours.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="OptimizationPasses" label="Optimization Passes"
+                         command="SetOptimizationPasses"
+                         number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>
+          Rounds of local optimisation after the front closes: edge flips that
+          raise the smallest angle, and node moves kept only when they raise it.
+          Boundary nodes and edges never change. 0 keeps the advancing front's
+          mesh as it is.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Adaptive Remeshing"/>
       </Hints>

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#ifdef ARM_FRONT_CHECKS
+#include <cstdio>
+#include <cstdlib>
+#endif
 #include <sstream>
 
 namespace arm
@@ -50,6 +54,68 @@ private:
   bool triangleIsValid(std::int32_t ia, std::int32_t ib, std::int32_t ic, Vec2 c, double tol) const;
   bool edgeConflicts(std::int32_t ip, std::int32_t iq, Vec2 p, Vec2 q) const;
   void closeOrAdd(std::int32_t from, std::int32_t to);
+#ifdef ARM_FRONT_CHECKS
+  // Debug builds with -DARM_FRONT_CHECKS: the front's area plus the triangles'
+  // equals the domain's after every step. O(front + mesh) per step.
+  void checkInvariants(double domainArea, std::int32_t f) const
+  {
+    double area = 0.0;
+    for (const Face& face : this->Faces)
+    {
+      area += face.Active ? 0.5 * cross(this->Points[face.A], this->Points[face.B]) : 0.0;
+    }
+    for (const auto& t : this->Triangles)
+    {
+      area += 0.5 * cross(this->Points[t[1]] - this->Points[t[0]], this->Points[t[2]] - this->Points[t[0]]);
+    }
+    // The newest triangle must not overlap any front face or contain a front point.
+    const auto& t = this->Triangles.back();
+    if (std::getenv("ARM_BOX"))
+    {
+      const double box = std::atof(std::getenv("ARM_BOX"));
+      for (auto v : t)
+      {
+        if (std::fabs(this->Points[v].x) > box || std::fabs(this->Points[v].y) > box)
+        {
+          FILE* dump = std::fopen("/tmp/tris.txt", "w");
+          for (const auto& u : this->Triangles)
+          {
+            std::fprintf(dump, "%.17g %.17g %.17g %.17g %.17g %.17g\n", this->Points[u[0]].x, this->Points[u[0]].y, this->Points[u[1]].x, this->Points[u[1]].y, this->Points[u[2]].x, this->Points[u[2]].y);
+          }
+          std::fclose(dump);
+          std::fprintf(stderr, "triangle %zu leaves the box: (%.17g %.17g) (%.17g %.17g) (%.17g %.17g) from face %d level %d\n", this->Triangles.size() - 1,
+            this->Points[t[0]].x, this->Points[t[0]].y, this->Points[t[1]].x, this->Points[t[1]].y, this->Points[t[2]].x, this->Points[t[2]].y, f, this->Faces[f].Level);
+          std::abort();
+        }
+      }
+    }
+    for (const Face& face : this->Faces)
+    {
+      if (!face.Active)
+      {
+        continue;
+      }
+      for (std::int32_t v : { face.A, face.B })
+      {
+        if (v != t[0] && v != t[1] && v != t[2] &&
+          orient(this->Points[t[0]], this->Points[t[1]], this->Points[v]) > 0 &&
+          orient(this->Points[t[1]], this->Points[t[2]], this->Points[v]) > 0 &&
+          orient(this->Points[t[2]], this->Points[t[0]], this->Points[v]) > 0)
+        {
+          std::fprintf(stderr, "front point %d inside the new triangle %zu (%g %g) (%g %g) (%g %g) made from face %d\n", v, this->Triangles.size() - 1,
+            this->Points[t[0]].x, this->Points[t[0]].y, this->Points[t[1]].x, this->Points[t[1]].y, this->Points[t[2]].x, this->Points[t[2]].y, f);
+          std::abort();
+        }
+      }
+    }
+    if (std::fabs(area - domainArea) > 1e-9 * domainArea)
+    {
+      std::fprintf(stderr, "front invariant broken after face %d (%d -> %d), %zu triangles\n", f,
+        this->Faces[f].A, this->Faces[f].B, this->Triangles.size());
+      std::abort();
+    }
+  }
+#endif
 
   std::vector<Vec2> Points;
   std::vector<double> Sizes;
@@ -429,7 +495,11 @@ bool Front::tryFace(std::int32_t f)
   const double height =
     heightScale * std::sqrt(std::max(side * side - 0.25 * len * len, 0.09 * len * len));
   const Vec2 ideal = mid + height * normal;
-  const double reach = std::max(side, len);
+  // The range must hold every face that could cross the new triangle, and a face
+  // is found by its mid-point: so it reaches over half the longest face nearby.
+  // Faces follow the size field, which changes by a bounded ratio, so the local
+  // size bounds them even where the front itself has become finer.
+  const double reach = std::max({ side, len, h });
   const double halfWidth = this->Options.RangeFactor * reach * (level >= 3 ? (1 << (level - 2)) : 1);
 
   this->Tree.rangeQuery(ideal.x - halfWidth, ideal.x + halfWidth, ideal.y - halfWidth,
@@ -572,6 +642,13 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     if (static_cast<std::int64_t>(this->Triangles.size()) >= maxTriangles)
     {
       std::ostringstream msg;
+#ifdef ARM_FRONT_CHECKS
+      for (std::size_t k = this->Triangles.size() - 12; k < this->Triangles.size(); ++k)
+      {
+        const auto& t = this->Triangles[k];
+        std::fprintf(stderr, "tri %zu: (%g %g) (%g %g) (%g %g)\n", k, this->Points[t[0]].x, this->Points[t[0]].y, this->Points[t[1]].x, this->Points[t[1]].y, this->Points[t[2]].x, this->Points[t[2]].y);
+      }
+#endif
       msg << "the front did not close within " << maxTriangles
           << " triangles; the size field may be too fine for the domain";
       result.Error = msg.str();
@@ -600,6 +677,9 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     }
     if (this->tryFace(f))
     {
+#ifdef ARM_FRONT_CHECKS
+      this->checkInvariants(domainArea, f);
+#endif
       const auto& t = this->Triangles.back();
       meshedArea += 0.5 * cross(this->Points[t[1]] - this->Points[t[0]], this->Points[t[2]] - this->Points[t[0]]);
       // As in the paper, continue with the first active face of the range, so

@@ -1,5 +1,6 @@
 #include "Mesher2D.h"
 
+#include "MeshOptimizer.h"
 #include "SizeField.h"
 
 #include <algorithm>
@@ -536,7 +537,12 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   result.Sizes = std::move(front.Sizes);
   result.Triangles = std::move(front.Triangles);
   result.Markers.resize(result.Points.size(), -1);
-  (void)boundaryNodes;
+  if (options.OptimizePasses > 0)
+  {
+    std::vector<char> fixedNodes(result.Points.size(), 0);
+    std::fill(fixedNodes.begin(), fixedNodes.begin() + static_cast<std::ptrdiff_t>(boundaryNodes), 1);
+    optimizeMesh(result.Points, result.Triangles, fixedNodes, faces, options.OptimizePasses);
+  }
   result.Ok = true;
   return result;
 }

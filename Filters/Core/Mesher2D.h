@@ -37,6 +37,10 @@ struct MesherOptions
   double Gradation = 1.25;
   /// Keep the input boundary vertices as the only boundary nodes.
   bool KeepBoundaryVertices = false;
+  /// Rounds of edge flips and guarded smoothing after the front closes (0: none).
+  /// On by default: the front alone leaves a few triangles near 20 degrees where
+  /// fronts of different sizes meet, and two rounds lift them (see README).
+  int OptimizePasses = 2;
   FrontOptions Front;
 };
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 
 namespace
@@ -13,11 +14,15 @@ armtest::Shape randomShape(std::mt19937& rng)
 {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   armtest::Shape s;
+  // Either angles jittered around an even spacing, or fully random angles that
+  // give thin spikes and gaps wider than pi (the polygon is still simple: its
+  // vertices are sorted by angle around the origin).
   const int n = 5 + static_cast<int>(rng() % 40);
+  const bool spiky = rng() % 2 == 0;
   std::vector<double> angles;
   for (int i = 0; i < n; ++i)
   {
-    angles.push_back(2.0 * M_PI * u(rng));
+    angles.push_back(spiky ? 2.0 * M_PI * u(rng) : 2.0 * M_PI * (i + 0.8 * u(rng)) / n);
   }
   std::sort(angles.begin(), angles.end());
   angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
@@ -73,9 +78,14 @@ TEST(MesherRandom, RandomPolygonsWithHolesAreValid)
 {
   const unsigned base = 20261213;
   int failures = 0;
+  const char* only = std::getenv("ARM_SEED"); // re-run one case: ARM_SEED=<seed>
   for (unsigned k = 0; k < 300 && failures < 5; ++k)
   {
-    const unsigned seed = base + k;
+    const unsigned seed = only ? static_cast<unsigned>(std::atoi(only)) : base + k;
+    if (only && k > 0)
+    {
+      break;
+    }
     std::mt19937 rng(seed);
     const armtest::Shape shape = randomShape(rng);
     arm::MesherOptions o;

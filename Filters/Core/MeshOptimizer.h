@@ -1,0 +1,31 @@
+// Local optimisation of a triangle mesh after the front has closed: edge flips
+// that raise the smallest angle of the two triangles sharing an edge, and node
+// moves toward the centroid of their neighbours that are kept only when the
+// smallest angle around the node gets larger. Boundary and constraint edges are
+// never flipped and nodes on them never move, so the mesh still conforms.
+#pragma once
+
+#include "Geometry.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace arm
+{
+
+struct OptimizeStats
+{
+  std::int64_t Flips = 0;
+  std::int64_t Moves = 0;
+};
+
+/// `fixedNodes` marks nodes that must not move (boundary nodes); `fixedEdges`
+/// lists edges that must not be flipped (boundary and constraint edges).
+/// Triangles stay counter-clockwise; every accepted change is checked with the
+/// exact orientation test. At most `passes` rounds of flips and moves.
+OptimizeStats optimizeMesh(std::vector<Vec2>& points,
+  std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<char>& fixedNodes,
+  const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes);
+
+} // namespace arm
