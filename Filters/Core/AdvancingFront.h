@@ -33,7 +33,7 @@ struct FrontOptions
   /// front of short faces grows toward a larger size over a few layers.
   double MaxStretch = 2.0;
   /// Half-width of the search range around the ideal point, relative to the local size.
-  double RangeFactor = 2.0;
+  double RangeFactor = 1.5;
   /// The next face is taken from the last range (the paper's spiral) while it
   /// is at most this factor longer than the shortest front face; otherwise the
   /// shortest face is next. 1 is pure shortest-first, a huge value the paper's order.

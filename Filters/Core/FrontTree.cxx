@@ -16,6 +16,13 @@ void FrontTree::insert(std::int32_t face, double midX, double midY)
 {
   this->X.emplace(midX, face);
   this->Y.emplace(midY, face);
+  if (static_cast<std::size_t>(face) >= this->MidX.size())
+  {
+    this->MidX.resize(2 * static_cast<std::size_t>(face) + 16);
+    this->MidY.resize(this->MidX.size());
+  }
+  this->MidX[face] = midX;
+  this->MidY[face] = midY;
 }
 
 void FrontTree::erase(std::int32_t face, double midX, double midY)
@@ -24,29 +31,49 @@ void FrontTree::erase(std::int32_t face, double midX, double midY)
   this->Y.erase(Key(midY, face));
 }
 
-namespace
-{
-void collectSlab(const std::pmr::set<std::pair<double, std::int32_t>>& tree, double lo, double hi,
-  std::vector<std::int32_t>& out)
-{
-  out.clear();
-  auto it = tree.lower_bound({ lo, std::numeric_limits<std::int32_t>::min() });
-  for (; it != tree.end() && it->first <= hi; ++it)
-  {
-    out.push_back(it->second);
-  }
-  std::sort(out.begin(), out.end());
-}
-} // namespace
-
 void FrontTree::rangeQuery(
   double x0, double x1, double y0, double y1, std::vector<std::int32_t>& out)
 {
   out.clear();
-  collectSlab(this->X, x0, x1, this->SlabX);
-  collectSlab(this->Y, y0, y1, this->SlabY);
-  std::set_intersection(this->SlabX.begin(), this->SlabX.end(), this->SlabY.begin(),
-    this->SlabY.end(), std::back_inserter(out));
+  constexpr auto lowest = std::numeric_limits<std::int32_t>::min();
+  auto itX = this->X.lower_bound({ x0, lowest });
+  auto itY = this->Y.lower_bound({ y0, lowest });
+  const auto endX = this->X.end();
+  const auto endY = this->Y.end();
+  // Walk both slabs one step at a time; the first to end is the shorter, and
+  // what was gathered of it is then the whole slab.
+  this->SlabX.clear();
+  this->SlabY.clear();
+  for (;;)
+  {
+    if (itX == endX || itX->first > x1)
+    {
+      for (std::int32_t f : this->SlabX)
+      {
+        if (this->MidY[f] >= y0 && this->MidY[f] <= y1)
+        {
+          out.push_back(f);
+        }
+      }
+      break;
+    }
+    if (itY == endY || itY->first > y1)
+    {
+      for (std::int32_t f : this->SlabY)
+      {
+        if (this->MidX[f] >= x0 && this->MidX[f] <= x1)
+        {
+          out.push_back(f);
+        }
+      }
+      break;
+    }
+    this->SlabX.push_back(itX->second);
+    this->SlabY.push_back(itY->second);
+    ++itX;
+    ++itY;
+  }
+  std::sort(out.begin(), out.end());
 }
 
 } // namespace arm

@@ -1,7 +1,14 @@
 // The advancing front's search structure (paper, sections 3.2 and 4): each front
 // face is stored in two balanced binary trees, one keyed on the x and one on the
-// y of its mid-point. An orthogonal range query collects the faces of each
-// one-dimensional slab, sorts both short lists and intersects them in one pass.
+// y of its mid-point. An orthogonal range query is the intersection of the two
+// one-dimensional answers (the x slab and the y slab).
+//
+// The paper sorts both slabs and merges them. Here the two slabs are walked in
+// lock step until the shorter one ends; the intersection is then that slab's
+// faces whose other coordinate lies in range. The answer is the same, and the
+// cost is twice the shorter slab instead of both slabs plus two sorts: on a
+// square the x slab through a vertical stretch of front holds hundreds of
+// faces while the y slab holds a handful.
 #pragma once
 
 #include <cstdint>
@@ -37,7 +44,9 @@ private:
   std::pmr::unsynchronized_pool_resource Pool;
   std::pmr::set<Key> X;
   std::pmr::set<Key> Y;
-  std::vector<std::int32_t> SlabX;
+  std::vector<double> MidX; // by face number, for the filter of the shorter slab
+  std::vector<double> MidY;
+  std::vector<std::int32_t> SlabX; // scratch: the slabs walked so far
   std::vector<std::int32_t> SlabY;
 };
 

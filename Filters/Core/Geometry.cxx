@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <vector>
 
 namespace arm
 {
@@ -25,29 +24,28 @@ inline void twoProduct(double a, double b, double& p, double& e)
   e = std::fma(a, b, -p);
 }
 
-// Adds a double to a nonoverlapping expansion, keeping it nonoverlapping and
-// dropping zero components. Components are stored in increasing magnitude.
-void growExpansion(std::vector<double>& expansion, double b)
+// Adds a double to a nonoverlapping expansion of `n` components (increasing
+// magnitude, zeros dropped); returns the new component count.
+int growExpansion(double* expansion, int n, double b)
 {
-  std::vector<double> out;
-  out.reserve(expansion.size() + 1);
   double q = b;
-  for (double component : expansion)
+  int out = 0;
+  for (int i = 0; i < n; ++i)
   {
     double sum;
     double err;
-    twoSum(q, component, sum, err);
+    twoSum(q, expansion[i], sum, err);
     if (err != 0.0)
     {
-      out.push_back(err);
+      expansion[out++] = err;
     }
     q = sum;
   }
-  if (q != 0.0 || out.empty())
+  if (q != 0.0 || out == 0)
   {
-    out.push_back(q);
+    expansion[out++] = q;
   }
-  expansion.swap(out);
+  return out;
 }
 
 int exactOrient(Vec2 a, Vec2 b, Vec2 c)
@@ -55,22 +53,22 @@ int exactOrient(Vec2 a, Vec2 b, Vec2 c)
   // det = ax*by - ax*cy - cx*by - ay*bx + ay*cx + cy*bx (the cx*cy terms cancel).
   const double terms[6][2] = { { a.x, b.y }, { -a.x, c.y }, { -c.x, b.y }, { -a.y, b.x },
     { a.y, c.x }, { c.y, b.x } };
-  std::vector<double> expansion;
-  expansion.reserve(16);
+  double expansion[16]; // 12 inputs: at most 13 components
+  int n = 0;
   for (const auto& t : terms)
   {
     double p;
     double e;
     twoProduct(t[0], t[1], p, e);
-    growExpansion(expansion, e);
-    growExpansion(expansion, p);
+    n = growExpansion(expansion, n, e);
+    n = growExpansion(expansion, n, p);
   }
   // The largest-magnitude component of a nonoverlapping expansion has its sign.
-  for (auto it = expansion.rbegin(); it != expansion.rend(); ++it)
+  for (int i = n - 1; i >= 0; --i)
   {
-    if (*it != 0.0)
+    if (expansion[i] != 0.0)
     {
-      return *it > 0.0 ? 1 : -1;
+      return expansion[i] > 0.0 ? 1 : -1;
     }
   }
   return 0;

@@ -1,7 +1,6 @@
 #include "MeshOptimizer.h"
 
 #include <algorithm>
-#include <unordered_map>
 #include <unordered_set>
 
 namespace arm
@@ -15,10 +14,19 @@ inline std::uint64_t undirected(std::int32_t a, std::int32_t b)
   return (static_cast<std::uint64_t>(lo) << 32) | hi;
 }
 
-// Triangle t's local index of node v, or -1.
-inline int slotOf(const std::array<std::int32_t, 3>& t, std::int32_t v)
+// Sine of the smallest angle of (a, b, c), negative when the triangle is
+// clockwise. The smallest angle is below 60 degrees and lies opposite the
+// shortest edge, so its sine orders triangles as the angle does, without atan2.
+inline double minAngleSine(Vec2 a, Vec2 b, Vec2 c)
 {
-  return t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1));
+  const double ab = dist2(a, b);
+  const double bc = dist2(b, c);
+  const double ca = dist2(c, a);
+  const double twiceArea = cross(b - a, c - a);
+  // The two edges around the smallest angle are the two longest.
+  const double shortest = std::min({ ab, bc, ca });
+  const double product = shortest == ab ? bc * ca : (shortest == bc ? ab * ca : ab * bc);
+  return product > 0.0 ? twiceArea / std::sqrt(product) : -1.0;
 }
 
 class Optimizer
@@ -30,9 +38,37 @@ public:
     , T(triangles)
     , FixedNodes(fixedNodes)
   {
+    std::unordered_set<std::uint64_t> fixedSet;
     for (const auto& e : fixedEdges)
     {
-      this->FixedEdges.insert(undirected(e[0], e[1]));
+      fixedSet.insert(undirected(e[0], e[1]));
+    }
+    this->buildIncidence();
+    // Neighbour across each triangle edge k (t[k] -> t[k+1]), or -1 on the boundary.
+    const std::size_t nt = this->T.size();
+    this->Across.assign(3 * nt, -1);
+    this->Fixed.assign(3 * nt, 0);
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::int32_t a = this->T[t][k];
+        const std::int32_t b = this->T[t][(k + 1) % 3];
+        for (std::int32_t j = this->Start[b]; j < this->Start[b + 1]; ++j)
+        {
+          const std::int32_t u = this->Incident[j];
+          const auto& tu = this->T[u];
+          if (u != static_cast<std::int32_t>(t) &&
+            ((tu[0] == b && tu[1] == a) || (tu[1] == b && tu[2] == a) || (tu[2] == b && tu[0] == a)))
+          {
+            this->Across[3 * t + k] = u;
+            break;
+          }
+        }
+        const bool boundary = this->Across[3 * t + k] < 0;
+        this->Fixed[3 * t + k] = boundary ||
+          (this->FixedNodes[a] && this->FixedNodes[b] && fixedSet.count(undirected(a, b)) != 0);
+      }
     }
   }
 
@@ -40,90 +76,119 @@ public:
   std::int64_t smoothPass();
 
 private:
-  double angleOf(std::int32_t t) const
+  void buildIncidence();
+  int edgeIndex(std::int32_t t, std::int32_t a, std::int32_t b) const
   {
-    return minAngleDeg(this->P[this->T[t][0]], this->P[this->T[t][1]], this->P[this->T[t][2]]);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (this->T[t][k] == a && this->T[t][(k + 1) % 3] == b)
+      {
+        return k;
+      }
+    }
+    return -1;
+  }
+  double quality(std::int32_t t) const
+  {
+    return minAngleSine(this->P[this->T[t][0]], this->P[this->T[t][1]], this->P[this->T[t][2]]);
   }
 
   std::vector<Vec2>& P;
   std::vector<std::array<std::int32_t, 3>>& T;
   const std::vector<char>& FixedNodes;
-  std::unordered_set<std::uint64_t> FixedEdges;
+  std::vector<std::int32_t> Across;
+  std::vector<char> Fixed;
+  std::vector<std::int32_t> Start;    // node -> incident triangles (rows)
+  std::vector<std::int32_t> Incident;
 };
+
+void Optimizer::buildIncidence()
+{
+  const auto n = static_cast<std::int32_t>(this->P.size());
+  this->Start.assign(n + 1, 0);
+  for (const auto& t : this->T)
+  {
+    for (auto v : t)
+    {
+      ++this->Start[v + 1];
+    }
+  }
+  for (std::int32_t v = 0; v < n; ++v)
+  {
+    this->Start[v + 1] += this->Start[v];
+  }
+  std::vector<std::int32_t> fill(this->Start.begin(), this->Start.end() - 1);
+  this->Incident.resize(this->Start[n]);
+  for (std::int32_t t = 0; t < static_cast<std::int32_t>(this->T.size()); ++t)
+  {
+    for (auto v : this->T[t])
+    {
+      this->Incident[fill[v]++] = t;
+    }
+  }
+}
 
 std::int64_t Optimizer::flipPass()
 {
-  // Edge -> the (up to two) triangles using it.
-  std::unordered_map<std::uint64_t, std::array<std::int32_t, 2>> owners;
-  owners.reserve(this->T.size() * 2);
-  auto attach = [&](std::int32_t t) {
-    for (int k = 0; k < 3; ++k)
-    {
-      auto& o = owners.try_emplace(undirected(this->T[t][k], this->T[t][(k + 1) % 3]),
-        std::array<std::int32_t, 2>{ -1, -1 }).first->second;
-      (o[0] < 0 ? o[0] : o[1]) = t;
-    }
-  };
-  auto detach = [&](std::int32_t t) {
-    for (int k = 0; k < 3; ++k)
-    {
-      auto& o = owners[undirected(this->T[t][k], this->T[t][(k + 1) % 3])];
-      if (o[0] == t)
-      {
-        o[0] = o[1];
-      }
-      o[1] = -1;
-    }
-  };
-  for (std::int32_t t = 0; t < static_cast<std::int32_t>(this->T.size()); ++t)
-  {
-    attach(t);
-  }
   std::int64_t flips = 0;
-  for (std::int32_t t = 0; t < static_cast<std::int32_t>(this->T.size()); ++t)
+  const auto nt = static_cast<std::int32_t>(this->T.size());
+  for (std::int32_t t = 0; t < nt; ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
+      const std::int32_t u = this->Across[3 * t + k];
+      if (this->Fixed[3 * t + k] || u < t)
+      {
+        continue; // fixed, or seen from the other side
+      }
       const std::int32_t a = this->T[t][k];
       const std::int32_t b = this->T[t][(k + 1) % 3];
-      const std::uint64_t key = undirected(a, b);
-      if (this->FixedEdges.count(key) != 0)
-      {
-        continue;
-      }
-      const auto& o = owners[key];
-      if (o[1] < 0)
-      {
-        continue;
-      }
-      const std::int32_t u = o[0] == t ? o[1] : o[0];
       const std::int32_t c = this->T[t][(k + 2) % 3];
-      // In u the edge runs b -> a; its third node d lies across the edge.
-      const int sb = slotOf(this->T[u], b);
-      const std::int32_t d = this->T[u][(sb + 2) % 3];
-      if (this->T[u][(sb + 1) % 3] != a || c == d)
-      {
-        continue;
-      }
+      const int ku = this->edgeIndex(u, b, a);
+      const std::int32_t d = this->T[u][(ku + 2) % 3];
       // Flip a-b to c-d: triangles (c, a, d) and (d, b, c) must stay positive.
       if (orient(this->P[c], this->P[a], this->P[d]) <= 0 ||
         orient(this->P[d], this->P[b], this->P[c]) <= 0)
       {
         continue;
       }
-      const double before = std::min(this->angleOf(t), this->angleOf(u));
-      const double after = std::min(minAngleDeg(this->P[c], this->P[a], this->P[d]),
-        minAngleDeg(this->P[d], this->P[b], this->P[c]));
-      if (after <= before + 1e-9)
+      const double before = std::min(this->quality(t), this->quality(u));
+      const double after = std::min(minAngleSine(this->P[c], this->P[a], this->P[d]),
+        minAngleSine(this->P[d], this->P[b], this->P[c]));
+      if (after <= before * (1.0 + 1e-12))
       {
         continue;
       }
-      detach(t);
-      detach(u);
+      // Outer edges and their neighbours: t had b->c, c->a; u had a->d, d->b.
+      const std::int32_t nBC = this->Across[3 * t + (k + 1) % 3];
+      const std::int32_t nCA = this->Across[3 * t + (k + 2) % 3];
+      const std::int32_t nAD = this->Across[3 * u + (ku + 1) % 3];
+      const std::int32_t nDB = this->Across[3 * u + (ku + 2) % 3];
+      const char fBC = this->Fixed[3 * t + (k + 1) % 3];
+      const char fCA = this->Fixed[3 * t + (k + 2) % 3];
+      const char fAD = this->Fixed[3 * u + (ku + 1) % 3];
+      const char fDB = this->Fixed[3 * u + (ku + 2) % 3];
+      // New t = (c, a, d): edges c->a, a->d, d->c. New u = (d, b, c): d->b, b->c, c->d.
       this->T[t] = { c, a, d };
       this->T[u] = { d, b, c };
-      attach(t);
-      attach(u);
+      auto set = [&](std::int32_t tri, int e, std::int32_t across, char fixed) {
+        this->Across[3 * tri + e] = across;
+        this->Fixed[3 * tri + e] = fixed;
+        if (across >= 0)
+        {
+          // Point the neighbour's matching edge back at tri.
+          const std::int32_t from = this->T[tri][e];
+          const std::int32_t to = this->T[tri][(e + 1) % 3];
+          const int back = this->edgeIndex(across, to, from);
+          this->Across[3 * across + back] = tri;
+        }
+      };
+      set(t, 0, nCA, fCA);
+      set(t, 1, nAD, fAD);
+      set(t, 2, u, 0);
+      set(u, 0, nDB, fDB);
+      set(u, 1, nBC, fBC);
+      set(u, 2, t, 0);
       ++flips;
       break; // triangle t changed: go on with the next one
     }
@@ -133,65 +198,49 @@ std::int64_t Optimizer::flipPass()
 
 std::int64_t Optimizer::smoothPass()
 {
-  // Node -> incident triangles, in compressed rows.
-  const auto n = static_cast<std::int32_t>(this->P.size());
-  std::vector<std::int32_t> start(n + 1, 0);
-  for (const auto& t : this->T)
-  {
-    for (auto v : t)
-    {
-      ++start[v + 1];
-    }
-  }
-  for (std::int32_t v = 0; v < n; ++v)
-  {
-    start[v + 1] += start[v];
-  }
-  std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-  std::vector<std::int32_t> incident(start[n]);
-  for (std::int32_t t = 0; t < static_cast<std::int32_t>(this->T.size()); ++t)
-  {
-    for (auto v : this->T[t])
-    {
-      incident[fill[v]++] = t;
-    }
-  }
+  this->buildIncidence(); // flips changed which triangles touch which nodes
   std::int64_t moves = 0;
+  const auto n = static_cast<std::int32_t>(this->P.size());
   for (std::int32_t v = 0; v < n; ++v)
   {
-    if (this->FixedNodes[v] || start[v] == start[v + 1])
+    if (this->FixedNodes[v] || this->Start[v] == this->Start[v + 1])
     {
       continue;
     }
     Vec2 sum{ 0.0, 0.0 };
-    double worst = 180.0;
+    double worst = 1.0;
     int count = 0;
-    for (std::int32_t j = start[v]; j < start[v + 1]; ++j)
+    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
     {
-      const auto& t = this->T[incident[j]];
-      const int s = slotOf(t, v);
-      sum = sum + this->P[t[(s + 1) % 3]] + this->P[t[(s + 2) % 3]];
-      count += 2;
-      worst = std::min(worst, this->angleOf(incident[j]));
+      const auto& t = this->T[this->Incident[j]];
+      for (auto w : t)
+      {
+        if (w != v)
+        {
+          sum = sum + this->P[w];
+          ++count;
+        }
+      }
+      worst = std::min(worst, this->quality(this->Incident[j]));
     }
     const Vec2 old = this->P[v];
     const Vec2 target = (1.0 / count) * sum;
-    // Try the centroid, then half way to it.
+    // Try the centroid of the neighbours, then half way to it.
     for (double w : { 1.0, 0.5 })
     {
       const Vec2 candidate = old + w * (target - old);
       bool valid = true;
-      double newWorst = 180.0;
-      for (std::int32_t j = start[v]; j < start[v + 1] && valid; ++j)
+      double newWorst = 1.0;
+      for (std::int32_t j = this->Start[v]; j < this->Start[v + 1] && valid; ++j)
       {
-        const auto& t = this->T[incident[j]];
-        const int s = slotOf(t, v);
+        const auto& t = this->T[this->Incident[j]];
+        const int s = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
         const Vec2 b = this->P[t[(s + 1) % 3]];
         const Vec2 c = this->P[t[(s + 2) % 3]];
         valid = orient(candidate, b, c) > 0;
-        newWorst = std::min(newWorst, minAngleDeg(candidate, b, c));
+        newWorst = std::min(newWorst, minAngleSine(candidate, b, c));
       }
-      if (valid && newWorst > worst + 1e-9)
+      if (valid && newWorst > worst * (1.0 + 1e-12))
       {
         this->P[v] = candidate;
         ++moves;

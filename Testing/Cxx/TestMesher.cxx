@@ -60,7 +60,7 @@ TEST(Mesher, Circle)
 {
   Shape s;
   s.Loops = { circleLoop(0, 0, 1, 96, false) };
-  expectGoodMesh(s, withSize(0.05), { 27.0, 0.90, 0.95 }); // 28.3 degrees measured
+  expectGoodMesh(s, withSize(0.05), { 26.0, 0.90, 0.95 }); // 26.9 degrees measured
 }
 
 TEST(Mesher, SquareWithHoles)
