@@ -1,0 +1,159 @@
+// The paper's static point-location structure (sections 3.3 and 5): a segment
+// tree over the x extents of the cells' bounding boxes whose nodes hold segment
+// trees over the y extents of the boxes stored there (and, for 3D cells, those
+// hold segment trees over z).
+//
+// Each level maps the box end points on its axis to ranks and splits the ranks
+// into halves of equal count, so the tree is balanced whatever the grading of
+// the mesh. A box is stored in the nodes whose interval it fully covers and not
+// in their descendants. A query walks each level once by bisection on its
+// coordinate and gathers the boxes of the nodes it passes.
+//
+// Laid out flat, as the paper's section 2.1 advises against pointer-rich
+// recursion on small lists: nodes in depth-first order in one array with
+// 32-bit indices; a subtree over few ranks becomes a leaf whose boxes are
+// scanned; a node whose list is short scans it instead of owning a subtree.
+//
+// Boxes are kept as floats rounded outward, so every box can only grow: the
+// candidates are always a superset of the boxes that contain the point, and the
+// caller decides with the exact cell test.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace arm
+{
+
+template <int Dim>
+class SegmentTree
+{
+public:
+  /// Ranks per leaf, and list length below which a node scans instead of
+  /// holding a subtree of the next axis. Chosen by the benchmark.
+  static constexpr int LeafRanks = 8;
+  static constexpr int ScanCutoff = 16;
+
+  /// `boxes` holds 2 * Dim doubles per cell: lo0, hi0, lo1, hi1 (, lo2, hi2).
+  /// Every box is grown by `pad` on each side. Boxes with non-finite bounds are
+  /// skipped (never reported).
+  void build(const double* boxes, std::int32_t count, double pad);
+
+  /// Calls visit(cell) for every cell whose (padded) box may contain p. A cell
+  /// can be reported more than once when p lies exactly on a split coordinate.
+  template <class Visit>
+  void query(const double* p, Visit&& visit) const
+  {
+    if (!this->Levels.empty())
+    {
+      this->queryLevel(0, 0, false, p, visit);
+    }
+  }
+
+  std::size_t memoryBytes() const;
+  std::int32_t size() const { return this->Count; }
+  void clear();
+
+private:
+  struct Node
+  {
+    float Split;         // coordinate that separates the two children
+    std::int32_t Right;  // index of the right child; 0 for a leaf
+    std::int32_t Items;  // first of this node's boxes in Items, or its child level
+    std::int32_t Length; // box count; < 0: -(index of the child level) - 1
+  };
+
+  // A segment tree on one axis: its root and the range its ranks span.
+  struct Level
+  {
+    std::int32_t Root;
+    float Lo;
+    float Hi;
+  };
+
+  std::int32_t buildLevel(int axis, std::vector<std::int32_t>& items);
+  std::int32_t buildNode(int axis, const std::vector<float>& ranks, std::int32_t lo, std::int32_t hi,
+    std::vector<std::int32_t>& items);
+  void storeItems(int axis, std::int32_t node, std::vector<std::int32_t>& items);
+
+  bool inside(std::int32_t cell, const double* p, int fromAxis) const
+  {
+    const float* b = &this->Boxes[2 * Dim * static_cast<std::size_t>(cell)];
+    for (int a = fromAxis; a < Dim; ++a)
+    {
+      if (p[a] < b[2 * a] || p[a] > b[2 * a + 1])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // `partial`: the boxes reaching this level came from a leaf above, where they
+  // may cover only part of the leaf's interval, so they are tested on every axis.
+  template <class Visit>
+  void queryLevel(std::int32_t level, int axis, bool partial, const double* p, Visit& visit) const
+  {
+    const double x = p[axis];
+    const Level& l = this->Levels[level];
+    if (x < l.Lo || x > l.Hi)
+    {
+      return; // outside every box of this level
+    }
+    this->queryNode(l.Root, axis, partial, p, visit);
+  }
+
+  template <class Visit>
+  void queryNode(std::int32_t node, int axis, bool partial, const double* p, Visit& visit) const
+  {
+    const double x = p[axis];
+    for (;;)
+    {
+      const Node& n = this->Nodes[node];
+      const bool leaf = n.Right == 0;
+      if (n.Length < 0)
+      {
+        this->queryLevel(-n.Length - 1, axis + 1, partial || leaf, p, visit);
+      }
+      else
+      {
+        // Boxes of an inner node cover its whole interval on this axis; those
+        // of a leaf may cover only part of it.
+        const int from = partial ? 0 : (leaf ? axis : axis + 1);
+        for (std::int32_t k = n.Items; k < n.Items + n.Length; ++k)
+        {
+          const std::int32_t cell = this->ItemList[k];
+          if (from == Dim || this->inside(cell, p, from))
+          {
+            visit(cell);
+          }
+        }
+      }
+      if (leaf)
+      {
+        return;
+      }
+      if (x == n.Split)
+      {
+        this->queryNode(node + 1, axis, partial, p, visit); // on the split: both sides
+        node = n.Right;
+      }
+      else
+      {
+        node = x < n.Split ? node + 1 : n.Right;
+      }
+    }
+  }
+
+  std::int32_t Count = 0;
+  std::vector<float> Boxes; // 2 * Dim floats per cell, rounded outward
+  std::vector<Node> Nodes;
+  std::vector<Level> Levels;
+  std::vector<std::int32_t> ItemList;
+};
+
+extern template class SegmentTree<2>;
+extern template class SegmentTree<3>;
+
+} // namespace arm
