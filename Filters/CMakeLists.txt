@@ -1,5 +1,6 @@
 set(classes
   vtkAdvancingFrontMesher
+  vtkSegmentTreeCellLocator
   vtkTrianglePolyReader)
 
 # The Core is compiled into the module: it is plain C++ with no VTK include.

@@ -18,9 +18,10 @@ gtest_discover_tests(CoreTests DISCOVERY_MODE PRE_TEST)
 
 add_executable(FilterTests
   Cxx/TestAdvancingFrontMesher.cxx
-  Cxx/TestTrianglePolyReader.cxx)
+  Cxx/TestTrianglePolyReader.cxx
+  Cxx/TestSegmentTreeCellLocator.cxx)
 target_link_libraries(FilterTests PRIVATE AdaptiveRemeshing::Filters MeshChecker VTK::IOXML
-  VTK::CommonCore VTK::CommonDataModel GTest::gtest_main)
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore GTest::gtest_main)
 target_compile_definitions(FilterTests PRIVATE
   "ARM_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 gtest_discover_tests(FilterTests DISCOVERY_MODE PRE_TEST)

@@ -45,9 +45,17 @@ public:
   template <class Visit>
   void query(const double* p, Visit&& visit) const
   {
+    this->queryBox(p, p, visit);
+  }
+
+  /// Calls visit(cell) for every cell whose (padded) box may meet the box
+  /// [lo, hi]; a cell can be reported more than once.
+  template <class Visit>
+  void queryBox(const double* lo, const double* hi, Visit&& visit) const
+  {
     if (!this->Levels.empty())
     {
-      this->queryLevel(0, 0, false, p, visit);
+      this->queryLevel(0, 0, false, lo, hi, visit);
     }
   }
 
@@ -77,12 +85,12 @@ private:
     std::vector<std::int32_t>& items);
   void storeItems(int axis, std::int32_t node, std::vector<std::int32_t>& items);
 
-  bool inside(std::int32_t cell, const double* p, int fromAxis) const
+  bool overlaps(std::int32_t cell, const double* lo, const double* hi, int fromAxis) const
   {
     const float* b = &this->Boxes[2 * Dim * static_cast<std::size_t>(cell)];
     for (int a = fromAxis; a < Dim; ++a)
     {
-      if (p[a] < b[2 * a] || p[a] > b[2 * a + 1])
+      if (hi[a] < b[2 * a] || lo[a] > b[2 * a + 1])
       {
         return false;
       }
@@ -93,28 +101,28 @@ private:
   // `partial`: the boxes reaching this level came from a leaf above, where they
   // may cover only part of the leaf's interval, so they are tested on every axis.
   template <class Visit>
-  void queryLevel(std::int32_t level, int axis, bool partial, const double* p, Visit& visit) const
+  void queryLevel(std::int32_t level, int axis, bool partial, const double* lo, const double* hi,
+    Visit& visit) const
   {
-    const double x = p[axis];
     const Level& l = this->Levels[level];
-    if (x < l.Lo || x > l.Hi)
+    if (hi[axis] < l.Lo || lo[axis] > l.Hi)
     {
       return; // outside every box of this level
     }
-    this->queryNode(l.Root, axis, partial, p, visit);
+    this->queryNode(l.Root, axis, partial, lo, hi, visit);
   }
 
   template <class Visit>
-  void queryNode(std::int32_t node, int axis, bool partial, const double* p, Visit& visit) const
+  void queryNode(std::int32_t node, int axis, bool partial, const double* lo, const double* hi,
+    Visit& visit) const
   {
-    const double x = p[axis];
     for (;;)
     {
       const Node& n = this->Nodes[node];
       const bool leaf = n.Right == 0;
       if (n.Length < 0)
       {
-        this->queryLevel(-n.Length - 1, axis + 1, partial || leaf, p, visit);
+        this->queryLevel(-n.Length - 1, axis + 1, partial || leaf, lo, hi, visit);
       }
       else
       {
@@ -124,7 +132,7 @@ private:
         for (std::int32_t k = n.Items; k < n.Items + n.Length; ++k)
         {
           const std::int32_t cell = this->ItemList[k];
-          if (from == Dim || this->inside(cell, p, from))
+          if (from == Dim || this->overlaps(cell, lo, hi, from))
           {
             visit(cell);
           }
@@ -134,14 +142,16 @@ private:
       {
         return;
       }
-      if (x == n.Split)
+      const bool goLeft = lo[axis] <= n.Split;
+      const bool goRight = hi[axis] >= n.Split;
+      if (goLeft && goRight)
       {
-        this->queryNode(node + 1, axis, partial, p, visit); // on the split: both sides
+        this->queryNode(node + 1, axis, partial, lo, hi, visit); // both sides
         node = n.Right;
       }
       else
       {
-        node = x < n.Split ? node + 1 : n.Right;
+        node = goLeft ? node + 1 : n.Right;
       }
     }
   }

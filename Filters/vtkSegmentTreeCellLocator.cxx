@@ -1,0 +1,377 @@
+#include "vtkSegmentTreeCellLocator.h"
+
+#include "Core/Geometry.h"
+#include "Core/SegmentTree.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkDataSet.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkSegmentTreeCellLocator);
+
+struct vtkSegmentTreeCellLocator::Internals
+{
+  int Dim = 0; // 0: nothing built; 2: planar; 3: volumetric
+  arm::SegmentTree<2> Tree2;
+  arm::SegmentTree<3> Tree3;
+  // Planar data made only of triangles is tested without vtkCell: the corner
+  // ids and the points' x, y are cached.
+  bool Triangles = false;
+  std::vector<std::int32_t> Corners;
+  std::vector<double> XY;
+  double PlaneZ = 0.0;
+
+  void clear()
+  {
+    this->Dim = 0;
+    this->Tree2.clear();
+    this->Tree3.clear();
+    this->Triangles = false;
+    this->Corners = {};
+    this->XY = {};
+  }
+};
+
+vtkSegmentTreeCellLocator::vtkSegmentTreeCellLocator()
+  : Impl(new Internals)
+{
+}
+
+vtkSegmentTreeCellLocator::~vtkSegmentTreeCellLocator() = default;
+
+void vtkSegmentTreeCellLocator::FreeSearchStructure()
+{
+  this->Impl->clear();
+}
+
+int vtkSegmentTreeCellLocator::GetDimension() const
+{
+  return this->Impl->Dim;
+}
+
+size_t vtkSegmentTreeCellLocator::GetMemoryBytes() const
+{
+  return this->Impl->Tree2.memoryBytes() + this->Impl->Tree3.memoryBytes() +
+    this->Impl->Corners.capacity() * sizeof(std::int32_t) +
+    this->Impl->XY.capacity() * sizeof(double);
+}
+
+void vtkSegmentTreeCellLocator::BuildLocator()
+{
+  if (this->Impl->Dim != 0 && this->DataSet && this->StructureTime > this->GetMTime() &&
+    this->StructureTime > this->DataSet->GetMTime())
+  {
+    return;
+  }
+  this->BuildLocatorInternal();
+}
+
+void vtkSegmentTreeCellLocator::ForceBuildLocator()
+{
+  this->BuildLocatorInternal();
+}
+
+void vtkSegmentTreeCellLocator::BuildLocatorInternal()
+{
+  Internals& in = *this->Impl;
+  in.clear();
+  vtkDataSet* ds = this->DataSet;
+  if (!ds)
+  {
+    vtkErrorMacro("No data set to build the locator on: call SetDataSet first.");
+    return;
+  }
+  const vtkIdType nCells = ds->GetNumberOfCells();
+  if (nCells == 0)
+  {
+    this->StructureTime.Modified();
+    return;
+  }
+  if (nCells >= std::numeric_limits<std::int32_t>::max())
+  {
+    vtkErrorMacro("The data set has " << nCells << " cells; this locator indexes fewer than 2^31.");
+    return;
+  }
+  double bounds[6];
+  ds->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const bool planar = bounds[5] - bounds[4] <= 1e-12 * diagonal;
+  in.Dim = planar ? 2 : 3;
+  in.PlaneZ = 0.5 * (bounds[4] + bounds[5]);
+  // Boxes grow by a hair so that points on a cell's boundary are strictly
+  // inside its box whatever the rounding of the box to floats.
+  const double pad = 1e-12 * diagonal;
+
+  // The triangle fast path: every cell a VTK_TRIANGLE of planar data.
+  bool triangles = planar;
+  for (vtkIdType c = 0; c < nCells && triangles; ++c)
+  {
+    triangles = ds->GetCellType(c) == VTK_TRIANGLE;
+  }
+  const int dim = in.Dim;
+  std::vector<double> boxes(2 * static_cast<size_t>(dim) * nCells);
+  if (triangles)
+  {
+    in.Triangles = true;
+    const vtkIdType nPoints = ds->GetNumberOfPoints();
+    in.XY.resize(2 * static_cast<size_t>(nPoints));
+    for (vtkIdType i = 0; i < nPoints; ++i)
+    {
+      double p[3];
+      ds->GetPoint(i, p);
+      in.XY[2 * i] = p[0];
+      in.XY[2 * i + 1] = p[1];
+    }
+    in.Corners.resize(3 * static_cast<size_t>(nCells));
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      ds->GetCellPoints(c, ids);
+      double* b = &boxes[4 * c];
+      b[0] = b[2] = std::numeric_limits<double>::infinity();
+      b[1] = b[3] = -std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto id = static_cast<std::int32_t>(ids->GetId(k));
+        in.Corners[3 * c + k] = id;
+        b[0] = std::min(b[0], in.XY[2 * id]);
+        b[1] = std::max(b[1], in.XY[2 * id]);
+        b[2] = std::min(b[2], in.XY[2 * id + 1]);
+        b[3] = std::max(b[3], in.XY[2 * id + 1]);
+      }
+    }
+  }
+  else
+  {
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      double b[6];
+      ds->GetCellBounds(c, b);
+      for (int k = 0; k < 2 * dim; ++k)
+      {
+        boxes[2 * dim * c + k] = b[k];
+      }
+    }
+  }
+  if (dim == 2)
+  {
+    in.Tree2.build(boxes.data(), static_cast<std::int32_t>(nCells), pad);
+  }
+  else
+  {
+    in.Tree3.build(boxes.data(), static_cast<std::int32_t>(nCells), pad);
+  }
+  this->StructureTime.Modified();
+}
+
+vtkIdType vtkSegmentTreeCellLocator::FindCell(
+  double x[3], double tol2, vtkGenericCell* cell, double pcoords[3], double* weights)
+{
+  int subId = 0;
+  return this->FindCell(x, tol2, cell, subId, pcoords, weights);
+}
+
+vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGenericCell* cell,
+  int& subId, double pcoords[3], double* weights)
+{
+  Internals& in = *this->Impl;
+  if (in.Dim == 0)
+  {
+    return -1;
+  }
+  if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+  {
+    return -1;
+  }
+  const double tol = tol2 > 0.0 ? std::sqrt(tol2) : 0.0;
+  const double lo[3] = { x[0] - tol, x[1] - tol, x[2] - tol };
+  const double hi[3] = { x[0] + tol, x[1] + tol, x[2] + tol };
+  vtkIdType found = -1;
+  vtkIdType nearest = -1;
+  double nearestDist2 = std::numeric_limits<double>::infinity();
+
+  if (in.Triangles)
+  {
+    const double dz = x[2] - in.PlaneZ;
+    if (dz * dz > tol2)
+    {
+      return -1;
+    }
+    const arm::Vec2 p{ x[0], x[1] };
+    auto corner = [&in](std::int32_t c, int k) {
+      const std::int32_t id = in.Corners[3 * c + k];
+      return arm::Vec2{ in.XY[2 * id], in.XY[2 * id + 1] };
+    };
+    in.Tree2.queryBox(lo, hi, [&](std::int32_t c) {
+      if (found >= 0)
+      {
+        return;
+      }
+      const arm::Vec2 a = corner(c, 0);
+      const arm::Vec2 b = corner(c, 1);
+      const arm::Vec2 d = corner(c, 2);
+      const int s = arm::orient(a, b, d);
+      if (s == 0)
+      {
+        return; // a degenerate triangle holds no area; its neighbours do
+      }
+      if (arm::orient(a, b, p) * s >= 0 && arm::orient(b, d, p) * s >= 0 &&
+        arm::orient(d, a, p) * s >= 0)
+      {
+        found = c;
+        return;
+      }
+      if (tol2 > 0.0)
+      {
+        const double e = std::min({ arm::distToSegment(p, a, b), arm::distToSegment(p, b, d),
+          arm::distToSegment(p, d, a) });
+        if (e * e + dz * dz <= tol2 && e * e < nearestDist2)
+        {
+          nearestDist2 = e * e;
+          nearest = c;
+        }
+      }
+    });
+    const vtkIdType c = found >= 0 ? found : nearest;
+    if (c >= 0)
+    {
+      // Barycentric weights (extrapolated for a point just outside, as VTK does).
+      const arm::Vec2 a = corner(static_cast<std::int32_t>(c), 0);
+      const arm::Vec2 b = corner(static_cast<std::int32_t>(c), 1);
+      const arm::Vec2 d = corner(static_cast<std::int32_t>(c), 2);
+      const double area = arm::cross(b - a, d - a);
+      const double r = arm::cross(p - a, d - a) / area;
+      const double t = arm::cross(b - a, p - a) / area;
+      pcoords[0] = r;
+      pcoords[1] = t;
+      pcoords[2] = 0.0;
+      weights[0] = 1.0 - r - t;
+      weights[1] = r;
+      weights[2] = t;
+      subId = 0;
+      if (cell)
+      {
+        this->DataSet->GetCell(c, cell);
+      }
+    }
+    return c;
+  }
+
+  // General cells: the cell's own test.
+  double closest[3];
+  double dist2 = 0.0;
+  auto test = [&](std::int32_t c) {
+    if (found >= 0)
+    {
+      return;
+    }
+    this->DataSet->GetCell(c, cell);
+    const int status = cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights);
+    if (status == 1 && dist2 <= tol2)
+    {
+      found = c;
+    }
+    else if (status == 0 && dist2 <= tol2 && dist2 < nearestDist2)
+    {
+      nearestDist2 = dist2;
+      nearest = c;
+    }
+  };
+  if (in.Dim == 2)
+  {
+    in.Tree2.queryBox(lo, hi, test);
+  }
+  else
+  {
+    in.Tree3.queryBox(lo, hi, test);
+  }
+  if (found >= 0)
+  {
+    this->DataSet->GetCell(found, cell);
+    cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights);
+    return found;
+  }
+  if (nearest >= 0)
+  {
+    this->DataSet->GetCell(nearest, cell);
+    cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights);
+  }
+  return nearest;
+}
+
+void vtkSegmentTreeCellLocator::FindCellsWithinBounds(double* bbox, vtkIdList* cells)
+{
+  cells->Reset();
+  Internals& in = *this->Impl;
+  if (in.Dim == 0)
+  {
+    return;
+  }
+  const double lo[3] = { bbox[0], bbox[2], bbox[4] };
+  const double hi[3] = { bbox[1], bbox[3], bbox[5] };
+  std::vector<std::int32_t> hits;
+  auto collect = [&hits](std::int32_t c) { hits.push_back(c); };
+  if (in.Dim == 2)
+  {
+    in.Tree2.queryBox(lo, hi, collect);
+  }
+  else
+  {
+    in.Tree3.queryBox(lo, hi, collect);
+  }
+  std::sort(hits.begin(), hits.end());
+  hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+  for (std::int32_t c : hits)
+  {
+    double b[6];
+    this->DataSet->GetCellBounds(c, b);
+    if (b[0] <= bbox[1] && b[1] >= bbox[0] && b[2] <= bbox[3] && b[3] >= bbox[2] &&
+      (in.Dim == 2 || (b[4] <= bbox[5] && b[5] >= bbox[4])))
+    {
+      cells->InsertNextId(c);
+    }
+  }
+}
+
+void vtkSegmentTreeCellLocator::GenerateRepresentation(int, vtkPolyData* pd)
+{
+  // The structure is a tree of trees over ranks; as a picture, the outline of
+  // the data's bounds is given.
+  pd->Initialize();
+  if (!this->DataSet)
+  {
+    return;
+  }
+  double b[6];
+  this->DataSet->GetBounds(b);
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(b[0], b[2], b[4]);
+  pts->InsertNextPoint(b[1], b[2], b[4]);
+  pts->InsertNextPoint(b[1], b[3], b[4]);
+  pts->InsertNextPoint(b[0], b[3], b[4]);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType loop[5] = { 0, 1, 2, 3, 0 };
+  lines->InsertNextCell(5, loop);
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+}
+
+void vtkSegmentTreeCellLocator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Dimension: " << this->Impl->Dim << "\n";
+  os << indent << "MemoryBytes: " << this->GetMemoryBytes() << "\n";
+}

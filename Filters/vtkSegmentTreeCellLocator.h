@@ -1,0 +1,85 @@
+/**
+ * @class   vtkSegmentTreeCellLocator
+ * @brief   Cell locator built on a static segment tree of segment trees.
+ *
+ * The locator of "Efficient Data Structures for Adaptive Remeshing with the
+ * FEM" (sections 3.3 and 5): the cells' bounding boxes are stored in a segment
+ * tree on x whose nodes hold segment trees on y, and for 3D data segment trees
+ * on z below those. Each tree splits the ranks of the box end points into halves
+ * of equal count, so its depth follows the number of cells and not their sizes:
+ * strongly graded meshes cost no more than uniform ones, where uniform bins
+ * degrade.
+ *
+ * A query walks each level once by bisection and gathers the boxes that contain
+ * the point; the cell itself then decides: linear triangles of planar data with
+ * an exact orientation test (a point on an edge or vertex is inside), every
+ * other cell with vtkCell::EvaluatePosition. Data whose points all share one z
+ * use the 2D structure automatically.
+ *
+ * FindCell is thread safe in its vtkGenericCell variants and deterministic: the
+ * same point gives the same cell. A point within the tolerance (tol2, squared)
+ * of a cell but outside every cell gets the nearest such cell. Cells with
+ * non-finite bounds are never returned. FindCellsWithinBounds is implemented;
+ * the other queries of vtkAbstractCellLocator (line intersection, closest point)
+ * report that they are not supported, as the base class does.
+ */
+#ifndef vtkSegmentTreeCellLocator_h
+#define vtkSegmentTreeCellLocator_h
+
+#include "AdaptiveRemeshingFiltersModule.h"
+#include "vtkAbstractCellLocator.h"
+#include "vtkVersionMacros.h"
+
+#include <memory>
+
+class ADAPTIVEREMESHINGFILTERS_EXPORT vtkSegmentTreeCellLocator : public vtkAbstractCellLocator
+{
+public:
+  static vtkSegmentTreeCellLocator* New();
+  vtkTypeMacro(vtkSegmentTreeCellLocator, vtkAbstractCellLocator);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  using vtkAbstractCellLocator::FindCell;
+
+  vtkIdType FindCell(double x[3], double tol2, vtkGenericCell* cell, int& subId,
+    double pcoords[3], double* weights)
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 1, 90)
+    override
+#endif
+    ;
+  vtkIdType FindCell(
+    double x[3], double tol2, vtkGenericCell* cell, double pcoords[3], double* weights) override;
+
+  void FindCellsWithinBounds(double* bbox, vtkIdList* cells) override;
+
+  void BuildLocator() override;
+  void ForceBuildLocator() override;
+  void FreeSearchStructure() override;
+  void GenerateRepresentation(int level, vtkPolyData* pd) override;
+
+  /// Bytes held by the search structure (boxes, tree nodes, lists, cached triangles).
+  size_t GetMemoryBytes() const;
+
+  /// Whether the 2D (planar) or 3D structure was built; 0 before a build.
+  int GetDimension() const;
+
+protected:
+  vtkSegmentTreeCellLocator();
+  ~vtkSegmentTreeCellLocator() override;
+
+  void BuildLocatorInternal()
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 1, 90)
+    override
+#endif
+    ;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+  vtkTimeStamp StructureTime;
+
+private:
+  vtkSegmentTreeCellLocator(const vtkSegmentTreeCellLocator&) = delete;
+  void operator=(const vtkSegmentTreeCellLocator&) = delete;
+};
+
+#endif
