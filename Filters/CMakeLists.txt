@@ -1,6 +1,7 @@
 set(classes
   vtkAdvancingFrontMesher
   vtkSegmentTreeCellLocator
+  vtkSegmentTreeProbeFilter
   vtkTrianglePolyReader)
 
 # The Core is compiled into the module: it is plain C++ with no VTK include.

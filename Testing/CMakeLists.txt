@@ -19,7 +19,8 @@ gtest_discover_tests(CoreTests DISCOVERY_MODE PRE_TEST)
 add_executable(FilterTests
   Cxx/TestAdvancingFrontMesher.cxx
   Cxx/TestTrianglePolyReader.cxx
-  Cxx/TestSegmentTreeCellLocator.cxx)
+  Cxx/TestSegmentTreeCellLocator.cxx
+  Cxx/TestSegmentTreeProbeFilter.cxx)
 target_link_libraries(FilterTests PRIVATE AdaptiveRemeshing::Filters MeshChecker VTK::IOXML
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore GTest::gtest_main)
 target_compile_definitions(FilterTests PRIVATE

@@ -1,3 +1,4 @@
+#include "ErrorCatcher.h"
 #include "MeshChecker.h"
 #include "vtkAdvancingFrontMesher.h"
 
@@ -125,8 +126,11 @@ TEST(AdvancingFrontMesher, EmptyInputGivesErrorAndEmptyOutput)
 {
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkAdvancingFrontMesher> mesher;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(mesher);
   mesher->SetInputData(empty);
   mesher->Update();
+  EXPECT_TRUE(errors->saw("no points")) << errors->Messages;
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
 }
@@ -145,9 +149,12 @@ TEST(AdvancingFrontMesher, PointOffThePlaneIsRejected)
   pd->SetPoints(pts);
   pd->SetLines(lines);
   vtkNew<vtkAdvancingFrontMesher> mesher;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(mesher);
   mesher->SetInputData(pd);
   mesher->Update();
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_TRUE(errors->saw("off the plane")) << errors->Messages;
 }
 
 TEST(AdvancingFrontMesher, SizeArrayAndControlPointsRefine)

@@ -1,0 +1,104 @@
+/**
+ * @class   vtkSegmentTreeProbeFilter
+ * @brief   Samples the point data of a source mesh at the points of an input,
+ *          locating them with vtkSegmentTreeCellLocator.
+ *
+ * Input (port 0) is the geometry to sample at: any vtkDataSet, typically the
+ * new mesh of an adaptive step. Source (port 1) carries the data: a
+ * vtkUnstructuredGrid or vtkPolyData of triangles, quads, tetrahedra,
+ * hexahedra or other cells of dimension 2 or 3. The output is the input's
+ * geometry with every point array of the source interpolated with the
+ * containing cell's weights, the containing cell's cell data (when
+ * SampleSourceCellData is on) and a mask array (ValidPointMaskArrayName,
+ * default "vtkValidPointMask") of 1 where a cell was found and 0 where not.
+ *
+ * Where a point lies in no cell, floating-point arrays get NullValue (NaN by
+ * default, so a miss is never mistaken for data) and integer arrays 0.
+ *
+ * As in ParaView's Resample With Dataset: PassPointArrays, PassCellArrays and
+ * PassFieldArrays keep the input's own arrays (a probed array of the same name
+ * wins); ComputeTolerance (default on) uses 1e-9 of the source's diagonal,
+ * otherwise Tolerance (absolute) is how far outside a cell a point may lie and
+ * still take its values.
+ *
+ * The points are processed in parallel with vtkSMPTools; the result does not
+ * depend on the thread count. Bad input (no source, an empty source, cells of
+ * dimension 0 or 1, non-finite coordinates) gives an error and an empty output.
+ */
+#ifndef vtkSegmentTreeProbeFilter_h
+#define vtkSegmentTreeProbeFilter_h
+
+#include "AdaptiveRemeshingFiltersModule.h"
+#include "vtkDataSetAlgorithm.h"
+
+#include <string>
+
+class vtkSegmentTreeCellLocator;
+
+class ADAPTIVEREMESHINGFILTERS_EXPORT vtkSegmentTreeProbeFilter : public vtkDataSetAlgorithm
+{
+public:
+  static vtkSegmentTreeProbeFilter* New();
+  vtkTypeMacro(vtkSegmentTreeProbeFilter, vtkDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The data to sample (input port 1).
+  void SetSourceConnection(vtkAlgorithmOutput* output);
+  void SetSourceData(vtkDataObject* source);
+
+  vtkSetMacro(PassPointArrays, bool);
+  vtkGetMacro(PassPointArrays, bool);
+  vtkBooleanMacro(PassPointArrays, bool);
+  vtkSetMacro(PassCellArrays, bool);
+  vtkGetMacro(PassCellArrays, bool);
+  vtkBooleanMacro(PassCellArrays, bool);
+  vtkSetMacro(PassFieldArrays, bool);
+  vtkGetMacro(PassFieldArrays, bool);
+  vtkBooleanMacro(PassFieldArrays, bool);
+
+  /// Also sample the source's cell data (the containing cell's value). Default on.
+  vtkSetMacro(SampleSourceCellData, bool);
+  vtkGetMacro(SampleSourceCellData, bool);
+  vtkBooleanMacro(SampleSourceCellData, bool);
+
+  vtkSetMacro(ComputeTolerance, bool);
+  vtkGetMacro(ComputeTolerance, bool);
+  vtkBooleanMacro(ComputeTolerance, bool);
+  vtkSetClampMacro(Tolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Tolerance, double);
+
+  /// Value of floating-point arrays where no cell holds the point. Default NaN.
+  vtkSetMacro(NullValue, double);
+  vtkGetMacro(NullValue, double);
+
+  void SetValidPointMaskArrayName(const std::string& name) { this->MaskName = name; this->Modified(); }
+  const std::string& GetValidPointMaskArrayName() const { return this->MaskName; }
+
+  /// The locator used by the last run (built on the source).
+  vtkSegmentTreeCellLocator* GetLocator();
+
+protected:
+  vtkSegmentTreeProbeFilter();
+  ~vtkSegmentTreeProbeFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool PassPointArrays = false;
+  bool PassCellArrays = false;
+  bool PassFieldArrays = true;
+  bool SampleSourceCellData = true;
+  bool ComputeTolerance = true;
+  double Tolerance = 1.0;
+  double NullValue;
+  std::string MaskName = "vtkValidPointMask";
+  vtkSegmentTreeCellLocator* Locator;
+
+private:
+  vtkSegmentTreeProbeFilter(const vtkSegmentTreeProbeFilter&) = delete;
+  void operator=(const vtkSegmentTreeProbeFilter&) = delete;
+};
+
+#endif
