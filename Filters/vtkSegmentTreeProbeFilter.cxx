@@ -24,20 +24,22 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkSegmentTreeProbeFilter);
 
 vtkSegmentTreeProbeFilter::vtkSegmentTreeProbeFilter()
-  : NullValue(std::numeric_limits<double>::quiet_NaN())
-  , Locator(vtkSegmentTreeCellLocator::New())
+  : Locator(vtkSegmentTreeCellLocator::New())
 {
   this->SetNumberOfInputPorts(2);
+  this->SetValidPointMaskArrayName("vtkValidPointMask");
 }
 
 vtkSegmentTreeProbeFilter::~vtkSegmentTreeProbeFilter()
 {
   this->Locator->Delete();
+  this->SetValidPointMaskArrayName(nullptr);
 }
 
 vtkSegmentTreeCellLocator* vtkSegmentTreeProbeFilter::GetLocator()
@@ -227,16 +229,19 @@ int vtkSegmentTreeProbeFilter::RequestData(
   {
     addArrays(source->GetCellData(), true);
   }
+  const std::string maskName =
+    this->ValidPointMaskArrayName ? this->ValidPointMaskArrayName : "vtkValidPointMask";
   vtkNew<vtkCharArray> mask;
-  mask->SetName(this->MaskName.c_str());
+  mask->SetName(maskName.c_str());
   mask->SetNumberOfTuples(nPoints);
   outPD->AddArray(mask);
-  names.insert(this->MaskName);
+  names.insert(maskName);
 
   // Sample in blocks, reporting progress and honouring abort between blocks.
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
   vtkSMPThreadLocalObject<vtkIdList> pointIds;
-  const double nullValue = this->NullValue;
+  const double nullValue =
+    this->NullValueIsNaN ? std::numeric_limits<double>::quiet_NaN() : this->NullValue;
   const vtkIdType block = 65536;
   for (vtkIdType start = 0; start < nPoints; start += block)
   {
@@ -329,6 +334,8 @@ void vtkSegmentTreeProbeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleSourceCellData: " << this->SampleSourceCellData << "\n";
   os << indent << "ComputeTolerance: " << this->ComputeTolerance << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "NullValueIsNaN: " << this->NullValueIsNaN << "\n";
   os << indent << "NullValue: " << this->NullValue << "\n";
-  os << indent << "ValidPointMaskArrayName: " << this->MaskName << "\n";
+  os << indent << "ValidPointMaskArrayName: "
+     << (this->ValidPointMaskArrayName ? this->ValidPointMaskArrayName : "(none)") << "\n";
 }

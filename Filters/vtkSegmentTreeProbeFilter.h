@@ -12,8 +12,9 @@
  * SampleSourceCellData is on) and a mask array (ValidPointMaskArrayName,
  * default "vtkValidPointMask") of 1 where a cell was found and 0 where not.
  *
- * Where a point lies in no cell, floating-point arrays get NullValue (NaN by
- * default, so a miss is never mistaken for data) and integer arrays 0.
+ * Where a point lies in no cell, floating-point arrays get NaN (or NullValue
+ * when NullValueIsNaN is off), so a miss is never mistaken for data, and
+ * integer arrays 0.
  *
  * As in ParaView's Resample With Dataset: PassPointArrays, PassCellArrays and
  * PassFieldArrays keep the input's own arrays (a probed array of the same name
@@ -30,8 +31,6 @@
 
 #include "AdaptiveRemeshingFiltersModule.h"
 #include "vtkDataSetAlgorithm.h"
-
-#include <string>
 
 class vtkSegmentTreeCellLocator;
 
@@ -67,12 +66,19 @@ public:
   vtkSetClampMacro(Tolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Tolerance, double);
 
-  /// Value of floating-point arrays where no cell holds the point. Default NaN.
+  ///@{
+  /// Where no cell holds a point, floating-point arrays get NaN while
+  /// NullValueIsNaN is on (the default), and NullValue when it is off.
+  vtkSetMacro(NullValueIsNaN, bool);
+  vtkGetMacro(NullValueIsNaN, bool);
+  vtkBooleanMacro(NullValueIsNaN, bool);
   vtkSetMacro(NullValue, double);
   vtkGetMacro(NullValue, double);
+  ///@}
 
-  void SetValidPointMaskArrayName(const std::string& name) { this->MaskName = name; this->Modified(); }
-  const std::string& GetValidPointMaskArrayName() const { return this->MaskName; }
+  /// Name of the mask array, 1 where a cell holds the point. Default "vtkValidPointMask".
+  vtkSetStringMacro(ValidPointMaskArrayName);
+  vtkGetStringMacro(ValidPointMaskArrayName);
 
   /// The locator used by the last run (built on the source).
   vtkSegmentTreeCellLocator* GetLocator();
@@ -92,8 +98,9 @@ protected:
   bool SampleSourceCellData = true;
   bool ComputeTolerance = true;
   double Tolerance = 1.0;
-  double NullValue;
-  std::string MaskName = "vtkValidPointMask";
+  bool NullValueIsNaN = true;
+  double NullValue = 0.0;
+  char* ValidPointMaskArrayName = nullptr;
   vtkSegmentTreeCellLocator* Locator;
 
 private:

@@ -112,6 +112,110 @@
         <ShowInMenu category="Adaptive Remeshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="SegmentTreeProbe" class="vtkSegmentTreeProbeFilter"
+                 label="Segment Tree Probe">
+      <Documentation
+        short_help="Interpolates the point data of a source mesh onto the points of the input."
+        long_help="Samples a source mesh at the input's points, locating them with a segment tree.">
+        Locates every point of the Input in the cells of the Source with a
+        static segment tree of segment trees over the cells' bounding boxes, and
+        interpolates every point array of the Source with the containing cell's
+        weights. The containing cell's cell data is sampled too. A mask array
+        marks the points that were found; elsewhere floating-point arrays get the
+        Null Value (NaN by default) and integer arrays 0. Runs in parallel.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Documentation>The geometry to sample at, typically the new mesh.</Documentation>
+      </InputProperty>
+      <InputProperty name="Source" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Documentation>The mesh that carries the data, typically the old mesh.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="PassPointArrays" command="SetPassPointArrays"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the Input's own point arrays (a sampled array of the same name wins).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PassCellArrays" command="SetPassCellArrays"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the Input's own cell arrays.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PassFieldArrays" command="SetPassFieldArrays"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the Input's field arrays.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SampleSourceCellData" label="Sample Source Cell Data"
+                         command="SetSampleSourceCellData"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also give each point the cell data of the Source cell that holds it.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeTolerance" command="SetComputeTolerance"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Use a tolerance of 1e-9 of the Source's diagonal, enough for points on
+          the Source's boundary; when off, Tolerance applies.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance"
+                            number_of_elements="1" default_values="1e-6">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ComputeTolerance" value="0"/>
+        </Hints>
+        <Documentation>How far outside a cell (absolute distance) a point may lie and still take its values.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NullValueIsNaN" label="NaN Where Not Found"
+                         command="SetNullValueIsNaN" number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Floating-point arrays get NaN at points in no cell of the Source; turn
+          off to use Null Value instead. Integer arrays get 0.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NullValue" label="Null Value" command="SetNullValue"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="NullValueIsNaN" value="0"/>
+        </Hints>
+        <Documentation>Value of floating-point arrays at points in no cell, when NaN is off.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ValidPointMaskArrayName" label="Valid Point Mask Array Name"
+                            command="SetValidPointMaskArrayName"
+                            number_of_elements="1" default_values="vtkValidPointMask"
+                            panel_visibility="advanced">
+        <Documentation>Name of the array that is 1 where a cell holds the point, 0 elsewhere.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Adaptive Remeshing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="cell_locators">
+    <!-- Offered wherever ParaView lets users pick a cell locator, such as
+         Resample With Dataset's Cell Locator. -->
+    <Proxy class="vtkSegmentTreeCellLocator" name="SegmentTreeCellLocator" label="Segment Tree"/>
   </ProxyGroup>
 
   <ProxyGroup name="sources">

@@ -34,6 +34,11 @@ if (ADAPTIVE_REMESHING_PARAVIEW)
       "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestMeshPolyFile.py"
       "$<TARGET_FILE:AdaptiveRemeshing>" "${PROJECT_SOURCE_DIR}/Data")
   set_tests_properties(pvpython.MeshPolyFile PROPERTIES TIMEOUT 300)
+  add_test(NAME pvpython.SegmentTreeProbe
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSegmentTreeProbe.py"
+      "$<TARGET_FILE:AdaptiveRemeshing>" "${PROJECT_SOURCE_DIR}/Data")
+  set_tests_properties(pvpython.SegmentTreeProbe PROPERTIES TIMEOUT 300)
 endif ()
 
 # The Filters module on its own, with find_package(VTK) against ParaView's VTK,

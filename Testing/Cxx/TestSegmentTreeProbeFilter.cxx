@@ -229,6 +229,7 @@ TEST(SegmentTreeProbeFilter, PassArraysAndNullValue)
   probe->SetInputData(target);
   probe->SetSourceData(source);
   probe->PassPointArraysOn();
+  probe->NullValueIsNaNOff();
   probe->SetNullValue(-1.0);
   probe->SetValidPointMaskArrayName("found");
   probe->Update();
