@@ -1,6 +1,6 @@
 # Google Benchmark programs; never part of ctest. Build with
 #   cmake -S . -B build -DADAPTIVE_REMESHING_BENCHMARKS=ON && cmake --build build -j2
-#   ./build/bin/BenchMesher
+#   ./build/bin/BenchMesher && ./build/bin/BenchLocator
 find_package(benchmark REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
@@ -9,3 +9,7 @@ add_executable(BenchMesher BenchMesher.cxx)
 target_include_directories(BenchMesher PRIVATE "${GMSH_INCLUDE_DIR}")
 target_link_libraries(BenchMesher PRIVATE AdaptiveRemeshingCore benchmark::benchmark
   "${GMSH_LIBRARY}")
+
+add_executable(BenchLocator BenchLocator.cxx)
+target_link_libraries(BenchLocator PRIVATE AdaptiveRemeshing::Filters AdaptiveRemeshingCore
+  benchmark::benchmark VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)

@@ -321,12 +321,15 @@ TEST(SegmentTreeCellLocator, ThreadsGiveTheSameAnswers)
   {
     serial[i] = query(i, cell);
   }
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    vtkNew<vtkGenericCell> local;
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      parallel[i] = query(static_cast<int>(i), local);
-    }
+  // STDThread: Debian's VTK defaults to the Sequential backend.
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 2, "STDThread", false }, [&]() {
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      vtkNew<vtkGenericCell> local;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        parallel[i] = query(static_cast<int>(i), local);
+      }
+    });
   });
   EXPECT_EQ(serial, parallel);
 }

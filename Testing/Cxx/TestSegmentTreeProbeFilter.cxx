@@ -199,7 +199,8 @@ TEST(SegmentTreeProbeFilter, ThreadCountDoesNotChangeTheOutput)
   addField(source);
   auto run = [&](int threads) {
     vtkSmartPointer<vtkDoubleArray> result;
-    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads }, [&]() {
+    // STDThread: Debian's VTK defaults to the Sequential backend.
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false }, [&]() {
       vtkNew<vtkSegmentTreeProbeFilter> probe;
       probe->SetInputData(target);
       probe->SetSourceData(source);

@@ -1,0 +1,633 @@
+// vtkSegmentTreeCellLocator against VTK's own locators (vtkStaticCellLocator,
+// vtkCellTreeLocator, vtkCellLocator) and brute force, in one run: build time,
+// memory, and queries per second on one thread and on all threads, for query
+// points uniform in the bounding box, distributed like the mesh, and taken from
+// a second mesh in its storage order (a real probe). Then the paper's case
+// (20,000 points in an 800-element graded mesh against a straightforward
+// search) and a whole probe of a graded mesh against vtkProbeFilter.
+#include "vtkAdvancingFrontMesher.h"
+#include "vtkSegmentTreeCellLocator.h"
+#include "vtkSegmentTreeProbeFilter.h"
+
+#include "Geometry.h"
+
+#include "vtkAbstractCellLocator.h"
+#include "vtkCellArray.h"
+#include "vtkCellLocator.h"
+#include "vtkCellTreeLocator.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProbeFilter.h"
+#include "vtkSMPTools.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <benchmark/benchmark.h>
+
+#include <malloc.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::size_t heapInUse()
+{
+  return mallinfo2().uordblks;
+}
+
+// --- Meshes ---------------------------------------------------------------
+
+// An n x n grid of squares, each split in two triangles, mapped by `map`.
+vtkSmartPointer<vtkUnstructuredGrid> gridTriangles(int n, const std::function<void(double&, double&)>& map)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(n + 1) * (n + 1));
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      double x = static_cast<double>(i) / n;
+      double y = static_cast<double>(j) / n;
+      map(x, y);
+      pts->SetPoint(static_cast<vtkIdType>(j) * (n + 1) + i, x, y, 0.0);
+    }
+  }
+  grid->SetPoints(pts);
+  grid->AllocateExact(2 * static_cast<vtkIdType>(n) * n, 6 * static_cast<vtkIdType>(n) * n);
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType a = static_cast<vtkIdType>(j) * (n + 1) + i;
+      const vtkIdType t1[3] = { a, a + 1, a + n + 2 };
+      const vtkIdType t2[3] = { a, a + n + 2, a + n + 1 };
+      grid->InsertNextCell(VTK_TRIANGLE, 3, t1);
+      grid->InsertNextCell(VTK_TRIANGLE, 3, t2);
+    }
+  }
+  return grid;
+}
+
+// The project's mesher on the unit square: size h, refined toward (0.3, 0.3)
+// down to h / ratio when ratio > 1.
+vtkSmartPointer<vtkUnstructuredGrid> frontMesh(double h, double ratio)
+{
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  pts->InsertNextPoint(1, 1, 0);
+  pts->InsertNextPoint(0, 1, 0);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType loop[5] = { 0, 1, 2, 3, 0 };
+  lines->InsertNextCell(5, loop);
+  vtkNew<vtkPolyData> boundary;
+  boundary->SetPoints(pts);
+  boundary->SetLines(lines);
+  vtkNew<vtkAdvancingFrontMesher> mesher;
+  mesher->SetInputData(boundary);
+  mesher->SetTargetSize(h);
+  mesher->SetOptimizationPasses(0);
+  if (ratio > 1.0)
+  {
+    vtkNew<vtkPoints> cp;
+    cp->InsertNextPoint(0.3, 0.3, 0);
+    vtkNew<vtkDoubleArray> cs;
+    cs->SetName("MeshSize");
+    cs->InsertNextValue(h / ratio);
+    vtkNew<vtkPolyData> controls;
+    controls->SetPoints(cp);
+    controls->GetPointData()->AddArray(cs);
+    mesher->SetInputData(1, controls);
+  }
+  mesher->Update();
+  return mesher->GetOutput();
+}
+
+// n^3 cubes, each split into 6 tetrahedra.
+vtkSmartPointer<vtkUnstructuredGrid> cubeTets(int n)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (int k = 0; k <= n; ++k)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= n; ++i)
+      {
+        pts->InsertNextPoint(static_cast<double>(i) / n, static_cast<double>(j) / n, static_cast<double>(k) / n);
+      }
+    }
+  }
+  grid->SetPoints(pts);
+  auto id = [n](int i, int j, int k) { return static_cast<vtkIdType>((k * (n + 1) + j) * (n + 1) + i); };
+  grid->AllocateExact(6 * static_cast<vtkIdType>(n) * n * n, 24 * static_cast<vtkIdType>(n) * n * n);
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const vtkIdType v[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) };
+        // Six tetrahedra around the diagonal v0 - v6.
+        const int tets[6][4] = { { 0, 1, 2, 6 }, { 0, 2, 3, 6 }, { 0, 3, 7, 6 }, { 0, 7, 4, 6 },
+          { 0, 4, 5, 6 }, { 0, 5, 1, 6 } };
+        for (const auto& t : tets)
+        {
+          const vtkIdType ids[4] = { v[t[0]], v[t[1]], v[t[2]], v[t[3]] };
+          grid->InsertNextCell(VTK_TETRA, 4, ids);
+        }
+      }
+    }
+  }
+  return grid;
+}
+
+// --- Query points -----------------------------------------------------------
+
+using Points = std::vector<std::array<double, 3>>;
+
+Points uniformInBox(vtkDataSet* ds, int count, unsigned seed)
+{
+  double b[6];
+  ds->GetBounds(b);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Points p(count);
+  for (auto& q : p)
+  {
+    q = { b[0] + u(rng) * (b[1] - b[0]), b[2] + u(rng) * (b[3] - b[2]), b[4] + u(rng) * (b[5] - b[4]) };
+  }
+  return p;
+}
+
+// A random point of a random cell: points distributed like the mesh.
+Points likeTheMesh(vtkDataSet* ds, int count, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Points p(count);
+  vtkNew<vtkIdList> ids;
+  for (auto& q : p)
+  {
+    const vtkIdType c = static_cast<vtkIdType>(rng() % ds->GetNumberOfCells());
+    ds->GetCellPoints(c, ids);
+    std::vector<double> w(ids->GetNumberOfIds());
+    double sum = 0.0;
+    for (auto& wi : w)
+    {
+      wi = -std::log(u(rng) + 1e-300);
+      sum += wi;
+    }
+    q = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double x[3];
+      ds->GetPoint(ids->GetId(k), x);
+      for (int a = 0; a < 3; ++a)
+      {
+        q[a] += w[k] / sum * x[a];
+      }
+    }
+  }
+  return p;
+}
+
+Points pointsOf(vtkDataSet* ds, int count)
+{
+  Points p;
+  const vtkIdType n = std::min<vtkIdType>(count, ds->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double x[3];
+    ds->GetPoint(i, x);
+    p.push_back({ x[0], x[1], x[2] });
+  }
+  return p;
+}
+
+// --- Locators ----------------------------------------------------------------
+
+vtkSmartPointer<vtkAbstractCellLocator> makeLocator(const std::string& name)
+{
+  if (name == "SegmentTree")
+  {
+    return vtkSmartPointer<vtkSegmentTreeCellLocator>::New();
+  }
+  if (name == "Static")
+  {
+    return vtkSmartPointer<vtkStaticCellLocator>::New();
+  }
+  if (name == "CellTree")
+  {
+    return vtkSmartPointer<vtkCellTreeLocator>::New();
+  }
+  return vtkSmartPointer<vtkCellLocator>::New();
+}
+
+double queryRate(vtkAbstractCellLocator* locator, const Points& p, int threads, vtkIdType* found)
+{
+  std::atomic<vtkIdType> hits{ 0 };
+  const auto t0 = Clock::now();
+  // Debian's VTK defaults to the Sequential backend; STDThread is built in.
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false }, [&]() {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(p.size()), [&](vtkIdType begin, vtkIdType end) {
+      vtkNew<vtkGenericCell> cell;
+      double pcoords[3], weights[8];
+      int subId;
+      vtkIdType local = 0;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        double x[3] = { p[i][0], p[i][1], p[i][2] };
+        local += locator->FindCell(x, 0.0, cell, subId, pcoords, weights) >= 0;
+      }
+      hits += local;
+    });
+  });
+  const double s = seconds(t0);
+  if (found)
+  {
+    *found = hits;
+  }
+  return p.size() / s;
+}
+
+struct Row
+{
+  std::string Mesh;
+  std::string Locator;
+  vtkIdType Cells = 0;
+  double Build = 0.0;
+  double BytesPerCell = 0.0;
+  std::map<std::string, double> Rate; // query set (and threads) -> queries per second
+};
+std::vector<Row> g_rows;
+
+struct MeshCase
+{
+  std::string Name;
+  std::function<vtkSmartPointer<vtkUnstructuredGrid>()> Make;
+  // Query sets: name -> points.
+  std::function<std::map<std::string, Points>(vtkDataSet*)> Queries;
+};
+
+std::map<std::string, vtkSmartPointer<vtkUnstructuredGrid>> g_meshCache;
+std::map<std::string, std::map<std::string, Points>> g_queryCache;
+
+void runLocator(benchmark::State& state, const MeshCase& mc, const std::string& name)
+{
+  for (auto _ : state)
+  {
+    auto& mesh = g_meshCache[mc.Name];
+    if (!mesh)
+    {
+      mesh = mc.Make();
+      g_queryCache[mc.Name] = mc.Queries(mesh);
+    }
+    auto locator = makeLocator(name);
+    locator->SetDataSet(mesh);
+    const std::size_t before = heapInUse();
+    const auto t0 = Clock::now();
+    locator->BuildLocator();
+    Row row;
+    row.Build = seconds(t0);
+    row.BytesPerCell = static_cast<double>(heapInUse() - before) / mesh->GetNumberOfCells();
+    row.Mesh = mc.Name;
+    row.Locator = name;
+    row.Cells = mesh->GetNumberOfCells();
+    state.SetIterationTime(row.Build);
+    for (const auto& [set, points] : g_queryCache[mc.Name])
+    {
+      for (int threads : { 1, 2 })
+      {
+        vtkIdType found = 0;
+        const double rate = queryRate(locator, points, threads, &found);
+        const std::string key = set + (threads == 1 ? "/1t" : "/2t");
+        row.Rate[key] = rate;
+        state.counters[key] = rate;
+        state.counters[set + "_found"] = static_cast<double>(found);
+      }
+    }
+    state.counters["cells"] = static_cast<double>(row.Cells);
+    state.counters["B_per_cell"] = row.BytesPerCell;
+    g_rows.push_back(row);
+  }
+}
+
+std::map<std::string, Points> standardQueries(vtkDataSet* ds, int count, vtkDataSet* second)
+{
+  std::map<std::string, Points> q;
+  q["random"] = uniformInBox(ds, count, 1);
+  q["like_mesh"] = likeTheMesh(ds, count, 2);
+  if (second)
+  {
+    q["probe_order"] = pointsOf(second, count);
+  }
+  return q;
+}
+
+// The paper's case: 20,000 points in an 800-element graded mesh, segment tree
+// against a straightforward search over all cells with the same exact test.
+void BM_PaperCase(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    // The 4:1 contraction meshed to about 800 triangles.
+    vtkNew<vtkPoints> pts;
+    const double xy[6][2] = { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } };
+    const double sizes[6] = { 0.72, 0.44, 0.44, 0.064, 0.56, 0.8 };
+    vtkNew<vtkDoubleArray> h;
+    h->SetName("MeshSize");
+    for (int i = 0; i < 6; ++i)
+    {
+      pts->InsertNextPoint(xy[i][0], xy[i][1], 0);
+      h->InsertNextValue(sizes[i]);
+    }
+    vtkNew<vtkCellArray> lines;
+    const vtkIdType loop[7] = { 0, 1, 2, 3, 4, 5, 0 };
+    lines->InsertNextCell(7, loop);
+    vtkNew<vtkPolyData> boundary;
+    boundary->SetPoints(pts);
+    boundary->SetLines(lines);
+    boundary->GetPointData()->AddArray(h);
+    vtkNew<vtkAdvancingFrontMesher> mesher;
+    mesher->SetInputData(boundary);
+    mesher->Update();
+    vtkUnstructuredGrid* mesh = mesher->GetOutput();
+    const Points queries = uniformInBox(mesh, 20000, 7);
+
+    const auto t0 = Clock::now();
+    vtkNew<vtkSegmentTreeCellLocator> locator;
+    locator->SetDataSet(mesh);
+    locator->BuildLocator();
+    const double build = seconds(t0);
+    vtkNew<vtkGenericCell> cell;
+    double pcoords[3], weights[3];
+    int subId;
+    vtkIdType treeHits = 0;
+    const auto t1 = Clock::now();
+    for (const auto& q : queries)
+    {
+      double x[3] = { q[0], q[1], q[2] };
+      treeHits += locator->FindCell(x, 0.0, cell, subId, pcoords, weights) >= 0;
+    }
+    const double tree = seconds(t1);
+
+    // Straightforward: every cell until one holds the point.
+    std::vector<arm::Vec2> corners(3 * mesh->GetNumberOfCells());
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      mesh->GetCellPoints(c, ids);
+      for (int k = 0; k < 3; ++k)
+      {
+        double p[3];
+        mesh->GetPoint(ids->GetId(k), p);
+        corners[3 * c + k] = { p[0], p[1] };
+      }
+    }
+    vtkIdType bruteHits = 0;
+    const auto t2 = Clock::now();
+    for (const auto& q : queries)
+    {
+      const arm::Vec2 p{ q[0], q[1] };
+      for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+      {
+        const arm::Vec2 a = corners[3 * c], b = corners[3 * c + 1], d = corners[3 * c + 2];
+        if (arm::orient(a, b, p) >= 0 && arm::orient(b, d, p) >= 0 && arm::orient(d, a, p) >= 0)
+        {
+          ++bruteHits;
+          break;
+        }
+      }
+    }
+    const double brute = seconds(t2);
+    state.SetIterationTime(tree);
+    state.counters["cells"] = static_cast<double>(mesh->GetNumberOfCells());
+    state.counters["speedup"] = brute / tree;
+    state.counters["speedup_with_build"] = brute / (tree + build);
+    state.counters["hits_equal"] = treeHits == bruteHits ? 1 : 0;
+    std::printf("paper case: %lld cells, 20000 points: segment tree %.4f s (+%.4f s build), "
+                "straightforward %.4f s: speedup %.0f (%.0f with the build); hits %lld vs %lld\n",
+      static_cast<long long>(mesh->GetNumberOfCells()), tree, build, brute, brute / tree,
+      brute / (tree + build), static_cast<long long>(treeHits), static_cast<long long>(bruteHits));
+  }
+}
+
+// A whole probe of a graded mesh from a graded mesh, build included.
+void BM_WholeProbe(benchmark::State& state, const std::string& how)
+{
+  for (auto _ : state)
+  {
+    auto& source = g_meshCache["graded"];
+    if (!source)
+    {
+      source = frontMesh(0.0015, 1000.0);
+      g_queryCache["graded"] = standardQueries(source, 50000, nullptr);
+    }
+    auto& target = g_meshCache["graded_second"];
+    if (!target)
+    {
+      target = frontMesh(0.0014, 1000.0);
+    }
+    vtkNew<vtkDoubleArray> f;
+    f->SetName("f");
+    f->SetNumberOfValues(source->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < source->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      source->GetPoint(i, x);
+      f->SetValue(i, x[0] + 2 * x[1]);
+    }
+    source->GetPointData()->AddArray(f);
+    const auto t0 = Clock::now();
+    vtkIdType points = 0;
+    if (how == "SegmentTreeProbe")
+    {
+      vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, "STDThread", false }, [&]() {
+        vtkNew<vtkSegmentTreeProbeFilter> probe;
+        probe->SetInputData(target);
+        probe->SetSourceData(source);
+        probe->SampleSourceCellDataOff();
+        probe->Update();
+        points = probe->GetOutput()->GetNumberOfPoints();
+      });
+    }
+    else
+    {
+      vtkNew<vtkProbeFilter> probe;
+      probe->SetInputData(target);
+      probe->SetSourceData(source);
+      auto locator = makeLocator(how);
+      probe->SetCellLocatorPrototype(locator);
+      probe->Update();
+      points = probe->GetOutput()->GetNumberOfPoints();
+    }
+    const double s = seconds(t0);
+    state.SetIterationTime(s);
+    state.counters["points"] = static_cast<double>(points);
+    Row row;
+    row.Mesh = "whole probe";
+    row.Locator = how;
+    row.Cells = source->GetNumberOfCells();
+    row.Build = s;
+    g_rows.push_back(row);
+  }
+}
+
+std::vector<MeshCase> meshCases()
+{
+  std::vector<MeshCase> cases;
+  for (int n : { 22, 71, 224, 707 })
+  {
+    const std::string name = "uniform " + std::to_string(2 * n * n);
+    cases.push_back({ name, [n]() { return gridTriangles(n, [](double&, double&) {}); },
+      [n](vtkDataSet* ds) {
+        auto second = gridTriangles(n - 1, [](double& x, double& y) {
+          x = 0.999 * x + 0.0005;
+          y = 0.999 * y + 0.0005;
+        });
+        return standardQueries(ds, 100000, second);
+      } });
+  }
+  cases.push_back({ "graded", []() { return frontMesh(0.0015, 1000.0); },
+    [](vtkDataSet* ds) {
+      auto second = frontMesh(0.0014, 1000.0);
+      g_meshCache["graded_second"] = second;
+      return standardQueries(ds, 50000, second);
+    } });
+  cases.push_back({ "x^4 y^4", []() {
+                     return gridTriangles(707, [](double& x, double& y) {
+                       x = x * x * x * x;
+                       y = y * y * y * y;
+                     });
+                   },
+    [](vtkDataSet* ds) {
+      auto q = standardQueries(ds, 50000, nullptr);
+      // Uniform random points mapped the same way: where a probe onto a mesh of
+      // the same grading asks.
+      std::mt19937 rng(3);
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      Points mapped(50000);
+      for (auto& p : mapped)
+      {
+        const double x = u(rng), y = u(rng);
+        p = { x * x * x * x, y * y * y * y, 0.0 };
+      }
+      q["like_mesh"] = mapped;
+      auto second = gridTriangles(600, [](double& x, double& y) {
+        x = x * x * x * x;
+        y = y * y * y * y;
+      });
+      q["probe_order"] = pointsOf(second, 50000);
+      return q;
+    } });
+  for (int n : { 26, 55 })
+  {
+    const std::string name = "tets " + std::to_string(6 * n * n * n);
+    cases.push_back({ name, [n]() { return cubeTets(n); },
+      [n](vtkDataSet* ds) { return standardQueries(ds, 50000, cubeTets(n - 1)); } });
+  }
+  return cases;
+}
+
+void printSummary()
+{
+  std::printf("\n| mesh | locator | cells | build (s) | bytes/cell | random 1t | random 2t | like mesh 1t | like mesh 2t | probe order 1t | probe order 2t |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Row& r : g_rows)
+  {
+    auto rate = [&](const std::string& k) {
+      auto it = r.Rate.find(k);
+      return it == r.Rate.end() ? std::string("-") : std::to_string(static_cast<long long>(it->second));
+    };
+    std::printf("| %s | %s | %lld | %.3f | %.0f | %s | %s | %s | %s | %s | %s |\n", r.Mesh.c_str(),
+      r.Locator.c_str(), static_cast<long long>(r.Cells), r.Build, r.BytesPerCell,
+      rate("random/1t").c_str(), rate("random/2t").c_str(), rate("like_mesh/1t").c_str(),
+      rate("like_mesh/2t").c_str(), rate("probe_order/1t").c_str(), rate("probe_order/2t").c_str());
+  }
+  // Ratios of the segment tree to each peer, per mesh and query set.
+  std::printf("\n| mesh | query set | vs Static | vs CellTree | vs CellLocator |\n|---|---|---|---|---|\n");
+  std::map<std::string, std::map<std::string, const Row*>> byMesh;
+  for (const Row& r : g_rows)
+  {
+    byMesh[r.Mesh][r.Locator] = &r;
+  }
+  for (const auto& [mesh, rows] : byMesh)
+  {
+    auto ours = rows.find("SegmentTree");
+    if (ours == rows.end())
+    {
+      continue;
+    }
+    for (const auto& [set, rate] : ours->second->Rate)
+    {
+      std::printf("| %s | %s |", mesh.c_str(), set.c_str());
+      for (const char* peer : { "Static", "CellTree", "Cell" })
+      {
+        auto it = rows.find(peer);
+        if (it != rows.end() && it->second->Rate.count(set))
+        {
+          std::printf(" %.2f |", rate / it->second->Rate.at(set));
+        }
+        else
+        {
+          std::printf(" - |");
+        }
+      }
+      std::printf("\n");
+    }
+  }
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  static const std::vector<MeshCase> cases = meshCases();
+  for (const MeshCase& mc : cases)
+  {
+    for (const char* name : { "SegmentTree", "Static", "CellTree", "Cell" })
+    {
+      benchmark::RegisterBenchmark(("Locator/" + mc.Name + "/" + name).c_str(),
+        [&mc, name](benchmark::State& s) { runLocator(s, mc, name); })
+        ->Iterations(1)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::RegisterBenchmark("PaperCase", BM_PaperCase)->Iterations(1)->UseManualTime();
+  for (const char* how : { "SegmentTreeProbe", "Static", "CellTree" })
+  {
+    benchmark::RegisterBenchmark((std::string("WholeProbe/") + how).c_str(),
+      [how](benchmark::State& s) { BM_WholeProbe(s, how); })
+      ->Iterations(1)
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  printSummary();
+  return 0;
+}
