@@ -187,6 +187,37 @@ vtkIdType vtkSegmentTreeCellLocator::FindCell(
 vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGenericCell* cell,
   int& subId, double pcoords[3], double* weights)
 {
+  return this->Locate(x, tol2, cell, subId, pcoords, weights, true);
+}
+
+vtkIdType vtkSegmentTreeCellLocator::FindCellPoints(
+  const double x[3], double tol2, vtkGenericCell* cell, double* weights, vtkIdList* pointIds)
+{
+  int subId = 0;
+  double pcoords[3];
+  const vtkIdType c = this->Locate(x, tol2, cell, subId, pcoords, weights, false);
+  if (c < 0)
+  {
+    pointIds->Reset();
+  }
+  else if (this->Impl->Triangles)
+  {
+    pointIds->SetNumberOfIds(3);
+    for (int k = 0; k < 3; ++k)
+    {
+      pointIds->SetId(k, this->Impl->Corners[3 * c + k]);
+    }
+  }
+  else
+  {
+    pointIds->DeepCopy(cell->PointIds);
+  }
+  return c;
+}
+
+vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkGenericCell* cell,
+  int& subId, double pcoords[3], double* weights, bool fillCell)
+{
   Internals& in = *this->Impl;
   if (in.Dim == 0)
   {
@@ -262,7 +293,7 @@ vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGener
       weights[1] = r;
       weights[2] = t;
       subId = 0;
-      if (cell)
+      if (cell && fillCell)
       {
         this->DataSet->GetCell(c, cell);
       }
@@ -279,7 +310,8 @@ vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGener
       return;
     }
     this->DataSet->GetCell(c, cell);
-    const int status = cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights);
+    double xx[3] = { x[0], x[1], x[2] };
+    const int status = cell->EvaluatePosition(xx, closest, subId, pcoords, dist2, weights);
     if (status == 1 && dist2 <= tol2)
     {
       found = c;
@@ -298,18 +330,14 @@ vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGener
   {
     in.Tree3.queryBox(lo, hi, test);
   }
-  if (found >= 0)
+  const vtkIdType c = found >= 0 ? found : nearest;
+  if (c >= 0)
   {
-    this->DataSet->GetCell(found, cell);
-    cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights);
-    return found;
+    double xx[3] = { x[0], x[1], x[2] };
+    this->DataSet->GetCell(c, cell);
+    cell->EvaluatePosition(xx, closest, subId, pcoords, dist2, weights);
   }
-  if (nearest >= 0)
-  {
-    this->DataSet->GetCell(nearest, cell);
-    cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights);
-  }
-  return nearest;
+  return c;
 }
 
 void vtkSegmentTreeCellLocator::FindCellsWithinBounds(double* bbox, vtkIdList* cells)

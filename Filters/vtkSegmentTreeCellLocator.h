@@ -52,6 +52,12 @@ public:
 
   void FindCellsWithinBounds(double* bbox, vtkIdList* cells) override;
 
+  /// Finds the cell holding x as FindCell does and fills `pointIds` with its
+  /// points, in the order of `weights`, without filling a vtkGenericCell for
+  /// planar triangles (`cell` is scratch space for other cells). Thread safe.
+  vtkIdType FindCellPoints(
+    const double x[3], double tol2, vtkGenericCell* cell, double* weights, vtkIdList* pointIds);
+
   void BuildLocator() override;
   void ForceBuildLocator() override;
   void FreeSearchStructure() override;
@@ -72,6 +78,9 @@ protected:
     override
 #endif
     ;
+
+  vtkIdType Locate(const double x[3], double tol2, vtkGenericCell* cell, int& subId,
+    double pcoords[3], double* weights, bool fillCell);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

@@ -8,6 +8,7 @@
 #include "vtkCharArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
@@ -126,6 +127,8 @@ struct Sampled
   vtkDataArray* To;
   bool FromCells;
   bool Floating;
+  const double* FromDouble; // set when both are plain double arrays
+  double* ToDouble;
 };
 } // namespace
 
@@ -221,7 +224,11 @@ int vtkSegmentTreeProbeFilter::RequestData(
       to->SetNumberOfTuples(nPoints);
       outPD->AddArray(to);
       const int type = array->GetDataType();
-      sampled.push_back({ array, to, fromCells, type == VTK_FLOAT || type == VTK_DOUBLE });
+      vtkDoubleArray* fromDouble = vtkDoubleArray::FastDownCast(array);
+      vtkDoubleArray* toDouble = vtkDoubleArray::FastDownCast(to);
+      sampled.push_back({ array, to, fromCells, type == VTK_FLOAT || type == VTK_DOUBLE,
+        fromDouble && toDouble ? fromDouble->GetPointer(0) : nullptr,
+        fromDouble && toDouble ? toDouble->GetPointer(0) : nullptr });
     }
   };
   addArrays(source->GetPointData(), false);
@@ -238,6 +245,11 @@ int vtkSegmentTreeProbeFilter::RequestData(
   names.insert(maskName);
 
   // Sample in blocks, reporting progress and honouring abort between blocks.
+  // vtkPolyData builds its cell table on first use: do it before the threads.
+  {
+    vtkNew<vtkIdList> warm;
+    source->GetCellPoints(0, warm);
+  }
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
   vtkSMPThreadLocalObject<vtkIdList> pointIds;
   const double nullValue =
@@ -254,17 +266,29 @@ int vtkSegmentTreeProbeFilter::RequestData(
       {
         double x[3];
         output->GetPoint(i, x);
-        int subId = 0;
-        double pcoords[3];
-        const vtkIdType c = this->Locator->FindCell(x, tol2, cell, subId, pcoords, weights.data());
+        const vtkIdType c = this->Locator->FindCellPoints(x, tol2, cell, weights.data(), ids);
         mask->SetValue(i, c >= 0 ? 1 : 0);
-        if (c >= 0)
-        {
-          source->GetCellPoints(c, ids);
-        }
+        const vtkIdType nIds = c >= 0 ? ids->GetNumberOfIds() : 0;
+        const vtkIdType* pointIds = ids->GetPointer(0);
         for (const Sampled& s : sampled)
         {
           const int nc = s.From->GetNumberOfComponents();
+          if (s.FromDouble && !s.FromCells && c >= 0)
+          {
+            // The common case, without virtual calls per value.
+            const double* from = s.FromDouble;
+            double* to = s.ToDouble + static_cast<size_t>(i) * nc;
+            for (int k = 0; k < nc; ++k)
+            {
+              double v = 0.0;
+              for (vtkIdType j = 0; j < nIds; ++j)
+              {
+                v += weights[j] * from[static_cast<size_t>(pointIds[j]) * nc + k];
+              }
+              to[k] = v;
+            }
+            continue;
+          }
           for (int k = 0; k < nc; ++k)
           {
             double v;
@@ -279,9 +303,9 @@ int vtkSegmentTreeProbeFilter::RequestData(
             else
             {
               v = 0.0;
-              for (vtkIdType j = 0; j < ids->GetNumberOfIds(); ++j)
+              for (vtkIdType j = 0; j < nIds; ++j)
               {
-                v += weights[j] * s.From->GetComponent(ids->GetId(j), k);
+                v += weights[j] * s.From->GetComponent(pointIds[j], k);
               }
               if (!s.Floating)
               {

@@ -2,12 +2,56 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace arm
 {
 namespace
 {
+// Sorts floats (no NaN) by an LSD radix sort on their bits, mapped so that
+// unsigned order is float order: several times faster than std::sort on the
+// thousands of end points of a level. Small runs use std::sort.
+void sortFloats(float* data, std::size_t n, std::vector<std::uint32_t>& scratch)
+{
+  if (n < 256)
+  {
+    std::sort(data, data + n);
+    return;
+  }
+  scratch.resize(2 * n);
+  std::uint32_t* a = scratch.data();
+  std::uint32_t* b = a + n;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::uint32_t u;
+    std::memcpy(&u, &data[i], sizeof u);
+    a[i] = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+  }
+  for (int shift = 0; shift < 32; shift += 8)
+  {
+    std::size_t count[257] = { 0 };
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      ++count[((a[i] >> shift) & 0xFFu) + 1];
+    }
+    for (int d = 0; d < 256; ++d)
+    {
+      count[d + 1] += count[d];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      b[count[(a[i] >> shift) & 0xFFu]++] = a[i];
+    }
+    std::swap(a, b);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::uint32_t u = (a[i] & 0x80000000u) ? (a[i] & 0x7FFFFFFFu) : ~a[i];
+    std::memcpy(&data[i], &u, sizeof u);
+  }
+}
+
 float roundDown(double v)
 {
   float f = static_cast<float>(v);
@@ -70,102 +114,133 @@ void SegmentTree<Dim>::build(const double* boxes, std::int32_t count, double pad
       items.push_back(c);
     }
   }
-  this->Nodes.reserve(static_cast<std::size_t>(count) / 2 + 16);
-  this->ItemList.reserve(2 * static_cast<std::size_t>(count));
-  if (!items.empty())
+  this->Nodes.reserve(static_cast<std::size_t>(count) + 16);
+  this->ItemList.reserve(8 * static_cast<std::size_t>(count));
+  this->Work = std::move(items);
+  this->Work.reserve(4 * this->Work.size() + 16);
+  if (!this->Work.empty())
   {
-    this->buildLevel(0, items);
+    this->buildLevel(0, 0, this->Work.size(), false);
   }
+  this->Work = {};
+  this->RankWork = {};
+  this->SortScratch = {};
   this->Nodes.shrink_to_fit();
   this->Levels.shrink_to_fit();
   this->ItemList.shrink_to_fit();
 }
 
-// Builds the segment tree of `items` on `axis`; returns the level's index.
+// Builds the segment tree of the items Work[begin, end) on `axis`; returns the
+// level's index.
 template <int Dim>
-std::int32_t SegmentTree<Dim>::buildLevel(int axis, std::vector<std::int32_t>& items)
+std::int32_t SegmentTree<Dim>::buildLevel(int axis, std::size_t begin, std::size_t end, bool partial)
 {
-  // Ranks: the sorted distinct end points on this axis.
-  std::vector<float> ranks;
-  ranks.reserve(2 * items.size());
-  for (std::int32_t c : items)
+  // Ranks: the sorted distinct end points on this axis, on top of RankWork.
+  const std::size_t rankBase = this->RankWork.size();
+  for (std::size_t k = begin; k < end; ++k)
   {
-    ranks.push_back(this->Boxes[2 * Dim * static_cast<std::size_t>(c) + 2 * axis]);
-    ranks.push_back(this->Boxes[2 * Dim * static_cast<std::size_t>(c) + 2 * axis + 1]);
+    const float* b = &this->Boxes[2 * Dim * static_cast<std::size_t>(this->Work[k]) + 2 * axis];
+    this->RankWork.push_back(b[0]);
+    this->RankWork.push_back(b[1]);
   }
-  std::sort(ranks.begin(), ranks.end());
-  ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
-  const auto intervals = static_cast<std::int32_t>(std::max<std::size_t>(ranks.size(), 2) - 1);
+  sortFloats(this->RankWork.data() + rankBase, this->RankWork.size() - rankBase, this->SortScratch);
+  const auto last = std::unique(this->RankWork.begin() + static_cast<std::ptrdiff_t>(rankBase), this->RankWork.end());
+  this->RankWork.erase(last, this->RankWork.end());
+  const auto rankCount = static_cast<std::int32_t>(this->RankWork.size() - rankBase);
+  const std::int32_t intervals = std::max<std::int32_t>(rankCount, 2) - 1;
   const auto level = static_cast<std::int32_t>(this->Levels.size());
-  this->Levels.push_back({ 0, ranks.front(), ranks.back() });
-  const std::int32_t root = this->buildNode(axis, ranks, 0, intervals, items);
+  this->Levels.push_back(
+    { 0, this->RankWork[rankBase], this->RankWork[rankBase + rankCount - 1] });
+  // The ranks stay in RankWork while this level is built; levels below append
+  // theirs after them, so copy the few needed at each node by value.
+  const std::int32_t root = this->buildNode(axis, rankCount, 0, intervals, begin, end, partial);
   this->Levels[level].Root = root;
+  this->RankWork.resize(rankBase);
   return level;
 }
 
 // Node over the rank intervals [lo, hi): the elementary intervals between
-// ranks[lo] and ranks[hi]. `items` all overlap that range; it is consumed.
+// rank lo and rank hi. Its items, Work[begin, end), all overlap that range.
 template <int Dim>
-std::int32_t SegmentTree<Dim>::buildNode(int axis, const std::vector<float>& ranks,
-  std::int32_t lo, std::int32_t hi, std::vector<std::int32_t>& items)
+std::int32_t SegmentTree<Dim>::buildNode(int axis, std::int32_t rankCount, std::int32_t lo,
+  std::int32_t hi, std::size_t begin, std::size_t end, bool partial)
 {
+  // This level's ranks are the last rankCount entries below any deeper level's:
+  // their base is found from the level record being built.
+  const std::size_t rankBase = this->RankWork.size() - static_cast<std::size_t>(rankCount);
+  auto rank = [&](std::int32_t r) {
+    return this->RankWork[rankBase + static_cast<std::size_t>(std::min(r, rankCount - 1))];
+  };
   const auto index = static_cast<std::int32_t>(this->Nodes.size());
   this->Nodes.push_back({ 0.0f, 0, 0, 0 });
-  const float from = ranks[std::min<std::size_t>(lo, ranks.size() - 1)];
-  const float to = ranks[std::min<std::size_t>(hi, ranks.size() - 1)];
-  if (hi - lo <= LeafRanks || items.size() <= static_cast<std::size_t>(ScanCutoff))
+  const float from = rank(lo);
+  const float to = rank(hi);
+  if (hi - lo <= LeafRanks || end - begin <= static_cast<std::size_t>(ScanCutoff))
   {
-    this->storeItems(axis, index, items); // a leaf: its boxes are scanned on this axis too
+    this->storeItems(axis, index, begin, end, true, partial); // a leaf
     return index;
   }
   const std::int32_t mid = lo + (hi - lo) / 2; // halves of equal rank count
-  const float split = ranks[mid];
-  std::vector<std::int32_t> here;
-  std::vector<std::int32_t> left;
-  std::vector<std::int32_t> right;
-  for (std::int32_t c : items)
+  const float split = rank(mid);
+  this->Nodes[index].Split = split;
+  // Partition: boxes covering the whole node stay in place at the front of the
+  // range; the left and right lists go on top of the stack.
+  std::size_t keep = begin;
+  for (std::size_t k = begin; k < end; ++k)
   {
+    const std::int32_t c = this->Work[k];
     const float* b = &this->Boxes[2 * Dim * static_cast<std::size_t>(c) + 2 * axis];
     if (b[0] <= from && b[1] >= to)
     {
-      here.push_back(c); // covers the whole node: stored here, not below
-      continue;
-    }
-    if (b[0] <= split)
-    {
-      left.push_back(c);
-    }
-    if (b[1] >= split)
-    {
-      right.push_back(c);
+      this->Work[k] = this->Work[keep];
+      this->Work[keep++] = c; // covers the whole node: stored here, not below
     }
   }
-  items.clear();
-  items.shrink_to_fit();
-  this->Nodes[index].Split = split;
+  const std::size_t leftBegin = this->Work.size();
+  for (std::size_t k = keep; k < end; ++k)
+  {
+    const std::int32_t c = this->Work[k];
+    if (this->Boxes[2 * Dim * static_cast<std::size_t>(c) + 2 * axis] <= split)
+    {
+      this->Work.push_back(c);
+    }
+  }
+  const std::size_t rightBegin = this->Work.size();
+  for (std::size_t k = keep; k < end; ++k)
+  {
+    const std::int32_t c = this->Work[k];
+    if (this->Boxes[2 * Dim * static_cast<std::size_t>(c) + 2 * axis + 1] >= split)
+    {
+      this->Work.push_back(c);
+    }
+  }
+  const std::size_t rightEnd = this->Work.size();
   // Depth-first: the left child comes right after its parent; this node's own
   // subtree on the next axis goes after both children.
-  this->buildNode(axis, ranks, lo, mid, left);
-  const std::int32_t r = this->buildNode(axis, ranks, mid, hi, right);
+  this->buildNode(axis, rankCount, lo, mid, leftBegin, rightBegin, partial);
+  const std::int32_t r = this->buildNode(axis, rankCount, mid, hi, rightBegin, rightEnd, partial);
   this->Nodes[index].Right = r;
-  this->storeItems(axis, index, here);
+  this->Work.resize(leftBegin);
+  this->storeItems(axis, index, begin, keep, false, partial);
   return index;
 }
 
 // The node's own boxes: a subtree on the next axis when there are many (and an
 // axis is left), otherwise a list to scan.
 template <int Dim>
-void SegmentTree<Dim>::storeItems(int axis, std::int32_t node, std::vector<std::int32_t>& items)
+void SegmentTree<Dim>::storeItems(
+  int axis, std::int32_t node, std::size_t begin, std::size_t end, bool leaf, bool partial)
 {
-  if (axis + 1 < Dim && items.size() > static_cast<std::size_t>(ScanCutoff))
+  if (axis + 1 < Dim && end - begin > static_cast<std::size_t>(ScanCutoff))
   {
-    const std::int32_t level = this->buildLevel(axis + 1, items);
+    const std::int32_t level = this->buildLevel(axis + 1, begin, end, partial || leaf);
     this->Nodes[node].Length = -level - 1;
     return;
   }
   this->Nodes[node].Items = static_cast<std::int32_t>(this->ItemList.size());
-  this->Nodes[node].Length = static_cast<std::int32_t>(items.size());
-  this->ItemList.insert(this->ItemList.end(), items.begin(), items.end());
+  this->Nodes[node].Length = static_cast<std::int32_t>(end - begin);
+  this->ItemList.insert(this->ItemList.end(), this->Work.begin() + static_cast<std::ptrdiff_t>(begin),
+    this->Work.begin() + static_cast<std::ptrdiff_t>(end));
 }
 
 template class SegmentTree<2>;

@@ -32,8 +32,8 @@ class SegmentTree
 public:
   /// Ranks per leaf, and list length below which a node scans instead of
   /// holding a subtree of the next axis. Chosen by the benchmark.
-  static constexpr int LeafRanks = 8;
-  static constexpr int ScanCutoff = 16;
+  static constexpr int LeafRanks = 16;
+  static constexpr int ScanCutoff = 32;
 
   /// `boxes` holds 2 * Dim doubles per cell: lo0, hi0, lo1, hi1 (, lo2, hi2).
   /// Every box is grown by `pad` on each side. Boxes with non-finite bounds are
@@ -80,10 +80,22 @@ private:
     float Hi;
   };
 
-  std::int32_t buildLevel(int axis, std::vector<std::int32_t>& items);
-  std::int32_t buildNode(int axis, const std::vector<float>& ranks, std::int32_t lo, std::int32_t hi,
-    std::vector<std::int32_t>& items);
-  void storeItems(int axis, std::int32_t node, std::vector<std::int32_t>& items);
+  // Building works on ranges [begin, end) of the scratch stack Work: a node's
+  // children append their lists above its own and drop them when done, so the
+  // build makes no allocation per node.
+  // `partial`: the level is built from a leaf's boxes (see queryLevel).
+  std::int32_t buildLevel(int axis, std::size_t begin, std::size_t end, bool partial);
+  std::int32_t buildNode(int axis, std::int32_t rankCount, std::int32_t lo, std::int32_t hi,
+    std::size_t begin, std::size_t end, bool partial);
+  void storeItems(
+    int axis, std::int32_t node, std::size_t begin, std::size_t end, bool leaf, bool partial);
+
+  // The first axis on which a node's boxes still need testing: Dim when they
+  // are reported as they are. Build and query derive it the same way.
+  static int checkFrom(int axis, bool leaf, bool partial)
+  {
+    return partial ? 0 : (leaf ? axis : axis + 1);
+  }
 
   bool overlaps(std::int32_t cell, const double* lo, const double* hi, int fromAxis) const
   {
@@ -128,7 +140,7 @@ private:
       {
         // Boxes of an inner node cover its whole interval on this axis; those
         // of a leaf may cover only part of it.
-        const int from = partial ? 0 : (leaf ? axis : axis + 1);
+        const int from = checkFrom(axis, leaf, partial);
         for (std::int32_t k = n.Items; k < n.Items + n.Length; ++k)
         {
           const std::int32_t cell = this->ItemList[k];
@@ -161,6 +173,9 @@ private:
   std::vector<Node> Nodes;
   std::vector<Level> Levels;
   std::vector<std::int32_t> ItemList;
+  std::vector<std::int32_t> Work;  // build scratch: item lists
+  std::vector<float> RankWork;     // build scratch: ranks of the levels being built
+  std::vector<std::uint32_t> SortScratch;
 };
 
 extern template class SegmentTree<2>;

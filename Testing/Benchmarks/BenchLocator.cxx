@@ -449,7 +449,7 @@ void BM_WholeProbe(benchmark::State& state, const std::string& how)
     auto& target = g_meshCache["graded_second"];
     if (!target)
     {
-      target = frontMesh(0.0014, 1000.0);
+      target = frontMesh(0.00107, 1000.0); // about 1e6 points
     }
     vtkNew<vtkDoubleArray> f;
     f->SetName("f");
