@@ -187,15 +187,15 @@ vtkIdType vtkSegmentTreeCellLocator::FindCell(
 vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGenericCell* cell,
   int& subId, double pcoords[3], double* weights)
 {
-  return this->Locate(x, tol2, cell, subId, pcoords, weights, true);
+  return this->Locate(x, tol2, cell, subId, pcoords, weights, true, -1);
 }
 
-vtkIdType vtkSegmentTreeCellLocator::FindCellPoints(
-  const double x[3], double tol2, vtkGenericCell* cell, double* weights, vtkIdList* pointIds)
+vtkIdType vtkSegmentTreeCellLocator::FindCellPoints(const double x[3], double tol2,
+  vtkGenericCell* cell, double* weights, vtkIdList* pointIds, vtkIdType hint)
 {
   int subId = 0;
   double pcoords[3];
-  const vtkIdType c = this->Locate(x, tol2, cell, subId, pcoords, weights, false);
+  const vtkIdType c = this->Locate(x, tol2, cell, subId, pcoords, weights, false, hint);
   if (c < 0)
   {
     pointIds->Reset();
@@ -216,7 +216,7 @@ vtkIdType vtkSegmentTreeCellLocator::FindCellPoints(
 }
 
 vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkGenericCell* cell,
-  int& subId, double pcoords[3], double* weights, bool fillCell)
+  int& subId, double pcoords[3], double* weights, bool fillCell, vtkIdType hint)
 {
   Internals& in = *this->Impl;
   if (in.Dim == 0)
@@ -246,7 +246,10 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
       const std::int32_t id = in.Corners[3 * c + k];
       return arm::Vec2{ in.XY[2 * id], in.XY[2 * id + 1] };
     };
-    in.Tree2.queryBox(lo, hi, [&](std::int32_t c) {
+    // strict: only a point strictly inside counts (for the hint, so that a
+    // point on a shared edge gets the tree's answer, whatever came before).
+    bool strict = false;
+    auto test = [&](std::int32_t c) {
       if (found >= 0)
       {
         return;
@@ -259,13 +262,14 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
       {
         return; // a degenerate triangle holds no area; its neighbours do
       }
-      if (arm::orient(a, b, p) * s >= 0 && arm::orient(b, d, p) * s >= 0 &&
-        arm::orient(d, a, p) * s >= 0)
+      const int least = strict ? 1 : 0;
+      if (arm::orient(a, b, p) * s >= least && arm::orient(b, d, p) * s >= least &&
+        arm::orient(d, a, p) * s >= least)
       {
         found = c;
         return;
       }
-      if (tol2 > 0.0)
+      if (tol2 > 0.0 && !strict)
       {
         const double e = std::min({ arm::distToSegment(p, a, b), arm::distToSegment(p, b, d),
           arm::distToSegment(p, d, a) });
@@ -275,7 +279,17 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
           nearest = c;
         }
       }
-    });
+    };
+    if (hint >= 0 && hint < static_cast<vtkIdType>(in.Corners.size() / 3))
+    {
+      strict = true;
+      test(static_cast<std::int32_t>(hint));
+      strict = false;
+    }
+    if (found < 0)
+    {
+      in.Tree2.queryBox(lo, hi, test);
+    }
     const vtkIdType c = found >= 0 ? found : nearest;
     if (c >= 0)
     {

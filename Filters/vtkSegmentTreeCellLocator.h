@@ -55,8 +55,11 @@ public:
   /// Finds the cell holding x as FindCell does and fills `pointIds` with its
   /// points, in the order of `weights`, without filling a vtkGenericCell for
   /// planar triangles (`cell` is scratch space for other cells). Thread safe.
-  vtkIdType FindCellPoints(
-    const double x[3], double tol2, vtkGenericCell* cell, double* weights, vtkIdList* pointIds);
+  /// `hint` (a cell id or -1), for coherent queries such as a probe in a mesh's
+  /// own point order: a planar triangle that holds x is taken before the tree
+  /// is asked, and the previous answer is usually such a cell.
+  vtkIdType FindCellPoints(const double x[3], double tol2, vtkGenericCell* cell, double* weights,
+    vtkIdList* pointIds, vtkIdType hint = -1);
 
   void BuildLocator() override;
   void ForceBuildLocator() override;
@@ -80,7 +83,7 @@ protected:
     ;
 
   vtkIdType Locate(const double x[3], double tol2, vtkGenericCell* cell, int& subId,
-    double pcoords[3], double* weights, bool fillCell);
+    double pcoords[3], double* weights, bool fillCell, vtkIdType hint);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

@@ -262,11 +262,14 @@ int vtkSegmentTreeProbeFilter::RequestData(
       vtkGenericCell* cell = cells.Local();
       vtkIdList* ids = pointIds.Local();
       std::vector<double> weights(std::max(maxCellSize, 8));
+      vtkIdType previous = -1; // consecutive points are usually neighbours
       for (vtkIdType i = begin; i < end; ++i)
       {
         double x[3];
         output->GetPoint(i, x);
-        const vtkIdType c = this->Locator->FindCellPoints(x, tol2, cell, weights.data(), ids);
+        const vtkIdType c =
+          this->Locator->FindCellPoints(x, tol2, cell, weights.data(), ids, previous);
+        previous = c;
         mask->SetValue(i, c >= 0 ? 1 : 0);
         const vtkIdType nIds = c >= 0 ? ids->GetNumberOfIds() : 0;
         const vtkIdType* pointIds = ids->GetPointer(0);

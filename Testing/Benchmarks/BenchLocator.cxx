@@ -463,9 +463,10 @@ void BM_WholeProbe(benchmark::State& state, const std::string& how)
     source->GetPointData()->AddArray(f);
     const auto t0 = Clock::now();
     vtkIdType points = 0;
-    if (how == "SegmentTreeProbe")
+    if (how.rfind("SegmentTreeProbe", 0) == 0)
     {
-      vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, "STDThread", false }, [&]() {
+      const int threads = how == "SegmentTreeProbe" ? 1 : 2;
+      vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false }, [&]() {
         vtkNew<vtkSegmentTreeProbeFilter> probe;
         probe->SetInputData(target);
         probe->SetSourceData(source);
@@ -617,7 +618,7 @@ int main(int argc, char** argv)
     }
   }
   benchmark::RegisterBenchmark("PaperCase", BM_PaperCase)->Iterations(1)->UseManualTime();
-  for (const char* how : { "SegmentTreeProbe", "Static", "CellTree" })
+  for (const char* how : { "SegmentTreeProbe", "SegmentTreeProbe/2t", "Static", "CellTree" })
   {
     benchmark::RegisterBenchmark((std::string("WholeProbe/") + how).c_str(),
       [how](benchmark::State& s) { BM_WholeProbe(s, how); })
