@@ -32,8 +32,8 @@ class SegmentTree
 public:
   /// Ranks per leaf, and list length below which a node scans instead of
   /// holding a subtree of the next axis. Chosen by the benchmark.
-  static constexpr int LeafRanks = 16;
-  static constexpr int ScanCutoff = 32;
+  static constexpr int LeafRanks = 8;
+  static constexpr int ScanCutoff = 16;
 
   /// `boxes` holds 2 * Dim doubles per cell: lo0, hi0, lo1, hi1 (, lo2, hi2).
   /// Every box is grown by `pad` on each side. Boxes with non-finite bounds are
