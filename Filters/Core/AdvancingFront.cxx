@@ -489,7 +489,13 @@ bool Front::tryFace(std::int32_t f)
 
   // Side length of the ideal triangle: the local size, kept within a factor of
   // the base so the triangle stays well shaped.
-  const double h = this->Field(mid);
+  // The size where the new point will go, not only at the base: first guess
+  // the apex from the base's size, then average the two sizes.
+  const double hMid = this->Field(mid);
+  const double guessSide = std::clamp(hMid, 0.6 * len, this->Options.MaxStretch * len);
+  const double guessHeight = std::sqrt(std::max(guessSide * guessSide - 0.25 * len * len, 0.09 * len * len));
+  const double h = this->Field.uniform() ? hMid
+                                          : 0.5 * (hMid + this->Field(mid + guessHeight * normal));
   const double side = std::clamp(h, 0.6 * len, this->Options.MaxStretch * len);
   const double heightScale = level >= 2 ? 0.5 : 1.0;
   const double height =

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 using armtest::circleLoop;
 using armtest::rectLoop;
@@ -25,6 +26,8 @@ void expectGoodMesh(const Shape& shape, const arm::MesherOptions& options, Bars 
 {
   const armtest::Report r = armtest::meshAndCheck(shape, options);
   ASSERT_EQ(r.Validity, "");
+  std::printf("  measured: %zu triangles, min angle %.2f, mean quality %.4f, edges in range %.3f\n",
+    r.Triangles, r.Quality.MinAngle, r.Quality.MeanQuality, r.EdgeFractionInRange);
   EXPECT_LE(r.AngleShortfall, 30.0 - bars.MinAngle)
     << "min angle " << r.Quality.MinAngle << " over " << r.Triangles << " triangles";
   EXPECT_GE(r.Quality.MeanQuality, bars.MeanQuality);
@@ -119,7 +122,7 @@ TEST(Mesher, CombWithThinSlots)
   Shape s;
   s.Loops = { comb };
   s.Sizes = { sizes };
-  expectGoodMesh(s, withSize(0.05), { 25.0, 0.90, 0.85 }); // 26.5 degrees, 0.87 measured
+  expectGoodMesh(s, withSize(0.05), { 27.5, 0.90, 0.91 }); // 28.4 degrees, 0.926 measured
 }
 
 TEST(Mesher, ContractionGradedBySizesAndControlPoints)
@@ -129,7 +132,7 @@ TEST(Mesher, ContractionGradedBySizesAndControlPoints)
   s.Sizes = { { 0.5, 0.3, 0.3, 0.05, 0.4, 0.6 } };
   s.ControlPoints = { { 12, 0.5 }, { 5, 2 } };
   s.ControlSizes = { 0.08, 0.2 };
-  expectGoodMesh(s, withSize(0.5), { 23.0, 0.90, 0.88 }); // 24.6 degrees, 0.89 measured
+  expectGoodMesh(s, withSize(0.5), { 25.5, 0.90, 0.93 }); // 26.7 degrees, 0.945 measured
 }
 
 TEST(Mesher, NacaAirfoilInFarField)
@@ -148,7 +151,7 @@ TEST(Mesher, NacaAirfoilInFarField)
   std::reverse(foil.begin(), foil.end()); // a hole: clockwise
   s.Loops = { rectLoop(-5, -5, 6, 5, false), foil };
   s.Sizes = { { 0.4, 0.4, 0.4, 0.4 }, std::vector<double>(n, 0.002) };
-  expectGoodMesh(s, withSize(0.4), { 21.0, 0.90, 0.84 }); // 22.7 degrees, 0.85 measured
+  expectGoodMesh(s, withSize(0.4), { 22.5, 0.90, 0.91 }); // 23.9 degrees, 0.927 measured
 }
 
 TEST(Mesher, InternalConstraintIsMeshedOnBothSides)

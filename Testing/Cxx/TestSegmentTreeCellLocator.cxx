@@ -123,26 +123,25 @@ void compareWithBruteForce(vtkDataSet* ds, int randomPoints, unsigned seed)
   {
     const std::vector<vtkIdType> expected = bruteForce(ds, q.data());
     const vtkIdType got = locator->FindCell(q.data(), 0.0, cell, subId, pcoords, weights);
+    // VTK's test may put a point exactly on a cell's edge or vertex just
+    // outside it by rounding: a cell within 1e-10 of the point also holds it.
+    auto onCell = [&](vtkIdType c) {
+      vtkNew<vtkGenericCell> check;
+      ds->GetCell(c, check);
+      double closest[3], pc[3], dist2, w[8];
+      int sub;
+      check->EvaluatePosition(q.data(), closest, sub, pc, dist2, w);
+      return dist2 < 1e-20;
+    };
     if (expected.empty())
     {
-      EXPECT_EQ(got, -1) << "at " << q[0] << " " << q[1] << " " << q[2];
+      EXPECT_TRUE(got == -1 || onCell(got)) << "found " << got << " at " << q[0] << " " << q[1] << " " << q[2];
     }
     else
     {
       ++inside;
-      // VTK's test may put a point exactly on a cell's edge or vertex just
-      // outside it by rounding: accept the cell when the point lies within
-      // 1e-10 of it.
-      bool contains = std::find(expected.begin(), expected.end(), got) != expected.end();
-      if (!contains && got >= 0)
-      {
-        vtkNew<vtkGenericCell> check;
-        ds->GetCell(got, check);
-        double closest[3], pc[3], dist2, w[8];
-        int sub;
-        check->EvaluatePosition(q.data(), closest, sub, pc, dist2, w);
-        contains = dist2 < 1e-20;
-      }
+      const bool contains = std::find(expected.begin(), expected.end(), got) != expected.end() ||
+        (got >= 0 && onCell(got));
       EXPECT_TRUE(contains) << "found " << got << " at " << q[0] << " " << q[1] << " " << q[2];
       double sum = 0.0;
       for (vtkIdType k = 0; k < ds->GetCell(got >= 0 ? got : 0)->GetNumberOfPoints(); ++k)
