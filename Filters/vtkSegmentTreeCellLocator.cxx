@@ -28,8 +28,10 @@ struct vtkSegmentTreeCellLocator::Internals
   // Planar data made only of triangles is tested without vtkCell: the corner
   // ids and the points' x, y are cached.
   bool Triangles = false;
+  // Likewise for data made only of tetrahedra: corners and x, y, z.
+  bool Tetrahedra = false;
   std::vector<std::int32_t> Corners;
-  std::vector<double> XY;
+  std::vector<double> XY; // 2 (triangles) or 3 (tetrahedra) coordinates per point
   double PlaneZ = 0.0;
 
   void clear()
@@ -38,6 +40,7 @@ struct vtkSegmentTreeCellLocator::Internals
     this->Tree2.clear();
     this->Tree3.clear();
     this->Triangles = false;
+    this->Tetrahedra = false;
     this->Corners = {};
     this->XY = {};
   }
@@ -154,7 +157,44 @@ void vtkSegmentTreeCellLocator::BuildLocatorInternal()
       }
     }
   }
-  else
+  bool tetrahedra = !planar;
+  for (vtkIdType c = 0; c < nCells && tetrahedra; ++c)
+  {
+    tetrahedra = ds->GetCellType(c) == VTK_TETRA;
+  }
+  if (tetrahedra)
+  {
+    in.Tetrahedra = true;
+    const vtkIdType nPoints = ds->GetNumberOfPoints();
+    in.XY.resize(3 * static_cast<size_t>(nPoints));
+    for (vtkIdType i = 0; i < nPoints; ++i)
+    {
+      ds->GetPoint(i, &in.XY[3 * i]);
+    }
+    in.Corners.resize(4 * static_cast<size_t>(nCells));
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      ds->GetCellPoints(c, ids);
+      double* b = &boxes[6 * c];
+      for (int a = 0; a < 3; ++a)
+      {
+        b[2 * a] = std::numeric_limits<double>::infinity();
+        b[2 * a + 1] = -std::numeric_limits<double>::infinity();
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        const auto id = static_cast<std::int32_t>(ids->GetId(k));
+        in.Corners[4 * c + k] = id;
+        for (int a = 0; a < 3; ++a)
+        {
+          b[2 * a] = std::min(b[2 * a], in.XY[3 * id + a]);
+          b[2 * a + 1] = std::max(b[2 * a + 1], in.XY[3 * id + a]);
+        }
+      }
+    }
+  }
+  else if (!triangles)
   {
     for (vtkIdType c = 0; c < nCells; ++c)
     {
@@ -200,12 +240,13 @@ vtkIdType vtkSegmentTreeCellLocator::FindCellPoints(const double x[3], double to
   {
     pointIds->Reset();
   }
-  else if (this->Impl->Triangles)
+  else if (this->Impl->Triangles || this->Impl->Tetrahedra)
   {
-    pointIds->SetNumberOfIds(3);
-    for (int k = 0; k < 3; ++k)
+    const int n = this->Impl->Triangles ? 3 : 4;
+    pointIds->SetNumberOfIds(n);
+    for (int k = 0; k < n; ++k)
     {
-      pointIds->SetId(k, this->Impl->Corners[3 * c + k]);
+      pointIds->SetId(k, this->Impl->Corners[static_cast<size_t>(n) * c + k]);
     }
   }
   else
@@ -313,6 +354,76 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
       }
     }
     return c;
+  }
+
+  if (in.Tetrahedra)
+  {
+    // Barycentric coordinates from cached corners; a point on a face or edge
+    // (within rounding) is inside. Cells are tried in the tree's order, so the
+    // answer is deterministic.
+    auto corner = [&in](std::int32_t c, int k) { return &in.XY[3 * static_cast<size_t>(in.Corners[4 * c + k])]; };
+    auto det3 = [](const double* u, const double* v, const double* w) {
+      return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+        u[2] * (v[0] * w[1] - v[1] * w[0]);
+    };
+    double lambda[4] = { 0, 0, 0, 0 };
+    in.Tree3.queryBox(lo, hi, [&](std::int32_t c) {
+      if (found >= 0)
+      {
+        return;
+      }
+      const double* a = corner(c, 0);
+      double e[3][3];
+      double q[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* v = corner(c, k + 1);
+        for (int i = 0; i < 3; ++i)
+        {
+          e[k][i] = v[i] - a[i];
+        }
+        q[k] = x[k] - a[k];
+      }
+      const double volume = det3(e[0], e[1], e[2]);
+      if (volume == 0.0)
+      {
+        return; // a flat tetrahedron holds no volume; its neighbours do
+      }
+      const double l1 = det3(q, e[1], e[2]) / volume;
+      const double l2 = det3(e[0], q, e[2]) / volume;
+      const double l3 = det3(e[0], e[1], q) / volume;
+      const double l0 = 1.0 - l1 - l2 - l3;
+      constexpr double slack = -1e-12;
+      if (l0 >= slack && l1 >= slack && l2 >= slack && l3 >= slack)
+      {
+        found = c;
+        lambda[0] = l0;
+        lambda[1] = l1;
+        lambda[2] = l2;
+        lambda[3] = l3;
+      }
+    });
+    if (found >= 0)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        weights[k] = lambda[k];
+      }
+      pcoords[0] = lambda[1];
+      pcoords[1] = lambda[2];
+      pcoords[2] = lambda[3];
+      subId = 0;
+      if (cell && fillCell)
+      {
+        this->DataSet->GetCell(found, cell);
+      }
+      return found;
+    }
+    if (tol2 <= 0.0)
+    {
+      return -1;
+    }
+    // Within the tolerance but in no cell: the general search finds the nearest.
   }
 
   // General cells: the cell's own test.
