@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -73,8 +74,36 @@ struct DataCase
 {
   const char* File;
   double TargetSize;
-  double Area;
+  double Area; // < 0: the largest loop's area minus the others' (holes in one outer loop)
 };
+
+// Shoelace areas of the polyline cells: the largest minus the rest.
+double holesInOuterArea(vtkPolyData* boundary)
+{
+  std::vector<double> areas;
+  vtkCellArray* lines = boundary->GetLines();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (lines->InitTraversal(); lines->GetNextCell(npts, ids);)
+  {
+    double sum = 0.0;
+    for (vtkIdType i = 0; i + 1 < npts; ++i)
+    {
+      double a[3], b[3];
+      boundary->GetPoint(ids[i], a);
+      boundary->GetPoint(ids[i + 1], b);
+      sum += a[0] * b[1] - a[1] * b[0];
+    }
+    areas.push_back(std::fabs(0.5 * sum));
+  }
+  std::sort(areas.begin(), areas.end());
+  double area = areas.back();
+  for (std::size_t i = 0; i + 1 < areas.size(); ++i)
+  {
+    area -= areas[i];
+  }
+  return area;
+}
 
 void PrintTo(const DataCase& c, std::ostream* os)
 {
@@ -97,7 +126,7 @@ TEST_P(DataFiles, MeshesValidlyWithGoodQuality)
   mesher->Update();
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   ASSERT_GT(mesh->GetNumberOfCells(), 0);
-  EXPECT_EQ(checkOutput(boundary, mesh, c.Area), "");
+  EXPECT_EQ(checkOutput(boundary, mesh, c.Area >= 0.0 ? c.Area : holesInOuterArea(boundary)), "");
   vtkDataArray* quality = mesh->GetCellData()->GetArray("Quality");
   ASSERT_NE(quality, nullptr);
   ASSERT_NE(mesh->GetCellData()->GetArray("MinAngle"), nullptr);
@@ -116,7 +145,9 @@ INSTANTIATE_TEST_SUITE_P(AdvancingFrontMesher, DataFiles,
   ::testing::Values(DataCase{ "square.vtp", 0.05, 1.0 },
     DataCase{ "lshape.vtp", 0.04, 1.0 - 0.36 },
     DataCase{ "contraction.vtp", 0.5, 20.0 * 1.0 + 10.0 * 3.0 },
-    DataCase{ "letter.vtp", 0.03, 0.5359 - 0.0934 }, DataCase{ "comb.vtp", 0.05, 0.5 - 4 * 0.04 * 0.4 }),
+    DataCase{ "letter.vtp", 0.03, 0.5359 - 0.0934 }, DataCase{ "comb.vtp", 0.05, 0.5 - 4 * 0.04 * 0.4 },
+    DataCase{ "circle.vtp", 0.05, -1.0 }, DataCase{ "square_holes.vtp", 0.03, -1.0 },
+    DataCase{ "naca0012.vtp", 0.4, -1.0 }),
   [](const ::testing::TestParamInfo<DataCase>& info) {
     std::string name = info.param.File;
     return name.substr(0, name.find('.'));
