@@ -51,6 +51,21 @@ if (ADAPTIVE_REMESHING_PARAVIEW)
     LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
     PLUGINS ${plugins}
     AUTOLOAD ${plugins})
+  # `cmake --install` also copies the plugin into ParaView's own plugin folder
+  # (on Debian /usr/lib/x86_64-linux-gnu/paraview-5.11/plugins), whatever the
+  # install prefix, so the ParaView that was built against finds it there.
+  get_filename_component(_paraview_libdir "${ParaView_DIR}/../.." ABSOLUTE)
+  set(ADAPTIVE_REMESHING_PARAVIEW_PLUGIN_DIR "${_paraview_libdir}/${PARAVIEW_PLUGIN_SUBDIR}"
+    CACHE PATH "ParaView's plugin folder, where cmake --install copies the plugin")
+  # The copy is of the installed files, whose run paths are relative ($ORIGIN).
+  set(_installed_plugin "${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/AdaptiveRemeshing")
+  install(CODE "
+    set(_from \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${_installed_plugin}\")
+    set(_to \"\$ENV{DESTDIR}${ADAPTIVE_REMESHING_PARAVIEW_PLUGIN_DIR}\")
+    if (NOT _from STREQUAL \"\${_to}/AdaptiveRemeshing\")
+      message(STATUS \"Copying the plugin into ParaView's plugin folder: \${_to}\")
+      file(COPY \"\${_from}\" DESTINATION \"\${_to}\" FILES_MATCHING PATTERN \"*.so*\")
+    endif ()")
 else ()
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML)
   vtk_module_scan(
