@@ -20,7 +20,8 @@ add_executable(FilterTests
   Cxx/TestAdvancingFrontMesher.cxx
   Cxx/TestTrianglePolyReader.cxx
   Cxx/TestSegmentTreeCellLocator.cxx
-  Cxx/TestSegmentTreeProbeFilter.cxx)
+  Cxx/TestSegmentTreeProbeFilter.cxx
+  Cxx/SquareMeshes.cxx)
 target_link_libraries(FilterTests PRIVATE AdaptiveRemeshing::Filters MeshChecker VTK::IOXML
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore GTest::gtest_main)
 target_compile_definitions(FilterTests PRIVATE

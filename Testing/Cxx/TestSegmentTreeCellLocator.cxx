@@ -1,4 +1,4 @@
-#include "vtkAdvancingFrontMesher.h"
+#include "SquareMeshes.h"
 #include "vtkSegmentTreeCellLocator.h"
 
 #include "vtkCellArray.h"
@@ -25,43 +25,7 @@ namespace
 {
 vtkSmartPointer<vtkUnstructuredGrid> meshSquare(double size, bool withHole, bool graded)
 {
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> lines;
-  auto loop = [&](std::vector<std::array<double, 2>> corners) {
-    const vtkIdType start = pts->GetNumberOfPoints();
-    std::vector<vtkIdType> ids;
-    for (auto& c : corners)
-    {
-      ids.push_back(pts->InsertNextPoint(c[0], c[1], 0.0));
-    }
-    ids.push_back(start);
-    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  };
-  loop({ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } });
-  if (withHole)
-  {
-    loop({ { 0.4, 0.4 }, { 0.4, 0.6 }, { 0.6, 0.6 }, { 0.6, 0.4 } });
-  }
-  vtkNew<vtkPolyData> boundary;
-  boundary->SetPoints(pts);
-  boundary->SetLines(lines);
-  vtkNew<vtkAdvancingFrontMesher> mesher;
-  mesher->SetInputData(boundary);
-  mesher->SetTargetSize(size);
-  if (graded)
-  {
-    vtkNew<vtkPoints> cp;
-    cp->InsertNextPoint(0.1, 0.1, 0);
-    vtkNew<vtkDoubleArray> cs;
-    cs->SetName("MeshSize");
-    cs->InsertNextValue(size / 100.0);
-    vtkNew<vtkPolyData> controls;
-    controls->SetPoints(cp);
-    controls->GetPointData()->AddArray(cs);
-    mesher->SetInputData(1, controls);
-  }
-  mesher->Update();
-  return mesher->GetOutput();
+  return armtest::meshUnitSquare(size, withHole, graded ? size / 100.0 : 0.0, 0.1, 0.1);
 }
 
 // The reference: every cell asked with VTK's own EvaluatePosition.

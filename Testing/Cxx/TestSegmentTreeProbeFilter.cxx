@@ -1,5 +1,5 @@
 #include "ErrorCatcher.h"
-#include "vtkAdvancingFrontMesher.h"
+#include "SquareMeshes.h"
 #include "vtkSegmentTreeProbeFilter.h"
 
 #include "vtkCellArray.h"
@@ -25,40 +25,7 @@ namespace
 {
 vtkSmartPointer<vtkUnstructuredGrid> mesh(double size, bool hole, double controlSize)
 {
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> lines;
-  auto loop = [&](std::vector<std::array<double, 2>> corners) {
-    const vtkIdType start = pts->GetNumberOfPoints();
-    std::vector<vtkIdType> ids;
-    for (auto& c : corners)
-    {
-      ids.push_back(pts->InsertNextPoint(c[0], c[1], 0.0));
-    }
-    ids.push_back(start);
-    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  };
-  loop({ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } });
-  if (hole)
-  {
-    loop({ { 0.4, 0.4 }, { 0.4, 0.6 }, { 0.6, 0.6 }, { 0.6, 0.4 } });
-  }
-  vtkNew<vtkPolyData> boundary;
-  boundary->SetPoints(pts);
-  boundary->SetLines(lines);
-  vtkNew<vtkAdvancingFrontMesher> mesher;
-  mesher->SetInputData(boundary);
-  mesher->SetTargetSize(size);
-  vtkNew<vtkPoints> cp;
-  cp->InsertNextPoint(0.8, 0.2, 0);
-  vtkNew<vtkDoubleArray> cs;
-  cs->SetName("MeshSize");
-  cs->InsertNextValue(controlSize);
-  vtkNew<vtkPolyData> controls;
-  controls->SetPoints(cp);
-  controls->GetPointData()->AddArray(cs);
-  mesher->SetInputData(1, controls);
-  mesher->Update();
-  return mesher->GetOutput();
+  return armtest::meshUnitSquare(size, hole, controlSize, 0.8, 0.2);
 }
 
 double linear(const double x[3])
