@@ -55,7 +55,7 @@ public:
 
   ///@{
   /// Largest ratio between the sizes of neighbouring elements. Default 1.25.
-  vtkSetClampMacro(Gradation, double, 1.01, 10.0);
+  vtkSetClampMacro(Gradation, double, 1.001, 10.0);
   vtkGetMacro(Gradation, double);
   ///@}
 

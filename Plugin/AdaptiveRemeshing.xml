@@ -71,7 +71,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Gradation" command="SetGradation"
                             number_of_elements="1" default_values="1.25">
-        <DoubleRangeDomain name="range" min="1.01" max="10"/>
+        <DoubleRangeDomain name="range" min="1.001" max="10"/>
         <Documentation>
           Largest ratio between the sizes of neighbouring elements: sizes grow
           away from small boundary sizes and control points by at most this

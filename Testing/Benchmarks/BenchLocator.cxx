@@ -88,9 +88,10 @@ vtkSmartPointer<vtkUnstructuredGrid> gridTriangles(int n, const std::function<vo
   return grid;
 }
 
-// The project's mesher on the unit square: size h, refined toward (0.3, 0.3)
-// down to h / ratio when ratio > 1.
-vtkSmartPointer<vtkUnstructuredGrid> frontMesh(double h, double ratio)
+// The project's mesher on the unit square: size h, refined toward (cx, cy)
+// down to h / ratio when ratio > 1, sizes growing by `gradation`.
+vtkSmartPointer<vtkUnstructuredGrid> frontMesh(
+  double h, double ratio, double gradation = 1.25, double cx = 0.3, double cy = 0.3)
 {
   vtkNew<vtkPoints> pts;
   pts->InsertNextPoint(0, 0, 0);
@@ -106,11 +107,12 @@ vtkSmartPointer<vtkUnstructuredGrid> frontMesh(double h, double ratio)
   vtkNew<vtkAdvancingFrontMesher> mesher;
   mesher->SetInputData(boundary);
   mesher->SetTargetSize(h);
+  mesher->SetGradation(gradation);
   mesher->SetOptimizationPasses(0);
   if (ratio > 1.0)
   {
     vtkNew<vtkPoints> cp;
-    cp->InsertNextPoint(0.3, 0.3, 0);
+    cp->InsertNextPoint(cx, cy, 0);
     vtkNew<vtkDoubleArray> cs;
     cs->SetName("MeshSize");
     cs->InsertNextValue(h / ratio);
@@ -516,6 +518,14 @@ std::vector<MeshCase> meshCases()
     [](vtkDataSet* ds) {
       auto second = frontMesh(0.0014, 1000.0);
       g_meshCache["graded_second"] = second;
+      return standardQueries(ds, 50000, second);
+    } });
+  // Graded everywhere, as adaptive FEM grades toward a corner singularity:
+  // h grows from 5e-6 at (0, 0) in proportion to the distance (gradation
+  // 1.005) up to 5e-3, a ratio of 1000 across the whole square.
+  cases.push_back({ "graded h~r", []() { return frontMesh(0.005, 1000.0, 1.005, 0.0, 0.0); },
+    [](vtkDataSet* ds) {
+      auto second = frontMesh(0.0045, 1000.0, 1.005, 0.0, 0.0);
       return standardQueries(ds, 50000, second);
     } });
   cases.push_back({ "x^4 y^4", []() {
