@@ -28,6 +28,7 @@ struct vtkSegmentTreeCellLocator::Internals
   // Planar data made only of triangles is tested without vtkCell: the corner
   // ids and the points' x, y are cached.
   bool Triangles = false;
+  std::vector<signed char> Orientation; // of each triangle: +1, -1, 0 (degenerate)
   // Likewise for data made only of tetrahedra: corners and x, y, z.
   bool Tetrahedra = false;
   std::vector<std::int32_t> Corners;
@@ -41,6 +42,7 @@ struct vtkSegmentTreeCellLocator::Internals
     this->Tree3.clear();
     this->Triangles = false;
     this->Tetrahedra = false;
+    this->Orientation = {};
     this->Corners = {};
     this->XY = {};
   }
@@ -66,6 +68,7 @@ int vtkSegmentTreeCellLocator::GetDimension() const
 size_t vtkSegmentTreeCellLocator::GetMemoryBytes() const
 {
   return this->Impl->Tree2.memoryBytes() + this->Impl->Tree3.memoryBytes() +
+    this->Impl->Orientation.capacity() +
     this->Impl->Corners.capacity() * sizeof(std::int32_t) +
     this->Impl->XY.capacity() * sizeof(double);
 }
@@ -155,6 +158,15 @@ void vtkSegmentTreeCellLocator::BuildLocatorInternal()
         b[2] = std::min(b[2], in.XY[2 * id + 1]);
         b[3] = std::max(b[3], in.XY[2 * id + 1]);
       }
+    }
+    in.Orientation.resize(static_cast<size_t>(nCells));
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      auto at = [&](int k) {
+        const std::int32_t id = in.Corners[3 * c + k];
+        return arm::Vec2{ in.XY[2 * id], in.XY[2 * id + 1] };
+      };
+      in.Orientation[c] = static_cast<signed char>(arm::orient(at(0), at(1), at(2)));
     }
   }
   bool tetrahedra = !planar;
@@ -295,14 +307,14 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
       {
         return;
       }
-      const arm::Vec2 a = corner(c, 0);
-      const arm::Vec2 b = corner(c, 1);
-      const arm::Vec2 d = corner(c, 2);
-      const int s = arm::orient(a, b, d);
+      const int s = in.Orientation[c];
       if (s == 0)
       {
         return; // a degenerate triangle holds no area; its neighbours do
       }
+      const arm::Vec2 a = corner(c, 0);
+      const arm::Vec2 b = corner(c, 1);
+      const arm::Vec2 d = corner(c, 2);
       const int least = strict ? 1 : 0;
       if (arm::orient(a, b, p) * s >= least && arm::orient(b, d, p) * s >= least &&
         arm::orient(d, a, p) * s >= least)

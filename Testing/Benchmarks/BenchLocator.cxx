@@ -358,7 +358,7 @@ void BM_PaperCase(benchmark::State& state)
     // The 4:1 contraction meshed to about 800 triangles.
     vtkNew<vtkPoints> pts;
     const double xy[6][2] = { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } };
-    const double sizes[6] = { 0.72, 0.44, 0.44, 0.064, 0.56, 0.8 };
+    const double sizes[6] = { 0.62, 0.376, 0.376, 0.0545, 0.48, 0.686 };
     vtkNew<vtkDoubleArray> h;
     h->SetName("MeshSize");
     for (int i = 0; i < 6; ++i)
@@ -384,15 +384,17 @@ void BM_PaperCase(benchmark::State& state)
     locator->SetDataSet(mesh);
     locator->BuildLocator();
     const double build = seconds(t0);
+    // Both searches only find the cell (and its points): FindCellPoints, not
+    // FindCell, which would also copy the cell into a vtkGenericCell.
     vtkNew<vtkGenericCell> cell;
-    double pcoords[3], weights[3];
-    int subId;
+    vtkNew<vtkIdList> cellPoints;
+    double weights[3];
     vtkIdType treeHits = 0;
     const auto t1 = Clock::now();
     for (const auto& q : queries)
     {
-      double x[3] = { q[0], q[1], q[2] };
-      treeHits += locator->FindCell(x, 0.0, cell, subId, pcoords, weights) >= 0;
+      const double x[3] = { q[0], q[1], q[2] };
+      treeHits += locator->FindCellPoints(x, 0.0, cell, weights, cellPoints) >= 0;
     }
     const double tree = seconds(t1);
 
