@@ -29,6 +29,9 @@ struct vtkSegmentTreeCellLocator::Internals
   // ids and the points' x, y are cached.
   bool Triangles = false;
   std::vector<signed char> Orientation; // of each triangle: +1, -1, 0 (degenerate)
+  // Triangle across each edge k (corner k to k + 1), -1 on the boundary; built
+  // on request for walks from a hint.
+  std::vector<std::int32_t> Neighbors;
   // Likewise for data made only of tetrahedra: corners and x, y, z.
   bool Tetrahedra = false;
   std::vector<std::int32_t> Corners;
@@ -43,6 +46,7 @@ struct vtkSegmentTreeCellLocator::Internals
     this->Triangles = false;
     this->Tetrahedra = false;
     this->Orientation = {};
+    this->Neighbors = {};
     this->Corners = {};
     this->XY = {};
   }
@@ -68,7 +72,7 @@ int vtkSegmentTreeCellLocator::GetDimension() const
 size_t vtkSegmentTreeCellLocator::GetMemoryBytes() const
 {
   return this->Impl->Tree2.memoryBytes() + this->Impl->Tree3.memoryBytes() +
-    this->Impl->Orientation.capacity() +
+    this->Impl->Orientation.capacity() + this->Impl->Neighbors.capacity() * sizeof(std::int32_t) +
     this->Impl->Corners.capacity() * sizeof(std::int32_t) +
     this->Impl->XY.capacity() * sizeof(double);
 }
@@ -242,6 +246,55 @@ vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGener
   return this->Locate(x, tol2, cell, subId, pcoords, weights, true, -1);
 }
 
+void vtkSegmentTreeCellLocator::BuildWalkingHints()
+{
+  Internals& in = *this->Impl;
+  if (!in.Triangles || !in.Neighbors.empty())
+  {
+    return;
+  }
+  const auto nCells = static_cast<std::int32_t>(in.Corners.size() / 3);
+  const auto nPoints = static_cast<std::int32_t>(in.XY.size() / 2);
+  // Node -> incident triangles, then for each edge the other triangle on it.
+  std::vector<std::int32_t> start(static_cast<size_t>(nPoints) + 1, 0);
+  for (std::int32_t id : in.Corners)
+  {
+    ++start[id + 1];
+  }
+  for (std::int32_t v = 0; v < nPoints; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+  std::vector<std::int32_t> incident(in.Corners.size());
+  for (std::int32_t c = 0; c < nCells; ++c)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      incident[fill[in.Corners[3 * c + k]]++] = c;
+    }
+  }
+  in.Neighbors.assign(in.Corners.size(), -1);
+  for (std::int32_t c = 0; c < nCells; ++c)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = in.Corners[3 * c + k];
+      const std::int32_t b = in.Corners[3 * c + (k + 1) % 3];
+      for (std::int32_t j = start[a]; j < start[a + 1]; ++j)
+      {
+        const std::int32_t u = incident[j];
+        if (u != c &&
+          (in.Corners[3 * u] == b || in.Corners[3 * u + 1] == b || in.Corners[3 * u + 2] == b))
+        {
+          in.Neighbors[3 * c + k] = u;
+          break;
+        }
+      }
+    }
+  }
+}
+
 vtkIdType vtkSegmentTreeCellLocator::FindCellPoints(const double x[3], double tol2,
   vtkGenericCell* cell, double* weights, vtkIdList* pointIds, vtkIdType hint)
 {
@@ -335,8 +388,29 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
     };
     if (hint >= 0 && hint < static_cast<vtkIdType>(in.Corners.size() / 3))
     {
+      // Walk from the hint toward p, across the edge that p lies beyond, for a
+      // few steps; a triangle that holds p strictly inside is the only one that
+      // holds it, so the answer is the tree's whatever the path.
+      std::int32_t c = static_cast<std::int32_t>(hint);
       strict = true;
-      test(static_cast<std::int32_t>(hint));
+      const int steps = in.Neighbors.empty() ? 1 : 12;
+      for (int step = 0; step < steps && c >= 0 && found < 0; ++step)
+      {
+        test(c);
+        if (found >= 0 || in.Neighbors.empty() || in.Orientation[c] == 0)
+        {
+          break;
+        }
+        int beyond = -1;
+        for (int k = 0; k < 3 && beyond < 0; ++k)
+        {
+          if (arm::orient(corner(c, k), corner(c, (k + 1) % 3), p) * in.Orientation[c] < 0)
+          {
+            beyond = k;
+          }
+        }
+        c = beyond < 0 ? -1 : in.Neighbors[3 * static_cast<size_t>(c) + beyond];
+      }
       strict = false;
     }
     if (found < 0)

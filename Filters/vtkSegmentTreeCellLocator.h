@@ -52,12 +52,18 @@ public:
 
   void FindCellsWithinBounds(double* bbox, vtkIdList* cells) override;
 
+  /// For planar triangles: the neighbours across each edge, so that
+  /// FindCellPoints walks from its hint toward the point before it asks the
+  /// tree. Costs 12 bytes per cell; FreeSearchStructure drops them.
+  void BuildWalkingHints();
+
   /// Finds the cell holding x as FindCell does and fills `pointIds` with its
   /// points, in the order of `weights`, without filling a vtkGenericCell for
   /// planar triangles (`cell` is scratch space for other cells). Thread safe.
   /// `hint` (a cell id or -1), for coherent queries such as a probe in a mesh's
-  /// own point order: a planar triangle that holds x is taken before the tree
-  /// is asked, and the previous answer is usually such a cell.
+  /// own point order: for planar triangles the hint, or with BuildWalkingHints
+  /// a short walk from it, is tried before the tree; a triangle found that way
+  /// holds x strictly inside, so the answer is the one the tree would give.
   vtkIdType FindCellPoints(const double x[3], double tol2, vtkGenericCell* cell, double* weights,
     vtkIdList* pointIds, vtkIdType hint = -1);
 

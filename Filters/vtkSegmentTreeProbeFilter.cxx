@@ -197,6 +197,7 @@ int vtkSegmentTreeProbeFilter::RequestData(
   output->CopyStructure(input);
   this->Locator->SetDataSet(source);
   this->Locator->BuildLocator();
+  this->Locator->BuildWalkingHints();
   double bounds[6];
   source->GetBounds(bounds);
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
