@@ -16,6 +16,21 @@ add_executable(CoreTests
 target_link_libraries(CoreTests PRIVATE AdaptiveRemeshingCore MeshChecker GTest::gtest_main)
 gtest_discover_tests(CoreTests DISCOVERY_MODE PRE_TEST)
 
+# The random test again on a Core built with ARM_FRONT_CHECKS: after every
+# triangle the front's area plus the mesh's must equal the domain's and no
+# front point may lie inside the new triangle (quadratic cost: fewer cases).
+set(checked_core_sources)
+foreach (source IN LISTS ADAPTIVE_REMESHING_CORE_SOURCES)
+  list(APPEND checked_core_sources "${PROJECT_SOURCE_DIR}/${source}")
+endforeach ()
+add_executable(CoreInvariantTests Cxx/TestMesherRandom.cxx Cxx/MeshChecker.cxx
+  Cxx/MesherCases.cxx ${checked_core_sources})
+target_include_directories(CoreInvariantTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+target_compile_definitions(CoreInvariantTests PRIVATE ARM_FRONT_CHECKS ARM_RANDOM_CASES=150)
+target_link_libraries(CoreInvariantTests PRIVATE GTest::gtest_main)
+add_test(NAME CoreInvariants.RandomPolygons COMMAND CoreInvariantTests)
+
 add_executable(FilterTests
   Cxx/TestAdvancingFrontMesher.cxx
   Cxx/TestTrianglePolyReader.cxx

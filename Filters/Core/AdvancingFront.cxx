@@ -70,25 +70,6 @@ private:
     }
     // The newest triangle must not overlap any front face or contain a front point.
     const auto& t = this->Triangles.back();
-    if (std::getenv("ARM_BOX"))
-    {
-      const double box = std::atof(std::getenv("ARM_BOX"));
-      for (auto v : t)
-      {
-        if (std::fabs(this->Points[v].x) > box || std::fabs(this->Points[v].y) > box)
-        {
-          FILE* dump = std::fopen("/tmp/tris.txt", "w");
-          for (const auto& u : this->Triangles)
-          {
-            std::fprintf(dump, "%.17g %.17g %.17g %.17g %.17g %.17g\n", this->Points[u[0]].x, this->Points[u[0]].y, this->Points[u[1]].x, this->Points[u[1]].y, this->Points[u[2]].x, this->Points[u[2]].y);
-          }
-          std::fclose(dump);
-          std::fprintf(stderr, "triangle %zu leaves the box: (%.17g %.17g) (%.17g %.17g) (%.17g %.17g) from face %d level %d\n", this->Triangles.size() - 1,
-            this->Points[t[0]].x, this->Points[t[0]].y, this->Points[t[1]].x, this->Points[t[1]].y, this->Points[t[2]].x, this->Points[t[2]].y, f, this->Faces[f].Level);
-          std::abort();
-        }
-      }
-    }
     for (const Face& face : this->Faces)
     {
       if (!face.Active)
@@ -648,13 +629,6 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     if (static_cast<std::int64_t>(this->Triangles.size()) >= maxTriangles)
     {
       std::ostringstream msg;
-#ifdef ARM_FRONT_CHECKS
-      for (std::size_t k = this->Triangles.size() - 12; k < this->Triangles.size(); ++k)
-      {
-        const auto& t = this->Triangles[k];
-        std::fprintf(stderr, "tri %zu: (%g %g) (%g %g) (%g %g)\n", k, this->Points[t[0]].x, this->Points[t[0]].y, this->Points[t[1]].x, this->Points[t[1]].y, this->Points[t[2]].x, this->Points[t[2]].y);
-      }
-#endif
       msg << "the front did not close within " << maxTriangles
           << " triangles; the size field may be too fine for the domain";
       result.Error = msg.str();

@@ -79,7 +79,10 @@ TEST(MesherRandom, RandomPolygonsWithHolesAreValid)
   const unsigned base = 20261213;
   int failures = 0;
   const char* only = std::getenv("ARM_SEED"); // re-run one case: ARM_SEED=<seed>
-  for (unsigned k = 0; k < 300 && failures < 5; ++k)
+#ifndef ARM_RANDOM_CASES
+#define ARM_RANDOM_CASES 300
+#endif
+  for (unsigned k = 0; k < ARM_RANDOM_CASES && failures < 5; ++k)
   {
     const unsigned seed = only ? static_cast<unsigned>(std::atoi(only)) : base + k;
     if (only && k > 0)
