@@ -33,10 +33,12 @@ class Optimizer
 {
 public:
   Optimizer(std::vector<Vec2>& points, std::vector<std::array<std::int32_t, 3>>& triangles,
-    const std::vector<char>& fixedNodes, const std::vector<std::array<std::int32_t, 2>>& fixedEdges)
+    const std::vector<char>& fixedNodes, const std::vector<std::array<std::int32_t, 2>>& fixedEdges,
+    const std::vector<Vec2>& slide)
     : P(points)
     , T(triangles)
     , FixedNodes(fixedNodes)
+    , Slide(slide)
   {
     std::unordered_set<std::uint64_t> fixedSet;
     for (const auto& e : fixedEdges)
@@ -96,6 +98,7 @@ private:
   std::vector<Vec2>& P;
   std::vector<std::array<std::int32_t, 3>>& T;
   const std::vector<char>& FixedNodes;
+  const std::vector<Vec2>& Slide;
   std::vector<std::int32_t> Across;
   std::vector<char> Fixed;
   std::vector<std::int32_t> Start;    // node -> incident triangles (rows)
@@ -203,7 +206,9 @@ std::int64_t Optimizer::smoothPass()
   const auto n = static_cast<std::int32_t>(this->P.size());
   for (std::int32_t v = 0; v < n; ++v)
   {
-    if (this->FixedNodes[v] || this->Start[v] == this->Start[v + 1])
+    const bool slides = this->FixedNodes[v] && static_cast<std::size_t>(v) < this->Slide.size() &&
+      (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
+    if ((this->FixedNodes[v] && !slides) || this->Start[v] == this->Start[v + 1])
     {
       continue;
     }
@@ -224,7 +229,13 @@ std::int64_t Optimizer::smoothPass()
       worst = std::min(worst, this->quality(this->Incident[j]));
     }
     const Vec2 old = this->P[v];
-    const Vec2 target = (1.0 / count) * sum;
+    Vec2 target = (1.0 / count) * sum;
+    if (slides)
+    {
+      // Along its input edge only: the boundary stays where it was.
+      const Vec2 d = this->Slide[v];
+      target = old + dot(target - old, d) * d;
+    }
     // Try the centroid of the neighbours, then half way to it.
     for (double w : { 1.0, 0.5 })
     {
@@ -254,9 +265,10 @@ std::int64_t Optimizer::smoothPass()
 
 OptimizeStats optimizeMesh(std::vector<Vec2>& points,
   std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<char>& fixedNodes,
-  const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes)
+  const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes,
+  const std::vector<Vec2>& slide)
 {
-  Optimizer optimizer(points, triangles, fixedNodes, fixedEdges);
+  Optimizer optimizer(points, triangles, fixedNodes, fixedEdges, slide);
   OptimizeStats stats;
   for (int pass = 0; pass < passes; ++pass)
   {

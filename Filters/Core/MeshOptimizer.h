@@ -20,12 +20,15 @@ struct OptimizeStats
   std::int64_t Moves = 0;
 };
 
-/// `fixedNodes` marks nodes that must not move (boundary nodes); `fixedEdges`
-/// lists edges that must not be flipped (boundary and constraint edges).
+/// `fixedNodes` marks nodes that must not move off the boundary (boundary
+/// nodes); `fixedEdges` lists edges that must not be flipped (boundary and
+/// constraint edges). A fixed node with a non-zero `slide` direction (a node
+/// that splits a straight input edge) may move along that direction.
 /// Triangles stay counter-clockwise; every accepted change is checked with the
 /// exact orientation test. At most `passes` rounds of flips and moves.
 OptimizeStats optimizeMesh(std::vector<Vec2>& points,
   std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<char>& fixedNodes,
-  const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes);
+  const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes,
+  const std::vector<Vec2>& slide = {});
 
 } // namespace arm

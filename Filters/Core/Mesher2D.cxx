@@ -541,7 +541,19 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   {
     std::vector<char> fixedNodes(result.Points.size(), 0);
     std::fill(fixedNodes.begin(), fixedNodes.begin() + static_cast<std::ptrdiff_t>(boundaryNodes), 1);
-    optimizeMesh(result.Points, result.Triangles, fixedNodes, faces, options.OptimizePasses);
+    // Nodes that split an input edge may slide along it; input vertices stay.
+    std::vector<Vec2> slide(boundaryNodes, Vec2{ 0.0, 0.0 });
+    for (std::size_t k = 0; k < segs.size(); ++k)
+    {
+      const Vec2 d = pts[segs[k].V] - pts[segs[k].U];
+      const double len = norm(d);
+      for (std::size_t i = 1; i + 1 < chains[k].size(); ++i)
+      {
+        slide[chains[k][i]] = (1.0 / len) * d;
+      }
+    }
+    optimizeMesh(
+      result.Points, result.Triangles, fixedNodes, faces, options.OptimizePasses, slide);
   }
   result.Ok = true;
   return result;

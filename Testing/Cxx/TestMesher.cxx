@@ -132,7 +132,7 @@ TEST(Mesher, ContractionGradedBySizesAndControlPoints)
   s.Sizes = { { 0.5, 0.3, 0.3, 0.05, 0.4, 0.6 } };
   s.ControlPoints = { { 12, 0.5 }, { 5, 2 } };
   s.ControlSizes = { 0.08, 0.2 };
-  expectGoodMesh(s, withSize(0.5), { 25.5, 0.90, 0.93 }); // 26.7 degrees, 0.945 measured
+  expectGoodMesh(s, withSize(0.5), { 25.5, 0.90, 0.93 }); // 27.0 degrees, 0.943 measured
 }
 
 TEST(Mesher, NacaAirfoilInFarField)
