@@ -29,6 +29,7 @@ set(ADAPTIVE_REMESHING_CORE_SOURCES
   Filters/Core/Mesher2D.cxx
   Filters/Core/MeshOptimizer.cxx
   Filters/Core/SegmentTree.cxx
+  Filters/Core/SimplexLocator.cxx
   Filters/Core/SizeField.cxx)
 add_library(AdaptiveRemeshingCore STATIC ${ADAPTIVE_REMESHING_CORE_SOURCES})
 target_include_directories(AdaptiveRemeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core")

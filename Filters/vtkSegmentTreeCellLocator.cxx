@@ -2,6 +2,7 @@
 
 #include "Core/Geometry.h"
 #include "Core/SegmentTree.h"
+#include "Core/SimplexLocator.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
@@ -23,32 +24,29 @@ vtkStandardNewMacro(vtkSegmentTreeCellLocator);
 struct vtkSegmentTreeCellLocator::Internals
 {
   int Dim = 0; // 0: nothing built; 2: planar; 3: volumetric
+  // Planar triangles and tetrahedra go to the Core's simplex locators, which
+  // test on cached coordinates; other cells to a plain tree and vtkCell.
+  enum class Kind
+  {
+    None,
+    Triangles,
+    Tetrahedra,
+    General
+  } Mode = Kind::None;
+  arm::TriangleLocator Triangles;
+  arm::TetrahedronLocator Tetrahedra;
   arm::SegmentTree<2> Tree2;
   arm::SegmentTree<3> Tree3;
-  // Planar data made only of triangles is tested without vtkCell: the corner
-  // ids and the points' x, y are cached.
-  bool Triangles = false;
-  std::vector<signed char> Orientation; // of each triangle: +1, -1, 0 (degenerate)
-  // Triangle across each edge k (corner k to k + 1), -1 on the boundary; built
-  // on request for walks from a hint.
-  std::vector<std::int32_t> Neighbors;
-  // Likewise for data made only of tetrahedra: corners and x, y, z.
-  bool Tetrahedra = false;
-  std::vector<std::int32_t> Corners;
-  std::vector<double> XY; // 2 (triangles) or 3 (tetrahedra) coordinates per point
   double PlaneZ = 0.0;
 
   void clear()
   {
     this->Dim = 0;
+    this->Mode = Kind::None;
+    this->Triangles.clear();
+    this->Tetrahedra.clear();
     this->Tree2.clear();
     this->Tree3.clear();
-    this->Triangles = false;
-    this->Tetrahedra = false;
-    this->Orientation = {};
-    this->Neighbors = {};
-    this->Corners = {};
-    this->XY = {};
   }
 };
 
@@ -71,10 +69,8 @@ int vtkSegmentTreeCellLocator::GetDimension() const
 
 size_t vtkSegmentTreeCellLocator::GetMemoryBytes() const
 {
-  return this->Impl->Tree2.memoryBytes() + this->Impl->Tree3.memoryBytes() +
-    this->Impl->Orientation.capacity() + this->Impl->Neighbors.capacity() * sizeof(std::int32_t) +
-    this->Impl->Corners.capacity() * sizeof(std::int32_t) +
-    this->Impl->XY.capacity() * sizeof(double);
+  return this->Impl->Triangles.memoryBytes() + this->Impl->Tetrahedra.memoryBytes() +
+    this->Impl->Tree2.memoryBytes() + this->Impl->Tree3.memoryBytes();
 }
 
 void vtkSegmentTreeCellLocator::BuildLocator()
@@ -125,101 +121,63 @@ void vtkSegmentTreeCellLocator::BuildLocatorInternal()
   // inside its box whatever the rounding of the box to floats.
   const double pad = 1e-12 * diagonal;
 
-  // The triangle fast path: every cell a VTK_TRIANGLE of planar data.
+  // Planar triangles or tetrahedra only: corner ids and coordinates to Core.
   bool triangles = planar;
-  for (vtkIdType c = 0; c < nCells && triangles; ++c)
+  bool tetrahedra = !planar;
+  for (vtkIdType c = 0; c < nCells && (triangles || tetrahedra); ++c)
   {
-    triangles = ds->GetCellType(c) == VTK_TRIANGLE;
+    const int type = ds->GetCellType(c);
+    triangles = triangles && type == VTK_TRIANGLE;
+    tetrahedra = tetrahedra && type == VTK_TETRA;
   }
-  const int dim = in.Dim;
-  std::vector<double> boxes(2 * static_cast<size_t>(dim) * nCells);
-  if (triangles)
+  const vtkIdType nPoints = ds->GetNumberOfPoints();
+  if (triangles || tetrahedra)
   {
-    in.Triangles = true;
-    const vtkIdType nPoints = ds->GetNumberOfPoints();
-    in.XY.resize(2 * static_cast<size_t>(nPoints));
+    const int per = triangles ? 3 : 4;
+    const int coords = triangles ? 2 : 3;
+    std::vector<double> xyz(static_cast<size_t>(coords) * nPoints);
     for (vtkIdType i = 0; i < nPoints; ++i)
     {
       double p[3];
       ds->GetPoint(i, p);
-      in.XY[2 * i] = p[0];
-      in.XY[2 * i + 1] = p[1];
+      for (int a = 0; a < coords; ++a)
+      {
+        xyz[coords * i + a] = p[a];
+      }
     }
-    in.Corners.resize(3 * static_cast<size_t>(nCells));
+    std::vector<std::int32_t> corners(static_cast<size_t>(per) * nCells);
     vtkNew<vtkIdList> ids;
     for (vtkIdType c = 0; c < nCells; ++c)
     {
       ds->GetCellPoints(c, ids);
-      double* b = &boxes[4 * c];
-      b[0] = b[2] = std::numeric_limits<double>::infinity();
-      b[1] = b[3] = -std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 3; ++k)
+      for (int k = 0; k < per; ++k)
       {
-        const auto id = static_cast<std::int32_t>(ids->GetId(k));
-        in.Corners[3 * c + k] = id;
-        b[0] = std::min(b[0], in.XY[2 * id]);
-        b[1] = std::max(b[1], in.XY[2 * id]);
-        b[2] = std::min(b[2], in.XY[2 * id + 1]);
-        b[3] = std::max(b[3], in.XY[2 * id + 1]);
+        corners[per * c + k] = static_cast<std::int32_t>(ids->GetId(k));
       }
     }
-    in.Orientation.resize(static_cast<size_t>(nCells));
-    for (vtkIdType c = 0; c < nCells; ++c)
+    if (triangles)
     {
-      auto at = [&](int k) {
-        const std::int32_t id = in.Corners[3 * c + k];
-        return arm::Vec2{ in.XY[2 * id], in.XY[2 * id + 1] };
-      };
-      in.Orientation[c] = static_cast<signed char>(arm::orient(at(0), at(1), at(2)));
+      in.Mode = Internals::Kind::Triangles;
+      in.Triangles.build(std::move(xyz), std::move(corners), pad);
     }
+    else
+    {
+      in.Mode = Internals::Kind::Tetrahedra;
+      in.Tetrahedra.build(std::move(xyz), std::move(corners), pad);
+    }
+    this->StructureTime.Modified();
+    return;
   }
-  bool tetrahedra = !planar;
-  for (vtkIdType c = 0; c < nCells && tetrahedra; ++c)
+  in.Mode = Internals::Kind::General;
+  const int dim = in.Dim;
+  std::vector<double> boxes(2 * static_cast<size_t>(dim) * nCells);
+  for (vtkIdType c = 0; c < nCells; ++c)
   {
-    tetrahedra = ds->GetCellType(c) == VTK_TETRA;
-  }
-  if (tetrahedra)
-  {
-    in.Tetrahedra = true;
-    const vtkIdType nPoints = ds->GetNumberOfPoints();
-    in.XY.resize(3 * static_cast<size_t>(nPoints));
-    for (vtkIdType i = 0; i < nPoints; ++i)
+    double b[6];
+    ds->GetCellBounds(c, b);
+    for (int k = 0; k < 2 * dim; ++k)
     {
-      ds->GetPoint(i, &in.XY[3 * i]);
-    }
-    in.Corners.resize(4 * static_cast<size_t>(nCells));
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < nCells; ++c)
-    {
-      ds->GetCellPoints(c, ids);
-      double* b = &boxes[6 * c];
-      for (int a = 0; a < 3; ++a)
-      {
-        b[2 * a] = std::numeric_limits<double>::infinity();
-        b[2 * a + 1] = -std::numeric_limits<double>::infinity();
-      }
-      for (int k = 0; k < 4; ++k)
-      {
-        const auto id = static_cast<std::int32_t>(ids->GetId(k));
-        in.Corners[4 * c + k] = id;
-        for (int a = 0; a < 3; ++a)
-        {
-          b[2 * a] = std::min(b[2 * a], in.XY[3 * id + a]);
-          b[2 * a + 1] = std::max(b[2 * a + 1], in.XY[3 * id + a]);
-        }
-      }
-    }
-  }
-  else if (!triangles)
-  {
-    for (vtkIdType c = 0; c < nCells; ++c)
-    {
-      double b[6];
-      ds->GetCellBounds(c, b);
-      for (int k = 0; k < 2 * dim; ++k)
-      {
-        boxes[2 * dim * c + k] = b[k];
-      }
+      boxes[2 * dim * c + k] = b[k];
     }
   }
   if (dim == 2)
@@ -248,50 +206,9 @@ vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGener
 
 void vtkSegmentTreeCellLocator::BuildWalkingHints()
 {
-  Internals& in = *this->Impl;
-  if (!in.Triangles || !in.Neighbors.empty())
+  if (this->Impl->Mode == Internals::Kind::Triangles)
   {
-    return;
-  }
-  const auto nCells = static_cast<std::int32_t>(in.Corners.size() / 3);
-  const auto nPoints = static_cast<std::int32_t>(in.XY.size() / 2);
-  // Node -> incident triangles, then for each edge the other triangle on it.
-  std::vector<std::int32_t> start(static_cast<size_t>(nPoints) + 1, 0);
-  for (std::int32_t id : in.Corners)
-  {
-    ++start[id + 1];
-  }
-  for (std::int32_t v = 0; v < nPoints; ++v)
-  {
-    start[v + 1] += start[v];
-  }
-  std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-  std::vector<std::int32_t> incident(in.Corners.size());
-  for (std::int32_t c = 0; c < nCells; ++c)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      incident[fill[in.Corners[3 * c + k]]++] = c;
-    }
-  }
-  in.Neighbors.assign(in.Corners.size(), -1);
-  for (std::int32_t c = 0; c < nCells; ++c)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::int32_t a = in.Corners[3 * c + k];
-      const std::int32_t b = in.Corners[3 * c + (k + 1) % 3];
-      for (std::int32_t j = start[a]; j < start[a + 1]; ++j)
-      {
-        const std::int32_t u = incident[j];
-        if (u != c &&
-          (in.Corners[3 * u] == b || in.Corners[3 * u + 1] == b || in.Corners[3 * u + 2] == b))
-        {
-          in.Neighbors[3 * c + k] = u;
-          break;
-        }
-      }
-    }
+    this->Impl->Triangles.buildNeighbors();
   }
 }
 
@@ -301,17 +218,21 @@ vtkIdType vtkSegmentTreeCellLocator::FindCellPoints(const double x[3], double to
   int subId = 0;
   double pcoords[3];
   const vtkIdType c = this->Locate(x, tol2, cell, subId, pcoords, weights, false, hint);
+  const Internals& in = *this->Impl;
   if (c < 0)
   {
     pointIds->Reset();
   }
-  else if (this->Impl->Triangles || this->Impl->Tetrahedra)
+  else if (in.Mode == Internals::Kind::Triangles || in.Mode == Internals::Kind::Tetrahedra)
   {
-    const int n = this->Impl->Triangles ? 3 : 4;
+    const bool tri = in.Mode == Internals::Kind::Triangles;
+    const std::int32_t* ids = tri ? in.Triangles.corners(static_cast<std::int32_t>(c))
+                                  : in.Tetrahedra.corners(static_cast<std::int32_t>(c));
+    const int n = tri ? 3 : 4;
     pointIds->SetNumberOfIds(n);
     for (int k = 0; k < n; ++k)
     {
-      pointIds->SetId(k, this->Impl->Corners[static_cast<size_t>(n) * c + k]);
+      pointIds->SetId(k, ids[k]);
     }
   }
   else
@@ -325,7 +246,7 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
   int& subId, double pcoords[3], double* weights, bool fillCell, vtkIdType hint)
 {
   Internals& in = *this->Impl;
-  if (in.Dim == 0)
+  if (in.Mode == Internals::Kind::None)
   {
     return -1;
   }
@@ -333,107 +254,23 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
   {
     return -1;
   }
-  const double tol = tol2 > 0.0 ? std::sqrt(tol2) : 0.0;
-  const double lo[3] = { x[0] - tol, x[1] - tol, x[2] - tol };
-  const double hi[3] = { x[0] + tol, x[1] + tol, x[2] + tol };
-  vtkIdType found = -1;
-  vtkIdType nearest = -1;
-  double nearestDist2 = std::numeric_limits<double>::infinity();
-
-  if (in.Triangles)
+  tol2 = std::max(tol2, 0.0);
+  subId = 0;
+  if (in.Mode == Internals::Kind::Triangles)
   {
     const double dz = x[2] - in.PlaneZ;
     if (dz * dz > tol2)
     {
       return -1;
     }
-    const arm::Vec2 p{ x[0], x[1] };
-    auto corner = [&in](std::int32_t c, int k) {
-      const std::int32_t id = in.Corners[3 * c + k];
-      return arm::Vec2{ in.XY[2 * id], in.XY[2 * id + 1] };
-    };
-    // strict: only a point strictly inside counts (for the hint, so that a
-    // point on a shared edge gets the tree's answer, whatever came before).
-    bool strict = false;
-    auto test = [&](std::int32_t c) {
-      if (found >= 0)
-      {
-        return;
-      }
-      const int s = in.Orientation[c];
-      if (s == 0)
-      {
-        return; // a degenerate triangle holds no area; its neighbours do
-      }
-      const arm::Vec2 a = corner(c, 0);
-      const arm::Vec2 b = corner(c, 1);
-      const arm::Vec2 d = corner(c, 2);
-      const int least = strict ? 1 : 0;
-      if (arm::orient(a, b, p) * s >= least && arm::orient(b, d, p) * s >= least &&
-        arm::orient(d, a, p) * s >= least)
-      {
-        found = c;
-        return;
-      }
-      if (tol2 > 0.0 && !strict)
-      {
-        const double e = std::min({ arm::distToSegment(p, a, b), arm::distToSegment(p, b, d),
-          arm::distToSegment(p, d, a) });
-        if (e * e + dz * dz <= tol2 && e * e < nearestDist2)
-        {
-          nearestDist2 = e * e;
-          nearest = c;
-        }
-      }
-    };
-    if (hint >= 0 && hint < static_cast<vtkIdType>(in.Corners.size() / 3))
-    {
-      // Walk from the hint toward p, across the edge that p lies beyond, for a
-      // few steps; a triangle that holds p strictly inside is the only one that
-      // holds it, so the answer is the tree's whatever the path.
-      std::int32_t c = static_cast<std::int32_t>(hint);
-      strict = true;
-      const int steps = in.Neighbors.empty() ? 1 : 12;
-      for (int step = 0; step < steps && c >= 0 && found < 0; ++step)
-      {
-        test(c);
-        if (found >= 0 || in.Neighbors.empty() || in.Orientation[c] == 0)
-        {
-          break;
-        }
-        int beyond = -1;
-        for (int k = 0; k < 3 && beyond < 0; ++k)
-        {
-          if (arm::orient(corner(c, k), corner(c, (k + 1) % 3), p) * in.Orientation[c] < 0)
-          {
-            beyond = k;
-          }
-        }
-        c = beyond < 0 ? -1 : in.Neighbors[3 * static_cast<size_t>(c) + beyond];
-      }
-      strict = false;
-    }
-    if (found < 0)
-    {
-      in.Tree2.queryBox(lo, hi, test);
-    }
-    const vtkIdType c = found >= 0 ? found : nearest;
+    const std::int32_t c = in.Triangles.locate(x, std::sqrt(tol2 - dz * dz),
+      hint >= 0 && hint < std::numeric_limits<std::int32_t>::max() ? static_cast<std::int32_t>(hint) : -1,
+      weights);
     if (c >= 0)
     {
-      // Barycentric weights (extrapolated for a point just outside, as VTK does).
-      const arm::Vec2 a = corner(static_cast<std::int32_t>(c), 0);
-      const arm::Vec2 b = corner(static_cast<std::int32_t>(c), 1);
-      const arm::Vec2 d = corner(static_cast<std::int32_t>(c), 2);
-      const double area = arm::cross(b - a, d - a);
-      const double r = arm::cross(p - a, d - a) / area;
-      const double t = arm::cross(b - a, p - a) / area;
-      pcoords[0] = r;
-      pcoords[1] = t;
+      pcoords[0] = weights[1];
+      pcoords[1] = weights[2];
       pcoords[2] = 0.0;
-      weights[0] = 1.0 - r - t;
-      weights[1] = r;
-      weights[2] = t;
-      subId = 0;
       if (cell && fillCell)
       {
         this->DataSet->GetCell(c, cell);
@@ -441,69 +278,19 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
     }
     return c;
   }
-
-  if (in.Tetrahedra)
+  if (in.Mode == Internals::Kind::Tetrahedra)
   {
-    // Barycentric coordinates from cached corners; a point on a face or edge
-    // (within rounding) is inside. Cells are tried in the tree's order, so the
-    // answer is deterministic.
-    auto corner = [&in](std::int32_t c, int k) { return &in.XY[3 * static_cast<size_t>(in.Corners[4 * c + k])]; };
-    auto det3 = [](const double* u, const double* v, const double* w) {
-      return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-        u[2] * (v[0] * w[1] - v[1] * w[0]);
-    };
-    double lambda[4] = { 0, 0, 0, 0 };
-    in.Tree3.queryBox(lo, hi, [&](std::int32_t c) {
-      if (found >= 0)
-      {
-        return;
-      }
-      const double* a = corner(c, 0);
-      double e[3][3];
-      double q[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        const double* v = corner(c, k + 1);
-        for (int i = 0; i < 3; ++i)
-        {
-          e[k][i] = v[i] - a[i];
-        }
-        q[k] = x[k] - a[k];
-      }
-      const double volume = det3(e[0], e[1], e[2]);
-      if (volume == 0.0)
-      {
-        return; // a flat tetrahedron holds no volume; its neighbours do
-      }
-      const double l1 = det3(q, e[1], e[2]) / volume;
-      const double l2 = det3(e[0], q, e[2]) / volume;
-      const double l3 = det3(e[0], e[1], q) / volume;
-      const double l0 = 1.0 - l1 - l2 - l3;
-      constexpr double slack = -1e-12;
-      if (l0 >= slack && l1 >= slack && l2 >= slack && l3 >= slack)
-      {
-        found = c;
-        lambda[0] = l0;
-        lambda[1] = l1;
-        lambda[2] = l2;
-        lambda[3] = l3;
-      }
-    });
-    if (found >= 0)
+    const std::int32_t c = in.Tetrahedra.locate(x, weights);
+    if (c >= 0)
     {
-      for (int k = 0; k < 4; ++k)
-      {
-        weights[k] = lambda[k];
-      }
-      pcoords[0] = lambda[1];
-      pcoords[1] = lambda[2];
-      pcoords[2] = lambda[3];
-      subId = 0;
+      pcoords[0] = weights[1];
+      pcoords[1] = weights[2];
+      pcoords[2] = weights[3];
       if (cell && fillCell)
       {
-        this->DataSet->GetCell(found, cell);
+        this->DataSet->GetCell(c, cell);
       }
-      return found;
+      return c;
     }
     if (tol2 <= 0.0)
     {
@@ -512,7 +299,13 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
     // Within the tolerance but in no cell: the general search finds the nearest.
   }
 
-  // General cells: the cell's own test.
+  // General cells: the cell's own test, on candidates from the tree.
+  const double tol = std::sqrt(tol2);
+  const double lo[3] = { x[0] - tol, x[1] - tol, x[2] - tol };
+  const double hi[3] = { x[0] + tol, x[1] + tol, x[2] + tol };
+  vtkIdType found = -1;
+  vtkIdType nearest = -1;
+  double nearestDist2 = std::numeric_limits<double>::infinity();
   double closest[3];
   double dist2 = 0.0;
   auto test = [&](std::int32_t c) {
@@ -533,7 +326,11 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
       nearest = c;
     }
   };
-  if (in.Dim == 2)
+  if (in.Mode == Internals::Kind::Tetrahedra)
+  {
+    in.Tetrahedra.tree().queryBox(lo, hi, test);
+  }
+  else if (in.Dim == 2)
   {
     in.Tree2.queryBox(lo, hi, test);
   }
@@ -563,13 +360,23 @@ void vtkSegmentTreeCellLocator::FindCellsWithinBounds(double* bbox, vtkIdList* c
   const double hi[3] = { bbox[1], bbox[3], bbox[5] };
   std::vector<std::int32_t> hits;
   auto collect = [&hits](std::int32_t c) { hits.push_back(c); };
-  if (in.Dim == 2)
+  switch (in.Mode)
   {
-    in.Tree2.queryBox(lo, hi, collect);
-  }
-  else
-  {
-    in.Tree3.queryBox(lo, hi, collect);
+    case Internals::Kind::Triangles:
+      in.Triangles.tree().queryBox(lo, hi, collect);
+      break;
+    case Internals::Kind::Tetrahedra:
+      in.Tetrahedra.tree().queryBox(lo, hi, collect);
+      break;
+    default:
+      if (in.Dim == 2)
+      {
+        in.Tree2.queryBox(lo, hi, collect);
+      }
+      else
+      {
+        in.Tree3.queryBox(lo, hi, collect);
+      }
   }
   std::sort(hits.begin(), hits.end());
   hits.erase(std::unique(hits.begin(), hits.end()), hits.end());

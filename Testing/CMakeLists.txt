@@ -12,6 +12,7 @@ add_executable(CoreTests
   Cxx/TestMesher.cxx
   Cxx/TestMesherErrors.cxx
   Cxx/TestSegmentTree.cxx
+  Cxx/TestSimplexLocator.cxx
   Cxx/TestMesherRandom.cxx)
 target_link_libraries(CoreTests PRIVATE AdaptiveRemeshingCore MeshChecker GTest::gtest_main)
 gtest_discover_tests(CoreTests DISCOVERY_MODE PRE_TEST)
