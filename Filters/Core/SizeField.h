@@ -24,7 +24,6 @@ public:
 
   double maxSize() const { return this->HMax; }
   double minSize() const { return this->HMin; }
-  double gradation() const { return this->Growth + 1.0; }
   /// Whether the field is one size everywhere.
   bool uniform() const { return this->HMin >= this->HMax; }
 

@@ -56,6 +56,15 @@ void addField(vtkDataSet* ds)
   }
   ds->GetCellData()->AddArray(cellValue);
 }
+// Probes `source` at the points of `target` with the default settings.
+vtkSmartPointer<vtkDataSet> probe(vtkDataSet* target, vtkDataSet* source)
+{
+  vtkNew<vtkSegmentTreeProbeFilter> filter;
+  filter->SetInputData(target);
+  filter->SetSourceData(source);
+  filter->Update();
+  return filter->GetOutput();
+}
 } // namespace
 
 TEST(SegmentTreeProbeFilter, LinearFieldIsReproducedAndHolesAreNaN)
@@ -63,11 +72,8 @@ TEST(SegmentTreeProbeFilter, LinearFieldIsReproducedAndHolesAreNaN)
   auto source = mesh(0.05, true, 0.002); // graded, with a hole
   auto target = mesh(0.03, false, 0.03); // covers the hole too
   addField(source);
-  vtkNew<vtkSegmentTreeProbeFilter> probe;
-  probe->SetInputData(target);
-  probe->SetSourceData(source);
-  probe->Update();
-  vtkDataSet* out = probe->GetOutput();
+  vtkSmartPointer<vtkDataSet> result = probe(target, source);
+  vtkDataSet* out = result;
   ASSERT_EQ(out->GetNumberOfPoints(), target->GetNumberOfPoints());
   vtkDataArray* f = out->GetPointData()->GetArray("f");
   vtkDataArray* label = out->GetPointData()->GetArray("label");
@@ -126,11 +132,8 @@ TEST(SegmentTreeProbeFilter, TetrahedraReproduceALinearField)
   auto source = cloud(400);
   auto target = cloud(300);
   addField(source);
-  vtkNew<vtkSegmentTreeProbeFilter> probe;
-  probe->SetInputData(target);
-  probe->SetSourceData(source);
-  probe->Update();
-  vtkDataSet* out = probe->GetOutput();
+  vtkSmartPointer<vtkDataSet> result = probe(target, source);
+  vtkDataSet* out = result;
   vtkDataArray* f = out->GetPointData()->GetArray("f");
   vtkDataArray* mask = out->GetPointData()->GetArray("vtkValidPointMask");
   int found = 0;
