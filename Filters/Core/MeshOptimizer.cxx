@@ -1,6 +1,8 @@
 #include "MeshOptimizer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <unordered_set>
 
 namespace arm
@@ -29,56 +31,42 @@ inline double minAngleSine(Vec2 a, Vec2 b, Vec2 c)
   return product > 0.0 ? twiceArea / std::sqrt(product) : -1.0;
 }
 
+// Nodes whose every angle is above 50 degrees are not smoothed: moving them
+// changes the smallest angle of no mesh in Data/ and costs a third of the pass
+// on uniform meshes (measured at 1e6 triangles; 45 and 55 were tried too).
+const double GoodStarSine = std::sin(50.0 * M_PI / 180.0);
+
 class Optimizer
 {
 public:
   Optimizer(std::vector<Vec2>& points, std::vector<std::array<std::int32_t, 3>>& triangles,
     const std::vector<char>& fixedNodes, const std::vector<std::array<std::int32_t, 2>>& fixedEdges,
-    const std::vector<Vec2>& slide)
+    const std::vector<Vec2>& slide, std::vector<double>& sizes)
     : P(points)
     , T(triangles)
     , FixedNodes(fixedNodes)
     , Slide(slide)
+    , Sizes(sizes)
+    , Removed(points.size(), 0)
   {
-    std::unordered_set<std::uint64_t> fixedSet;
     for (const auto& e : fixedEdges)
     {
-      fixedSet.insert(undirected(e[0], e[1]));
+      this->FixedSet.insert(undirected(e[0], e[1]));
     }
-    this->buildIncidence();
-    // Neighbour across each triangle edge k (t[k] -> t[k+1]), or -1 on the boundary.
-    const std::size_t nt = this->T.size();
-    this->Across.assign(3 * nt, -1);
-    this->Fixed.assign(3 * nt, 0);
-    for (std::size_t t = 0; t < nt; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::int32_t a = this->T[t][k];
-        const std::int32_t b = this->T[t][(k + 1) % 3];
-        for (std::int32_t j = this->Start[b]; j < this->Start[b + 1]; ++j)
-        {
-          const std::int32_t u = this->Incident[j];
-          const auto& tu = this->T[u];
-          if (u != static_cast<std::int32_t>(t) &&
-            ((tu[0] == b && tu[1] == a) || (tu[1] == b && tu[2] == a) || (tu[2] == b && tu[0] == a)))
-          {
-            this->Across[3 * t + k] = u;
-            break;
-          }
-        }
-        const bool boundary = this->Across[3 * t + k] < 0;
-        this->Fixed[3 * t + k] = boundary ||
-          (this->FixedNodes[a] && this->FixedNodes[b] && fixedSet.count(undirected(a, b)) != 0);
-      }
-    }
+    this->buildAdjacency();
   }
 
+  std::int64_t collapsePass(const std::function<double(Vec2)>& sizeAt);
   std::int64_t flipPass();
   std::int64_t smoothPass();
+  std::int64_t searchPass();
+  /// Drops the nodes removed by collapses and renumbers the triangles.
+  void compact();
+
 
 private:
   void buildIncidence();
+  void buildAdjacency();
   int edgeIndex(std::int32_t t, std::int32_t a, std::int32_t b) const
   {
     for (int k = 0; k < 3; ++k)
@@ -90,20 +78,69 @@ private:
     }
     return -1;
   }
+  double starWorst(std::int32_t v, Vec2 x) const;
   double quality(std::int32_t t) const
   {
     return minAngleSine(this->P[this->T[t][0]], this->P[this->T[t][1]], this->P[this->T[t][2]]);
+  }
+  /// Recomputes the cached quality of the triangles around v after v moved.
+  void refreshStar(std::int32_t v)
+  {
+    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    {
+      this->Q[this->Incident[j]] = this->quality(this->Incident[j]);
+    }
   }
 
   std::vector<Vec2>& P;
   std::vector<std::array<std::int32_t, 3>>& T;
   const std::vector<char>& FixedNodes;
   const std::vector<Vec2>& Slide;
+  std::vector<double>& Sizes;
+  std::vector<char> Removed;
+  std::unordered_set<std::uint64_t> FixedSet;
+  std::vector<double> Q; // cached quality (smallest-angle sine) of each triangle
   std::vector<std::int32_t> Across;
   std::vector<char> Fixed;
   std::vector<std::int32_t> Start;    // node -> incident triangles (rows)
   std::vector<std::int32_t> Incident;
 };
+
+void Optimizer::buildAdjacency()
+{
+  this->buildIncidence();
+  // Neighbour across each triangle edge k (t[k] -> t[k+1]), or -1 on the boundary.
+  const std::size_t nt = this->T.size();
+  this->Across.assign(3 * nt, -1);
+  this->Fixed.assign(3 * nt, 0);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = this->T[t][k];
+      const std::int32_t b = this->T[t][(k + 1) % 3];
+      for (std::int32_t j = this->Start[b]; j < this->Start[b + 1]; ++j)
+      {
+        const std::int32_t u = this->Incident[j];
+        const auto& tu = this->T[u];
+        if (u != static_cast<std::int32_t>(t) &&
+          ((tu[0] == b && tu[1] == a) || (tu[1] == b && tu[2] == a) || (tu[2] == b && tu[0] == a)))
+        {
+          this->Across[3 * t + k] = u;
+          break;
+        }
+      }
+      const bool boundary = this->Across[3 * t + k] < 0;
+      this->Fixed[3 * t + k] = boundary ||
+        (this->FixedNodes[a] && this->FixedNodes[b] && this->FixedSet.count(undirected(a, b)) != 0);
+    }
+  }
+  this->Q.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    this->Q[t] = this->quality(static_cast<std::int32_t>(t));
+  }
+}
 
 void Optimizer::buildIncidence()
 {
@@ -131,6 +168,319 @@ void Optimizer::buildIncidence()
   }
 }
 
+// The front cannot widen its spacing along itself as fast as a graded size
+// field grows away from a fine boundary, so graded regions keep rows of edges
+// well below their target. Each collapse removes one interior node (moved onto
+// the other end, or both to the mid-point) when the triangles around it stay
+// positive, none gets worse than the floor, and no new edge gets too long. The
+// nodes around a collapse are locked for the rest of the pass, so every decision
+// reads an unchanged neighbourhood; the adjacency is rebuilt after the pass.
+std::int64_t Optimizer::collapsePass(const std::function<double(Vec2)>& sizeAt)
+{
+  // Edges below 0.75 of their target go (the bar is 1/sqrt 2 = 0.707); new
+  // edges may reach 1.3 (the bar is sqrt 2). 0.707 and 0.8 were measured too:
+  // 0.75 keeps the most edges in range on the graded Data shapes.
+  const double shortEdge = 0.75;
+  const double longEdge = 1.3;
+  const double floorSine = std::sin(30.0 * M_PI / 180.0);
+  struct Candidate
+  {
+    double Ratio;
+    std::int32_t A;
+    std::int32_t B;
+  };
+  std::vector<Candidate> candidates;
+  const auto nt = static_cast<std::int32_t>(this->T.size());
+  for (std::int32_t t = 0; t < nt; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t u = this->Across[3 * t + k];
+      const std::int32_t a = this->T[t][k];
+      const std::int32_t b = this->T[t][(k + 1) % 3];
+      if (this->Fixed[3 * t + k] || u < t || (this->FixedNodes[a] && this->FixedNodes[b]))
+      {
+        continue;
+      }
+      const double ratio = dist(this->P[a], this->P[b]) / (0.5 * (this->Sizes[a] + this->Sizes[b]));
+      if (ratio < shortEdge)
+      {
+        candidates.push_back({ ratio, a, b });
+      }
+    }
+  }
+  if (candidates.empty())
+  {
+    return 0;
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return x.Ratio < y.Ratio || (x.Ratio == y.Ratio && (x.A < y.A || (x.A == y.A && x.B < y.B)));
+  });
+  std::vector<char> locked(this->P.size(), 0);
+  std::vector<char> dead(this->T.size(), 0);
+  std::vector<std::int32_t> neighboursA;
+  std::int64_t collapses = 0;
+  for (const Candidate& c : candidates)
+  {
+    std::int32_t a = c.A;
+    std::int32_t b = c.B;
+    if (locked[a] || locked[b])
+    {
+      continue;
+    }
+    if (this->FixedNodes[b])
+    {
+      std::swap(a, b); // b is the node that goes
+    }
+    const bool keepA = this->FixedNodes[a] != 0;
+    const Vec2 pos = keepA ? this->P[a] : 0.5 * (this->P[a] + this->P[b]);
+    const double hNew = keepA ? this->Sizes[a] : sizeAt(pos);
+    // Link condition: a and b share exactly the two apexes of the triangles on a-b,
+    // otherwise the collapse would fold the mesh or duplicate an edge.
+    neighboursA.clear();
+    for (std::int32_t j = this->Start[a]; j < this->Start[a + 1]; ++j)
+    {
+      for (auto w : this->T[this->Incident[j]])
+      {
+        if (w != a)
+        {
+          neighboursA.push_back(w);
+        }
+      }
+    }
+    std::sort(neighboursA.begin(), neighboursA.end());
+    neighboursA.erase(std::unique(neighboursA.begin(), neighboursA.end()), neighboursA.end());
+    int common = 0;
+    int shared = 0; // triangles holding both a and b
+    double oldWorst = 1.0;
+    double newWorst = 1.0;
+    double longest = 0.0;
+    bool valid = true;
+    std::vector<std::int32_t> seenB;
+    for (std::int32_t j = this->Start[b]; j < this->Start[b + 1]; ++j)
+    {
+      for (auto w : this->T[this->Incident[j]])
+      {
+        if (w != b && w != a && std::binary_search(neighboursA.begin(), neighboursA.end(), w) &&
+          std::find(seenB.begin(), seenB.end(), w) == seenB.end())
+        {
+          seenB.push_back(w);
+          ++common;
+        }
+      }
+    }
+    // Every triangle of the two stars, with a or b moved to pos; those holding
+    // both disappear.
+    for (std::int32_t end : { a, b })
+    {
+      for (std::int32_t j = this->Start[end]; j < this->Start[end + 1] && valid; ++j)
+      {
+        const std::int32_t t = this->Incident[j];
+        const auto& tri = this->T[t];
+        const bool both = (tri[0] == a || tri[1] == a || tri[2] == a) &&
+          (tri[0] == b || tri[1] == b || tri[2] == b);
+        if (both)
+        {
+          if (end == a)
+          {
+            ++shared;
+            oldWorst = std::min(oldWorst, this->Q[t]);
+          }
+          continue;
+        }
+        oldWorst = std::min(oldWorst, this->Q[t]);
+        const int s = tri[0] == end ? 0 : (tri[1] == end ? 1 : 2);
+        const std::int32_t v1 = tri[(s + 1) % 3];
+        const std::int32_t v2 = tri[(s + 2) % 3];
+        if (orient(pos, this->P[v1], this->P[v2]) <= 0)
+        {
+          valid = false;
+          break;
+        }
+        newWorst = std::min(newWorst, minAngleSine(pos, this->P[v1], this->P[v2]));
+        for (auto w : { v1, v2 })
+        {
+          longest = std::max(longest, dist(pos, this->P[w]) / (0.5 * (hNew + this->Sizes[w])));
+        }
+      }
+    }
+    if (!valid || shared != 2 || common != 2 || longest > longEdge ||
+      newWorst < std::min(oldWorst, floorSine))
+    {
+      continue;
+    }
+    for (std::int32_t end : { a, b })
+    {
+      for (std::int32_t j = this->Start[end]; j < this->Start[end + 1]; ++j)
+      {
+        for (auto w : this->T[this->Incident[j]])
+        {
+          locked[w] = 1;
+        }
+      }
+    }
+    for (std::int32_t j = this->Start[b]; j < this->Start[b + 1]; ++j)
+    {
+      auto& tri = this->T[this->Incident[j]];
+      if (tri[0] == a || tri[1] == a || tri[2] == a)
+      {
+        dead[this->Incident[j]] = 1;
+      }
+      else
+      {
+        for (auto& w : tri)
+        {
+          w = w == b ? a : w;
+        }
+      }
+    }
+    this->P[a] = pos;
+    this->Sizes[a] = hNew;
+    this->Removed[b] = 1;
+    ++collapses;
+  }
+  if (collapses > 0)
+  {
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < this->T.size(); ++t)
+    {
+      if (!dead[t])
+      {
+        this->T[kept++] = this->T[t];
+      }
+    }
+    this->T.resize(kept);
+    this->buildAdjacency();
+  }
+  return collapses;
+}
+
+// The worst smallest angle of the triangles around v with v at x, or -1 when
+// one of them would turn clockwise.
+double Optimizer::starWorst(std::int32_t v, Vec2 x) const
+{
+  double worst = 1.0;
+  for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+  {
+    const auto& t = this->T[this->Incident[j]];
+    const int s = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    const Vec2 b = this->P[t[(s + 1) % 3]];
+    const Vec2 c = this->P[t[(s + 2) % 3]];
+    if (orient(x, b, c) <= 0)
+    {
+      return -1.0;
+    }
+    worst = std::min(worst, minAngleSine(x, b, c));
+  }
+  return worst;
+}
+
+// Centroid smoothing leaves a few nodes where no average position helps the
+// worst triangle. Around every node of a triangle below the search angle, a
+// compass search moves the node to raise the smallest angle of its star (a
+// max-min problem, which has no useful gradient): four directions (two along
+// the edge for a node that slides on the boundary), the step halved when none
+// helps. At most 40 trials per node.
+std::int64_t Optimizer::searchPass()
+{
+  const double searchSine = std::sin(35.0 * M_PI / 180.0);
+  std::int64_t moves = 0;
+  std::vector<std::int32_t> nodes;
+  for (std::size_t t = 0; t < this->T.size(); ++t)
+  {
+    if (this->Q[t] < searchSine)
+    {
+      nodes.insert(nodes.end(), this->T[t].begin(), this->T[t].end());
+    }
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  for (const std::int32_t v : nodes)
+  {
+    const bool slides = this->FixedNodes[v] && static_cast<std::size_t>(v) < this->Slide.size() &&
+      (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
+    if (this->FixedNodes[v] && !slides)
+    {
+      continue;
+    }
+    double worst = this->starWorst(v, this->P[v]);
+    if (worst >= searchSine || worst < 0.0)
+    {
+      continue;
+    }
+    double length = 0.0;
+    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    {
+      for (auto w : this->T[this->Incident[j]])
+      {
+        length += dist(this->P[v], this->P[w]); // v itself adds 0
+      }
+    }
+    double step = 0.1 * length / (2.0 * (this->Start[v + 1] - this->Start[v]));
+    const Vec2 u = slides ? this->Slide[v] : Vec2{ 1.0, 0.0 };
+    const Vec2 w = slides ? Vec2{ 0.0, 0.0 } : Vec2{ 0.0, 1.0 };
+    const Vec2 directions[4] = { u, -1.0 * u, w, -1.0 * w };
+    const int count = slides ? 2 : 4;
+    bool moved = false;
+    for (int trial = 0; trial < 40 && step > 0.0;)
+    {
+      bool improved = false;
+      for (int d = 0; d < count && trial < 40; ++d, ++trial)
+      {
+        const Vec2 x = this->P[v] + step * directions[d];
+        const double q = this->starWorst(v, x);
+        if (q > worst * (1.0 + 1e-12))
+        {
+          this->P[v] = x;
+          worst = q;
+          improved = true;
+          moved = true;
+          break;
+        }
+      }
+      if (!improved)
+      {
+        step *= 0.5;
+      }
+    }
+    if (moved)
+    {
+      this->refreshStar(v);
+      ++moves;
+    }
+  }
+  return moves;
+}
+
+void Optimizer::compact()
+{
+  std::vector<std::int32_t> index(this->P.size(), -1);
+  std::int32_t next = 0;
+  for (std::size_t v = 0; v < this->P.size(); ++v)
+  {
+    if (!this->Removed[v])
+    {
+      index[v] = next;
+      this->P[next] = this->P[v];
+      this->Sizes[next] = this->Sizes[v];
+      ++next;
+    }
+  }
+  if (next == static_cast<std::int32_t>(this->P.size()))
+  {
+    return;
+  }
+  this->P.resize(next);
+  this->Sizes.resize(next);
+  for (auto& tri : this->T)
+  {
+    for (auto& w : tri)
+    {
+      w = index[w];
+    }
+  }
+}
+
 std::int64_t Optimizer::flipPass()
 {
   std::int64_t flips = 0;
@@ -149,16 +499,14 @@ std::int64_t Optimizer::flipPass()
       const std::int32_t c = this->T[t][(k + 2) % 3];
       const int ku = this->edgeIndex(u, b, a);
       const std::int32_t d = this->T[u][(ku + 2) % 3];
-      // Flip a-b to c-d: triangles (c, a, d) and (d, b, c) must stay positive.
-      if (orient(this->P[c], this->P[a], this->P[d]) <= 0 ||
+      // Flip a-b to c-d when that raises the worse of the two smallest angles;
+      // triangles (c, a, d) and (d, b, c) must stay positive (exact test).
+      const double before = std::min(this->Q[t], this->Q[u]);
+      const double qt = minAngleSine(this->P[c], this->P[a], this->P[d]);
+      const double qu = minAngleSine(this->P[d], this->P[b], this->P[c]);
+      if (std::min(qt, qu) <= before * (1.0 + 1e-12) ||
+        orient(this->P[c], this->P[a], this->P[d]) <= 0 ||
         orient(this->P[d], this->P[b], this->P[c]) <= 0)
-      {
-        continue;
-      }
-      const double before = std::min(this->quality(t), this->quality(u));
-      const double after = std::min(minAngleSine(this->P[c], this->P[a], this->P[d]),
-        minAngleSine(this->P[d], this->P[b], this->P[c]));
-      if (after <= before * (1.0 + 1e-12))
       {
         continue;
       }
@@ -174,6 +522,8 @@ std::int64_t Optimizer::flipPass()
       // New t = (c, a, d): edges c->a, a->d, d->c. New u = (d, b, c): d->b, b->c, c->d.
       this->T[t] = { c, a, d };
       this->T[u] = { d, b, c };
+      this->Q[t] = qt;
+      this->Q[u] = qu;
       auto set = [&](std::int32_t tri, int e, std::int32_t across, char fixed) {
         this->Across[3 * tri + e] = across;
         this->Fixed[3 * tri + e] = fixed;
@@ -226,7 +576,11 @@ std::int64_t Optimizer::smoothPass()
           ++count;
         }
       }
-      worst = std::min(worst, this->quality(this->Incident[j]));
+      worst = std::min(worst, this->Q[this->Incident[j]]);
+    }
+    if (worst >= GoodStarSine)
+    {
+      continue; // every angle around v is within a few degrees of 60 already
     }
     const Vec2 old = this->P[v];
     Vec2 target = (1.0 / count) * sum;
@@ -254,6 +608,7 @@ std::int64_t Optimizer::smoothPass()
       if (valid && newWorst > worst * (1.0 + 1e-12))
       {
         this->P[v] = candidate;
+        this->refreshStar(v);
         ++moves;
         break;
       }
@@ -264,23 +619,27 @@ std::int64_t Optimizer::smoothPass()
 } // namespace
 
 OptimizeStats optimizeMesh(std::vector<Vec2>& points,
-  std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<char>& fixedNodes,
+  std::vector<std::array<std::int32_t, 3>>& triangles, std::vector<double>& sizes,
+  const std::function<double(Vec2)>& sizeAt, const std::vector<char>& fixedNodes,
   const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes,
   const std::vector<Vec2>& slide)
 {
-  Optimizer optimizer(points, triangles, fixedNodes, fixedEdges, slide);
+  Optimizer optimizer(points, triangles, fixedNodes, fixedEdges, slide, sizes);
   OptimizeStats stats;
   for (int pass = 0; pass < passes; ++pass)
   {
+    const std::int64_t collapses = sizeAt ? optimizer.collapsePass(sizeAt) : 0;
     const std::int64_t flips = optimizer.flipPass();
-    const std::int64_t moves = optimizer.smoothPass();
+    const std::int64_t moves = optimizer.smoothPass() + optimizer.searchPass();
+    stats.Collapses += collapses;
     stats.Flips += flips;
     stats.Moves += moves;
-    if (flips == 0 && moves == 0)
+    if (collapses == 0 && flips == 0 && moves == 0)
     {
       break;
     }
   }
+  optimizer.compact();
   return stats;
 }
 

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace arm
@@ -16,18 +17,23 @@ namespace arm
 
 struct OptimizeStats
 {
+  std::int64_t Collapses = 0;
   std::int64_t Flips = 0;
   std::int64_t Moves = 0;
 };
 
-/// `fixedNodes` marks nodes that must not move off the boundary (boundary
-/// nodes); `fixedEdges` lists edges that must not be flipped (boundary and
-/// constraint edges). A fixed node with a non-zero `slide` direction (a node
-/// that splits a straight input edge) may move along that direction.
+/// `sizes` holds the target size at each node and `sizeAt` evaluates the size
+/// field (empty: no collapses). `fixedNodes` marks nodes that must not move off
+/// the boundary (boundary nodes); `fixedEdges` lists edges that must not be
+/// flipped (boundary and constraint edges). A fixed node with a non-zero `slide`
+/// direction (a node that splits a straight input edge) may move along that
+/// direction. Fixed nodes are never removed; nodes removed by collapses are
+/// dropped from `points` and `sizes` at the end, keeping the order of the others.
 /// Triangles stay counter-clockwise; every accepted change is checked with the
-/// exact orientation test. At most `passes` rounds of flips and moves.
+/// exact orientation test. At most `passes` rounds of collapses, flips and moves.
 OptimizeStats optimizeMesh(std::vector<Vec2>& points,
-  std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<char>& fixedNodes,
+  std::vector<std::array<std::int32_t, 3>>& triangles, std::vector<double>& sizes,
+  const std::function<double(Vec2)>& sizeAt, const std::vector<char>& fixedNodes,
   const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes,
   const std::vector<Vec2>& slide = {});
 

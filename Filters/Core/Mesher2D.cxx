@@ -486,6 +486,34 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     chains[k].push_back(mv);
   }
 
+  // Input vertices stay where they are, so where they are closer together than
+  // the size asks, the boundary's own spacing is the size there: each boundary
+  // node takes at most the mean length of its boundary edges, and the interior
+  // field grades away from that (a cosine-spaced airfoil's trailing edge).
+  {
+    std::vector<double> lengthSum(result.Points.size(), 0.0);
+    std::vector<int> edgeCount(result.Points.size(), 0);
+    for (const auto& chain : chains)
+    {
+      for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+      {
+        const double len = dist(result.Points[chain[i]], result.Points[chain[i + 1]]);
+        for (std::int32_t v : { chain[i], chain[i + 1] })
+        {
+          lengthSum[v] += len;
+          ++edgeCount[v];
+        }
+      }
+    }
+    for (std::size_t v = 0; v < result.Points.size(); ++v)
+    {
+      if (edgeCount[v] > 0)
+      {
+        result.Sizes[v] = std::min(result.Sizes[v], lengthSum[v] / edgeCount[v]);
+      }
+    }
+  }
+
   // The initial front: outer loops counter-clockwise and holes clockwise, so
   // the domain lies on the left of every face; constraints in both directions.
   std::vector<std::array<std::int32_t, 2>> faces;
@@ -552,8 +580,9 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
         slide[chains[k][i]] = (1.0 / len) * d;
       }
     }
-    optimizeMesh(
-      result.Points, result.Triangles, fixedNodes, faces, options.OptimizePasses, slide);
+    optimizeMesh(result.Points, result.Triangles, result.Sizes,
+      [&field](Vec2 x) { return field(x); }, fixedNodes, faces, options.OptimizePasses, slide);
+    result.Markers.resize(result.Points.size()); // only interior nodes were removed
   }
   result.Ok = true;
   return result;

@@ -138,6 +138,8 @@ TEST_P(DataFiles, MeshesValidlyWithGoodQuality)
     mean += quality->GetTuple1(i);
   }
   EXPECT_GE(mean / quality->GetNumberOfTuples(), 0.9);
+  // Every corner of the Data shapes is 60 degrees or wider: the bar is 30 everywhere.
+  EXPECT_GE(mesh->GetCellData()->GetArray("MinAngle")->GetRange()[0], 30.0) << c.File;
 }
 
 // Areas from the geometry written by Data/make_data.py.

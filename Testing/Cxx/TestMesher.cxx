@@ -1,3 +1,4 @@
+#include "MeshOptimizer.h"
 #include "MesherCases.h"
 
 #include <gtest/gtest.h>
@@ -13,25 +14,17 @@ namespace
 {
 // The quality bars: smallest angle 30 degrees (half the corner at input
 // corners sharper than 60), mean quality 0.90, 95% of edges within a factor
-// sqrt 2 of the target size. Where the mesher does not reach a bar yet, the
-// test states the bar it does hold (README, "Limits").
-struct Bars
-{
-  double MinAngle = 30.0;
-  double MeanQuality = 0.90;
-  double EdgeFraction = 0.95;
-};
-
-void expectGoodMesh(const Shape& shape, const arm::MesherOptions& options, Bars bars = Bars())
+// sqrt 2 of the target size at their mid-point.
+void expectGoodMesh(const Shape& shape, const arm::MesherOptions& options)
 {
   const armtest::Report r = armtest::meshAndCheck(shape, options);
   ASSERT_EQ(r.Validity, "");
   std::printf("  measured: %zu triangles, min angle %.2f, mean quality %.4f, edges in range %.3f\n",
     r.Triangles, r.Quality.MinAngle, r.Quality.MeanQuality, r.EdgeFractionInRange);
-  EXPECT_LE(r.AngleShortfall, 30.0 - bars.MinAngle)
+  EXPECT_LE(r.AngleShortfall, 0.0)
     << "min angle " << r.Quality.MinAngle << " over " << r.Triangles << " triangles";
-  EXPECT_GE(r.Quality.MeanQuality, bars.MeanQuality);
-  EXPECT_GE(r.EdgeFractionInRange, bars.EdgeFraction);
+  EXPECT_GE(r.Quality.MeanQuality, 0.90);
+  EXPECT_GE(r.EdgeFractionInRange, 0.95);
 }
 
 arm::MesherOptions withSize(double h)
@@ -63,7 +56,7 @@ TEST(Mesher, Circle)
 {
   Shape s;
   s.Loops = { circleLoop(0, 0, 1, 96, false) };
-  expectGoodMesh(s, withSize(0.05), { 26.0, 0.90, 0.95 }); // 26.9 degrees measured
+  expectGoodMesh(s, withSize(0.05));
 }
 
 TEST(Mesher, SquareWithHoles)
@@ -122,7 +115,7 @@ TEST(Mesher, CombWithThinSlots)
   Shape s;
   s.Loops = { comb };
   s.Sizes = { sizes };
-  expectGoodMesh(s, withSize(0.05), { 27.5, 0.90, 0.91 }); // 28.4 degrees, 0.926 measured
+  expectGoodMesh(s, withSize(0.05));
 }
 
 TEST(Mesher, ContractionGradedBySizesAndControlPoints)
@@ -132,7 +125,7 @@ TEST(Mesher, ContractionGradedBySizesAndControlPoints)
   s.Sizes = { { 0.5, 0.3, 0.3, 0.05, 0.4, 0.6 } };
   s.ControlPoints = { { 12, 0.5 }, { 5, 2 } };
   s.ControlSizes = { 0.08, 0.2 };
-  expectGoodMesh(s, withSize(0.5), { 25.5, 0.90, 0.93 }); // 27.0 degrees, 0.943 measured
+  expectGoodMesh(s, withSize(0.5));
 }
 
 TEST(Mesher, NacaAirfoilInFarField)
@@ -151,7 +144,7 @@ TEST(Mesher, NacaAirfoilInFarField)
   std::reverse(foil.begin(), foil.end()); // a hole: clockwise
   s.Loops = { rectLoop(-5, -5, 6, 5, false), foil };
   s.Sizes = { { 0.4, 0.4, 0.4, 0.4 }, std::vector<double>(n, 0.002) };
-  expectGoodMesh(s, withSize(0.4), { 22.5, 0.90, 0.91 }); // 23.9 degrees, 0.927 measured
+  expectGoodMesh(s, withSize(0.4));
 }
 
 TEST(Mesher, InternalConstraintIsMeshedOnBothSides)
@@ -195,4 +188,56 @@ TEST(Mesher, BoundaryMarkersNameTheLoop)
                                                    : ((p.y == 0.4 || p.y == 0.6) && p.x >= 0.4 && p.x <= 0.6);
     EXPECT_EQ(mesh.Markers[i], onOuter ? 0 : (onHole ? 1 : -1)) << "at " << p.x << ", " << p.y;
   }
+}
+
+TEST(MeshOptimizer, CollapsesEdgesFarBelowTheirTarget)
+{
+  // A front mesh made at h = 0.05, then optimised as if the target were 0.08:
+  // interior nodes must go (edges of 0.05 are 0.62 of 0.08), the mesh must stay
+  // a valid triangulation of the square and every boundary node must stay.
+  arm::MesherOptions o = withSize(0.05);
+  o.OptimizePasses = 0;
+  Shape s = square();
+  arm::MeshResult mesh = arm::generateMesh(armtest::toInput(s), o);
+  ASSERT_TRUE(mesh.Ok) << mesh.Error;
+  std::size_t boundaryNodes = 0;
+  while (boundaryNodes < mesh.Markers.size() && mesh.Markers[boundaryNodes] >= 0)
+  {
+    ++boundaryNodes;
+  }
+  const std::vector<arm::Vec2> boundary(mesh.Points.begin(), mesh.Points.begin() + boundaryNodes);
+  std::vector<char> fixed(mesh.Points.size(), 0);
+  std::fill(fixed.begin(), fixed.begin() + static_cast<std::ptrdiff_t>(boundaryNodes), 1);
+  std::vector<std::array<std::int32_t, 2>> fixedEdges;
+  for (std::size_t i = 0; i < boundaryNodes; ++i)
+  {
+    fixedEdges.push_back({ static_cast<std::int32_t>(i), static_cast<std::int32_t>((i + 1) % boundaryNodes) });
+  }
+  std::vector<double> sizes(mesh.Points.size(), 0.08);
+  const std::size_t before = mesh.Triangles.size();
+  const arm::OptimizeStats stats = arm::optimizeMesh(mesh.Points, mesh.Triangles, sizes,
+    [](arm::Vec2) { return 0.08; }, fixed, fixedEdges, 3);
+  EXPECT_GT(stats.Collapses, 0);
+  EXPECT_LT(mesh.Triangles.size(), before);
+  ASSERT_EQ(mesh.Points.size(), sizes.size());
+  for (std::size_t i = 0; i < boundaryNodes; ++i)
+  {
+    EXPECT_EQ(mesh.Points[i].x, boundary[i].x);
+    EXPECT_EQ(mesh.Points[i].y, boundary[i].y);
+  }
+  armtest::CheckInput check;
+  check.Points = mesh.Points;
+  for (const auto& t : mesh.Triangles)
+  {
+    check.Triangles.push_back({ t[0], t[1], t[2] });
+  }
+  const auto corners = armtest::rectLoop(0, 0, 1, 1, false);
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    check.BoundaryEdges.push_back({ corners[i], corners[(i + 1) % corners.size()] });
+  }
+  check.InputVertices = corners;
+  check.DomainArea = 1.0;
+  EXPECT_EQ(armtest::checkMesh(check), "");
+  EXPECT_GE(armtest::qualityOf(check.Points, check.Triangles).MinAngle, 30.0);
 }
