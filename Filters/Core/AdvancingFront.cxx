@@ -617,9 +617,16 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     maxTriangles = static_cast<std::int64_t>(std::min(10.0 * fill, 4e9)) +
       4 * static_cast<std::int64_t>(initial.size()) + 1000;
   }
-  this->Triangles.reserve(static_cast<std::size_t>(
-    std::min<double>(static_cast<double>(maxTriangles), 2.0 * domainArea /
-        (0.433 * this->Field.maxSize() * this->Field.maxSize()) + 2.0 * initial.size())));
+  // The count at the largest size is a lower bound (exact for a uniform field):
+  // reserving it spares the copies of growing arrays. A triangle makes about
+  // 1.5 faces and half a point.
+  const double atLargest = std::min<double>(static_cast<double>(maxTriangles),
+    domainArea / (0.433 * this->Field.maxSize() * this->Field.maxSize()) + 2.0 * initial.size());
+  this->Triangles.reserve(static_cast<std::size_t>(1.05 * atLargest));
+  this->Faces.reserve(static_cast<std::size_t>(1.6 * atLargest));
+  this->Tree.reserve(static_cast<std::size_t>(1.6 * atLargest));
+  this->Points.reserve(this->Points.size() + static_cast<std::size_t>(0.55 * atLargest));
+  this->Sizes.reserve(this->Points.capacity());
 
   double meshedArea = 0.0;
   std::size_t lastReport = 0;

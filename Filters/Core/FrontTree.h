@@ -35,6 +35,15 @@ public:
   void rangeQuery(double x0, double x1, double y0, double y1, std::vector<std::int32_t>& out);
 
   std::size_t size() const { return this->X.size(); }
+  /// Room for faces numbered below `faces` without regrowing.
+  void reserve(std::size_t faces)
+  {
+    if (this->MidX.size() < faces)
+    {
+      this->MidX.resize(faces);
+      this->MidY.resize(faces);
+    }
+  }
 
 private:
   // Ties on a coordinate are broken by face number so every key is unique.
