@@ -59,7 +59,7 @@ public:
   std::int64_t collapsePass(const std::function<double(Vec2)>& sizeAt);
   std::int64_t flipPass();
   std::int64_t smoothPass();
-  std::int64_t searchPass();
+  std::int64_t searchPass(double angle);
   /// Drops the nodes removed by collapses and renumbers the triangles.
   void compact();
 
@@ -381,9 +381,9 @@ double Optimizer::starWorst(std::int32_t v, Vec2 x) const
 // max-min problem, which has no useful gradient): four directions (two along
 // the edge for a node that slides on the boundary), the step halved when none
 // helps. At most 40 trials per node.
-std::int64_t Optimizer::searchPass()
+std::int64_t Optimizer::searchPass(double angle)
 {
-  const double searchSine = std::sin(35.0 * M_PI / 180.0);
+  const double searchSine = std::sin(angle * M_PI / 180.0);
   std::int64_t moves = 0;
   std::vector<std::int32_t> nodes;
   for (std::size_t t = 0; t < this->T.size(); ++t)
@@ -630,7 +630,7 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
   {
     const std::int64_t collapses = sizeAt ? optimizer.collapsePass(sizeAt) : 0;
     const std::int64_t flips = optimizer.flipPass();
-    const std::int64_t moves = optimizer.smoothPass() + optimizer.searchPass();
+    const std::int64_t moves = optimizer.smoothPass() + optimizer.searchPass(35.0);
     stats.Collapses += collapses;
     stats.Flips += flips;
     stats.Moves += moves;
@@ -638,6 +638,13 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
     {
       break;
     }
+  }
+  if (passes > 0)
+  {
+    // A last search over every triangle below 45 degrees: it never lowers the
+    // smallest angle and lifts it by 2-4 degrees on uniform squares, at the price
+    // of about 0.003 in mean quality on graded meshes (measured on Data shapes).
+    stats.Moves += optimizer.searchPass(45.0);
   }
   optimizer.compact();
   return stats;
