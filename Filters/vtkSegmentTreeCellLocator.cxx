@@ -21,6 +21,21 @@
 
 vtkStandardNewMacro(vtkSegmentTreeCellLocator);
 
+namespace
+{
+// The cell the last FindCell on this thread found, and in which structure: a
+// probe asks in the order of its own points, and the next answer is then
+// usually a few cells away. Keyed by locator and build time so that a stale or
+// foreign entry is never used.
+struct LastCell
+{
+  const void* Owner = nullptr;
+  vtkMTimeType Built = 0;
+  vtkIdType Cell = -1;
+};
+thread_local LastCell t_lastCell;
+}
+
 struct vtkSegmentTreeCellLocator::Internals
 {
   int Dim = 0; // 0: nothing built; 2: planar; 3: volumetric
@@ -159,6 +174,10 @@ void vtkSegmentTreeCellLocator::BuildLocatorInternal()
     {
       in.Mode = Internals::Kind::Triangles;
       in.Triangles.build(std::move(xyz), std::move(corners), pad);
+      if (this->UseLastCellHint)
+      {
+        in.Triangles.buildNeighbors();
+      }
     }
     else
     {
@@ -201,7 +220,19 @@ vtkIdType vtkSegmentTreeCellLocator::FindCell(
 vtkIdType vtkSegmentTreeCellLocator::FindCell(double x[3], double tol2, vtkGenericCell* cell,
   int& subId, double pcoords[3], double* weights)
 {
-  return this->Locate(x, tol2, cell, subId, pcoords, weights, true, -1);
+  if (!this->UseLastCellHint)
+  {
+    return this->Locate(x, tol2, cell, subId, pcoords, weights, true, -1);
+  }
+  LastCell& last = t_lastCell;
+  const vtkMTimeType built = this->StructureTime.GetMTime();
+  const vtkIdType hint = (last.Owner == this && last.Built == built) ? last.Cell : -1;
+  const vtkIdType c = this->Locate(x, tol2, cell, subId, pcoords, weights, true, hint);
+  if (c >= 0)
+  {
+    last = { this, built, c };
+  }
+  return c;
 }
 
 void vtkSegmentTreeCellLocator::BuildWalkingHints()
@@ -273,7 +304,19 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
       pcoords[2] = 0.0;
       if (cell && fillCell)
       {
-        this->DataSet->GetCell(c, cell);
+        // The three corners straight in, without the data set's generic
+        // (array-dispatched) copy: half the cost of a query on small meshes.
+        const std::int32_t* ids = in.Triangles.corners(c);
+        cell->SetCellTypeToTriangle();
+        cell->PointIds->SetNumberOfIds(3);
+        cell->Points->SetNumberOfPoints(3);
+        for (int k = 0; k < 3; ++k)
+        {
+          double p[3];
+          this->DataSet->GetPoint(ids[k], p);
+          cell->PointIds->SetId(k, ids[k]);
+          cell->Points->SetPoint(k, p);
+        }
       }
     }
     return c;
@@ -419,5 +462,6 @@ void vtkSegmentTreeCellLocator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Dimension: " << this->Impl->Dim << "\n";
+  os << indent << "UseLastCellHint: " << this->UseLastCellHint << "\n";
   os << indent << "MemoryBytes: " << this->GetMemoryBytes() << "\n";
 }

@@ -52,6 +52,17 @@ public:
 
   void FindCellsWithinBounds(double* bbox, vtkIdList* cells) override;
 
+  /// For planar triangles, FindCell first walks (at most 12 cells, only when
+  /// the point is near) from the cell that the previous FindCell on the same
+  /// thread found, as probes in a mesh's own point order profit from. Only a
+  /// triangle holding the point strictly inside ends a walk, and no other cell
+  /// can hold such a point, so the answer is the tree's whatever came before.
+  /// On by default; it costs 12 bytes per cell (neighbours across the edges),
+  /// built with the locator.
+  vtkSetMacro(UseLastCellHint, bool);
+  vtkGetMacro(UseLastCellHint, bool);
+  vtkBooleanMacro(UseLastCellHint, bool);
+
   /// For planar triangles: the neighbours across each edge, so that
   /// FindCellPoints walks from its hint toward the point before it asks the
   /// tree. Costs 12 bytes per cell; FreeSearchStructure drops them.
@@ -93,6 +104,7 @@ protected:
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
+  bool UseLastCellHint = true;
   vtkTimeStamp StructureTime;
 
 private:

@@ -96,6 +96,17 @@ void TriangleLocator::buildNeighbors()
   }
 }
 
+// Whether a walk from c can reach p in a few steps: p within four times c's
+// longest edge of its first corner. A far hint (queries in no coherent order)
+// then costs three distances instead of a failed walk.
+bool TriangleLocator::near(std::int32_t c, Vec2 p) const
+{
+  const Vec2 a = this->corner(c, 0);
+  const double longest = std::max({ dist2(a, this->corner(c, 1)),
+    dist2(this->corner(c, 1), this->corner(c, 2)), dist2(this->corner(c, 2), a) });
+  return dist2(a, p) <= 16.0 * longest;
+}
+
 bool TriangleLocator::holds(std::int32_t c, Vec2 p, bool strict) const
 {
   const int s = this->Orientation[c];
@@ -114,7 +125,7 @@ std::int32_t TriangleLocator::locate(
 {
   const Vec2 p{ x[0], x[1] };
   std::int32_t found = -1;
-  if (hint >= 0 && hint < this->size())
+  if (hint >= 0 && hint < this->size() && this->near(hint, p))
   {
     std::int32_t c = hint;
     const int steps = this->Neighbors.empty() ? 1 : 12;

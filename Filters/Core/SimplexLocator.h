@@ -25,8 +25,9 @@ public:
 
   /// The triangle that holds p (closed: a point on an edge or vertex is in
   /// it; a degenerate triangle holds nothing), found by the tree in its fixed
-  /// order; else the nearest within `tol`; else -1. `hint` (or -1) starts a
-  /// walk of at most 12 steps toward p that only accepts a triangle holding p
+  /// order; else the nearest within `tol`; else -1. `hint` (or -1), when p is
+  /// within four of its longest edges, starts a walk of at most 12 steps
+  /// toward p that only accepts a triangle holding p
   /// strictly inside, the only one that can, so the answer does not depend on
   /// the hint. `weights` gets the barycentric coordinates (extrapolated for a
   /// point just outside).
@@ -44,6 +45,7 @@ private:
     return { this->XY[2 * static_cast<std::size_t>(id)], this->XY[2 * static_cast<std::size_t>(id) + 1] };
   }
   bool holds(std::int32_t c, Vec2 p, bool strict) const;
+  bool near(std::int32_t c, Vec2 p) const;
 
   std::vector<double> XY;
   std::vector<std::int32_t> Corners;

@@ -319,3 +319,61 @@ TEST(SegmentTreeCellLocator, FindCellsWithinBounds)
   locator->FreeSearchStructure();
   EXPECT_EQ(locator->GetDimension(), 0);
 }
+
+TEST(SegmentTreeCellLocator, LastCellHintDoesNotChangeAnswers)
+{
+  // Coherent queries (the vertices and edge mid-points of the mesh, in its own
+  // order, each followed by a point near it) with the hint and without: the
+  // same cells, also for points on edges and vertices where several cells
+  // touch, and a generic cell that holds that cell's corners.
+  auto ds = meshSquare(0.02, true, true);
+  vtkNew<vtkSegmentTreeCellLocator> hinted;
+  hinted->SetDataSet(ds);
+  hinted->BuildLocator();
+  ASSERT_TRUE(hinted->GetUseLastCellHint());
+  vtkNew<vtkSegmentTreeCellLocator> plain;
+  plain->UseLastCellHintOff();
+  plain->SetDataSet(ds);
+  plain->BuildLocator();
+  EXPECT_GT(hinted->GetMemoryBytes(), plain->GetMemoryBytes()); // the neighbours
+  std::vector<std::array<double, 3>> queries;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c)
+  {
+    ds->GetCellPoints(c, ids);
+    double p[3], q[3];
+    ds->GetPoint(ids->GetId(0), p);
+    ds->GetPoint(ids->GetId(1), q);
+    queries.push_back({ p[0], p[1], 0.0 });
+    queries.push_back({ 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.0 });
+    queries.push_back({ 0.6 * p[0] + 0.3 * q[0] + 0.1 * 0.5, 0.6 * p[1] + 0.3 * q[1] + 0.1 * 0.5, 0.0 });
+  }
+  vtkNew<vtkGenericCell> cell;
+  vtkNew<vtkGenericCell> reference;
+  int subId;
+  double pcoords[3], weights[8], pw[8];
+  int found = 0;
+  for (auto& q : queries)
+  {
+    const vtkIdType got = hinted->FindCell(q.data(), 0.0, cell, subId, pcoords, weights);
+    const vtkIdType expected = plain->FindCell(q.data(), 0.0, reference, subId, pcoords, pw);
+    ASSERT_EQ(got, expected) << "at " << q[0] << " " << q[1];
+    if (got < 0)
+    {
+      continue;
+    }
+    ++found;
+    ASSERT_EQ(cell->GetCellType(), VTK_TRIANGLE);
+    ds->GetCellPoints(got, ids);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(cell->GetPointId(k), ids->GetId(k));
+      double p[3];
+      ds->GetPoint(ids->GetId(k), p);
+      EXPECT_EQ(cell->GetPoints()->GetPoint(k)[0], p[0]);
+      EXPECT_EQ(cell->GetPoints()->GetPoint(k)[1], p[1]);
+      EXPECT_NEAR(weights[k], pw[k], 1e-15);
+    }
+  }
+  EXPECT_GT(found, static_cast<int>(queries.size()) / 2);
+}
