@@ -19,6 +19,8 @@
 // caller decides with the exact cell test.
 #pragma once
 
+#include "LargeArray.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -169,13 +171,22 @@ private:
   }
 
   std::int32_t Count = 0;
-  std::vector<float> Boxes; // 2 * Dim floats per cell, rounded outward
-  std::vector<Node> Nodes;
+  LargeArray<float> Boxes; // 2 * Dim floats per cell, rounded outward
+  LargeArray<Node> Nodes;
   std::vector<Level> Levels;
-  std::vector<std::int32_t> ItemList;
-  std::vector<std::int32_t> Work;  // build scratch: item lists
-  std::vector<float> RankWork;     // build scratch: ranks of the levels being built
-  std::vector<std::uint32_t> SortScratch;
+  LargeArray<std::int32_t> ItemList;
+  // Build scratch: item lists, each item with its extent on the axis being
+  // built, so that partitioning streams through Work instead of fetching every
+  // item's box from Boxes at every depth.
+  struct WorkItem
+  {
+    std::int32_t Cell;
+    float Lo;
+    float Hi;
+  };
+  LargeArray<WorkItem> Work;
+  LargeArray<float> RankWork;     // build scratch: ranks of the levels being built
+  LargeArray<std::uint32_t> SortScratch;
 };
 
 extern template class SegmentTree<2>;

@@ -28,10 +28,10 @@ std::size_t TriangleLocator::memoryBytes() const
 void TriangleLocator::build(std::vector<double> xy, std::vector<std::int32_t> corners, double pad)
 {
   this->clear();
-  this->XY = std::move(xy);
-  this->Corners = std::move(corners);
+  this->XY.assign(xy.begin(), xy.end());
+  this->Corners.assign(corners.begin(), corners.end());
   const auto n = static_cast<std::int32_t>(this->Corners.size() / 3);
-  std::vector<double> boxes(4 * static_cast<std::size_t>(n));
+  LargeArray<double> boxes(4 * static_cast<std::size_t>(n));
   this->Orientation.resize(n);
   for (std::int32_t c = 0; c < n; ++c)
   {
@@ -57,7 +57,7 @@ void TriangleLocator::buildNeighbors()
   const auto nCells = static_cast<std::int32_t>(this->Corners.size() / 3);
   const auto nPoints = static_cast<std::int32_t>(this->XY.size() / 2);
   // Node -> incident triangles, then for each edge the other triangle on it.
-  std::vector<std::int32_t> start(static_cast<std::size_t>(nPoints) + 1, 0);
+  LargeArray<std::int32_t> start(static_cast<std::size_t>(nPoints) + 1, 0);
   for (std::int32_t id : this->Corners)
   {
     ++start[id + 1];
@@ -66,8 +66,8 @@ void TriangleLocator::buildNeighbors()
   {
     start[v + 1] += start[v];
   }
-  std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-  std::vector<std::int32_t> incident(this->Corners.size());
+  LargeArray<std::int32_t> fill(start.begin(), start.end() - 1);
+  LargeArray<std::int32_t> incident(this->Corners.size());
   for (std::int32_t c = 0; c < nCells; ++c)
   {
     for (int k = 0; k < 3; ++k)
@@ -214,10 +214,10 @@ std::size_t TetrahedronLocator::memoryBytes() const
 void TetrahedronLocator::build(std::vector<double> xyz, std::vector<std::int32_t> corners, double pad)
 {
   this->clear();
-  this->XYZ = std::move(xyz);
-  this->Corners = std::move(corners);
+  this->XYZ.assign(xyz.begin(), xyz.end());
+  this->Corners.assign(corners.begin(), corners.end());
   const auto n = static_cast<std::int32_t>(this->Corners.size() / 4);
-  std::vector<double> boxes(6 * static_cast<std::size_t>(n));
+  LargeArray<double> boxes(6 * static_cast<std::size_t>(n));
   for (std::int32_t c = 0; c < n; ++c)
   {
     double* b = &boxes[6 * static_cast<std::size_t>(c)];

@@ -47,10 +47,10 @@ private:
   bool holds(std::int32_t c, Vec2 p, bool strict) const;
   bool near(std::int32_t c, Vec2 p) const;
 
-  std::vector<double> XY;
-  std::vector<std::int32_t> Corners;
-  std::vector<signed char> Orientation; // +1, -1, 0 (degenerate)
-  std::vector<std::int32_t> Neighbors;  // across edge k (corner k to k + 1), -1 outside
+  LargeArray<double> XY;
+  LargeArray<std::int32_t> Corners;
+  LargeArray<signed char> Orientation; // +1, -1, 0 (degenerate)
+  LargeArray<std::int32_t> Neighbors;  // across edge k (corner k to k + 1), -1 outside
   SegmentTree<2> Tree;
 };
 
@@ -71,8 +71,8 @@ public:
   std::size_t memoryBytes() const;
 
 private:
-  std::vector<double> XYZ;
-  std::vector<std::int32_t> Corners;
+  LargeArray<double> XYZ;
+  LargeArray<std::int32_t> Corners;
   SegmentTree<3> Tree;
 };
 

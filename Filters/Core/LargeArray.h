@@ -1,0 +1,89 @@
+// An allocator for the large flat arrays of the static search structures.
+//
+// A segment tree over a million cells is about 100 MB read at random: with
+// 4 KB pages nearly every query step also misses the TLB, and building it
+// touches tens of thousands of fresh pages, each a page fault (a quarter of
+// the build time measured on this project's Debian VM). Arrays of 4 MB or more
+// are therefore aligned to 2 MB and, on Linux, marked for transparent huge
+// pages (madvise; a no-op where the kernel has them off). Smaller arrays, and
+// other systems, use plain operator new.
+#pragma once
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace arm
+{
+
+template <class T>
+struct LargeArrayAllocator
+{
+  using value_type = T;
+
+  LargeArrayAllocator() = default;
+  template <class U>
+  LargeArrayAllocator(const LargeArrayAllocator<U>&) noexcept
+  {
+  }
+
+  static constexpr std::size_t HugePage = std::size_t(2) << 20;
+  static constexpr std::size_t Threshold = std::size_t(4) << 20;
+
+  static std::size_t rounded(std::size_t bytes) { return (bytes + HugePage - 1) / HugePage * HugePage; }
+
+  T* allocate(std::size_t n)
+  {
+    if (n > static_cast<std::size_t>(-1) / sizeof(T))
+    {
+      throw std::bad_array_new_length();
+    }
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < Threshold)
+    {
+      return static_cast<T*>(::operator new(bytes));
+    }
+    void* p = std::aligned_alloc(HugePage, rounded(bytes));
+    if (!p)
+    {
+      throw std::bad_alloc();
+    }
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, rounded(bytes), MADV_HUGEPAGE);
+#endif
+    return static_cast<T*>(p);
+  }
+
+  void deallocate(T* p, std::size_t n) noexcept
+  {
+    if (n * sizeof(T) < Threshold)
+    {
+      ::operator delete(p);
+    }
+    else
+    {
+      std::free(p);
+    }
+  }
+
+  template <class U>
+  bool operator==(const LargeArrayAllocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const LargeArrayAllocator<U>&) const noexcept
+  {
+    return false;
+  }
+};
+
+template <class T>
+using LargeArray = std::vector<T, LargeArrayAllocator<T>>;
+
+} // namespace arm
