@@ -50,7 +50,9 @@ double seconds(Clock::time_point t0)
 
 std::size_t heapInUse()
 {
-  return mallinfo2().uordblks;
+  // Large arrays come from mmap (aligned, huge-page advised): count those too.
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
 }
 
 // --- Meshes ---------------------------------------------------------------
@@ -358,7 +360,7 @@ void BM_PaperCase(benchmark::State& state)
     // The 4:1 contraction meshed to about 800 triangles.
     vtkNew<vtkPoints> pts;
     const double xy[6][2] = { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } };
-    const double sizes[6] = { 0.62, 0.376, 0.376, 0.0545, 0.48, 0.686 };
+    const double sizes[6] = { 0.592, 0.359, 0.359, 0.052, 0.458, 0.655 };
     vtkNew<vtkDoubleArray> h;
     h->SetName("MeshSize");
     for (int i = 0; i < 6; ++i)
@@ -412,11 +414,12 @@ void BM_PaperCase(benchmark::State& state)
       }
     }
     vtkIdType bruteHits = 0;
+    const vtkIdType nCells = mesh->GetNumberOfCells(); // not a virtual call per cell
     const auto t2 = Clock::now();
     for (const auto& q : queries)
     {
       const arm::Vec2 p{ q[0], q[1] };
-      for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+      for (vtkIdType c = 0; c < nCells; ++c)
       {
         const arm::Vec2 a = corners[3 * c], b = corners[3 * c + 1], d = corners[3 * c + 2];
         if (arm::orient(a, b, p) >= 0 && arm::orient(b, d, p) >= 0 && arm::orient(d, a, p) >= 0)
@@ -427,15 +430,41 @@ void BM_PaperCase(benchmark::State& state)
       }
     }
     const double brute = seconds(t2);
+
+    // The straightforward search a VTK user would write: every cell's own
+    // vtkCell::EvaluatePosition until one holds the point.
+    vtkIdType vtkHits = 0;
+    vtkNew<vtkGenericCell> scan;
+    const auto t3 = Clock::now();
+    for (const auto& q : queries)
+    {
+      double x[3] = { q[0], q[1], q[2] };
+      double closest[3], pcoords[3], dist2, w[3];
+      int subId;
+      for (vtkIdType c = 0; c < nCells; ++c)
+      {
+        mesh->GetCell(c, scan);
+        if (scan->EvaluatePosition(x, closest, subId, pcoords, dist2, w) == 1)
+        {
+          ++vtkHits;
+          break;
+        }
+      }
+    }
+    const double bruteVtk = seconds(t3);
     state.SetIterationTime(tree);
     state.counters["cells"] = static_cast<double>(mesh->GetNumberOfCells());
     state.counters["speedup"] = brute / tree;
     state.counters["speedup_with_build"] = brute / (tree + build);
+    state.counters["speedup_vs_evaluate_position"] = bruteVtk / tree;
     state.counters["hits_equal"] = treeHits == bruteHits ? 1 : 0;
     std::printf("paper case: %lld cells, 20000 points: segment tree %.4f s (+%.4f s build), "
-                "straightforward %.4f s: speedup %.0f (%.0f with the build); hits %lld vs %lld\n",
+                "straightforward %.4f s: speedup %.0f (%.0f with the build); hits %lld vs %lld; "
+                "straightforward with vtkCell::EvaluatePosition %.4f s: speedup %.0f (%.0f with "
+                "the build), hits %lld\n",
       static_cast<long long>(mesh->GetNumberOfCells()), tree, build, brute, brute / tree,
-      brute / (tree + build), static_cast<long long>(treeHits), static_cast<long long>(bruteHits));
+      brute / (tree + build), static_cast<long long>(treeHits), static_cast<long long>(bruteHits),
+      bruteVtk, bruteVtk / tree, bruteVtk / (tree + build), static_cast<long long>(vtkHits));
   }
 }
 
@@ -523,11 +552,11 @@ std::vector<MeshCase> meshCases()
       return standardQueries(ds, 50000, second);
     } });
   // Graded everywhere, as adaptive FEM grades toward a corner singularity:
-  // h grows from 5e-6 at (0, 0) in proportion to the distance (gradation
-  // 1.005) up to 5e-3, a ratio of 1000 across the whole square.
-  cases.push_back({ "graded h~r", []() { return frontMesh(0.005, 1000.0, 1.005, 0.0, 0.0); },
+  // h grows from 4.6e-6 at (0, 0) in proportion to the distance (gradation
+  // 1.005) up to 4.6e-3, a ratio of 1000 across the whole square (1.0e6 cells).
+  cases.push_back({ "graded h~r", []() { return frontMesh(0.0046, 1000.0, 1.005, 0.0, 0.0); },
     [](vtkDataSet* ds) {
-      auto second = frontMesh(0.0045, 1000.0, 1.005, 0.0, 0.0);
+      auto second = frontMesh(0.0042, 1000.0, 1.005, 0.0, 0.0);
       return standardQueries(ds, 50000, second);
     } });
   cases.push_back({ "x^4 y^4", []() {
