@@ -86,4 +86,11 @@ struct LargeArrayAllocator
 template <class T>
 using LargeArray = std::vector<T, LargeArrayAllocator<T>>;
 
+/// Frees a vector's memory: `v = {}` and `v.clear()` keep the capacity.
+template <class V>
+void release(V& v)
+{
+  V().swap(v);
+}
+
 } // namespace arm

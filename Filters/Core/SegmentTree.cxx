@@ -77,10 +77,10 @@ template <int Dim>
 void SegmentTree<Dim>::clear()
 {
   this->Count = 0;
-  this->Boxes = {};
-  this->Nodes = {};
-  this->Levels = {};
-  this->ItemList = {};
+  release(this->Boxes);
+  release(this->Nodes);
+  release(this->Levels);
+  release(this->ItemList);
 }
 
 template <int Dim>
@@ -123,18 +123,12 @@ void SegmentTree<Dim>::build(const double* boxes, std::int32_t count, double pad
   {
     this->buildLevel(0, 0, this->Work.size(), false);
   }
-  this->Work = {};
-  this->RankWork = {};
-  this->SortScratch = {};
-  // Copying a large array to trim it costs more than a quarter unused.
-  if (4 * this->Nodes.capacity() > 5 * this->Nodes.size())
-  {
-    this->Nodes.shrink_to_fit();
-  }
-  if (4 * this->ItemList.capacity() > 5 * this->ItemList.size())
-  {
-    this->ItemList.shrink_to_fit();
-  }
+  release(this->Work);
+  release(this->RankWork);
+  release(this->SortScratch);
+  // Trimmed: the reserve above is for graded meshes, a uniform grid needs less.
+  this->Nodes.shrink_to_fit();
+  this->ItemList.shrink_to_fit();
   this->Levels.shrink_to_fit();
 }
 

@@ -11,10 +11,10 @@ namespace arm
 
 void TriangleLocator::clear()
 {
-  this->XY = {};
-  this->Corners = {};
-  this->Orientation = {};
-  this->Neighbors = {};
+  release(this->XY);
+  release(this->Corners);
+  release(this->Orientation);
+  release(this->Neighbors);
   this->Tree.clear();
 }
 
@@ -200,8 +200,8 @@ std::int32_t TriangleLocator::locate(
 
 void TetrahedronLocator::clear()
 {
-  this->XYZ = {};
-  this->Corners = {};
+  release(this->XYZ);
+  release(this->Corners);
   this->Tree.clear();
 }
 
