@@ -352,22 +352,20 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
   double closest[3];
   double dist2 = 0.0;
   auto test = [&](std::int32_t c) {
-    if (found >= 0)
-    {
-      return;
-    }
     this->DataSet->GetCell(c, cell);
     double xx[3] = { x[0], x[1], x[2] };
     const int status = cell->EvaluatePosition(xx, closest, subId, pcoords, dist2, weights);
     if (status == 1 && dist2 <= tol2)
     {
       found = c;
+      return true; // the first holder in the tree's order: stop
     }
-    else if (status == 0 && dist2 <= tol2 && dist2 < nearestDist2)
+    if (status == 0 && dist2 <= tol2 && dist2 < nearestDist2)
     {
       nearestDist2 = dist2;
       nearest = c;
     }
+    return false;
   };
   if (in.Mode == Internals::Kind::Tetrahedra)
   {

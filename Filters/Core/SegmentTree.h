@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace arm
@@ -51,7 +52,9 @@ public:
   }
 
   /// Calls visit(cell) for every cell whose (padded) box may meet the box
-  /// [lo, hi]; a cell can be reported more than once.
+  /// [lo, hi]; a cell can be reported more than once. A visitor that returns
+  /// bool ends the query by returning true; the cells are reported in a fixed
+  /// order, so the first cell a visitor accepts is always the same.
   template <class Visit>
   void queryBox(const double* lo, const double* hi, Visit&& visit) const
   {
@@ -114,20 +117,36 @@ private:
 
   // `partial`: the boxes reaching this level came from a leaf above, where they
   // may cover only part of the leaf's interval, so they are tested on every axis.
+  // Reports a cell; true when the visitor asks to stop.
   template <class Visit>
-  void queryLevel(std::int32_t level, int axis, bool partial, const double* lo, const double* hi,
+  static bool report(Visit& visit, std::int32_t cell)
+  {
+    if constexpr (std::is_same_v<decltype(visit(cell)), bool>)
+    {
+      return visit(cell);
+    }
+    else
+    {
+      visit(cell);
+      return false;
+    }
+  }
+
+  // Both return true when the visitor stopped the query.
+  template <class Visit>
+  bool queryLevel(std::int32_t level, int axis, bool partial, const double* lo, const double* hi,
     Visit& visit) const
   {
     const Level& l = this->Levels[level];
     if (hi[axis] < l.Lo || lo[axis] > l.Hi)
     {
-      return; // outside every box of this level
+      return false; // outside every box of this level
     }
-    this->queryNode(l.Root, axis, partial, lo, hi, visit);
+    return this->queryNode(l.Root, axis, partial, lo, hi, visit);
   }
 
   template <class Visit>
-  void queryNode(std::int32_t node, int axis, bool partial, const double* lo, const double* hi,
+  bool queryNode(std::int32_t node, int axis, bool partial, const double* lo, const double* hi,
     Visit& visit) const
   {
     for (;;)
@@ -136,7 +155,10 @@ private:
       const bool leaf = n.Right == 0;
       if (n.Length < 0)
       {
-        this->queryLevel(-n.Length - 1, axis + 1, partial || leaf, lo, hi, visit);
+        if (this->queryLevel(-n.Length - 1, axis + 1, partial || leaf, lo, hi, visit))
+        {
+          return true;
+        }
       }
       else
       {
@@ -146,21 +168,24 @@ private:
         for (std::int32_t k = n.Items; k < n.Items + n.Length; ++k)
         {
           const std::int32_t cell = this->ItemList[k];
-          if (from == Dim || this->overlaps(cell, lo, hi, from))
+          if ((from == Dim || this->overlaps(cell, lo, hi, from)) && report(visit, cell))
           {
-            visit(cell);
+            return true;
           }
         }
       }
       if (leaf)
       {
-        return;
+        return false;
       }
       const bool goLeft = lo[axis] <= n.Split;
       const bool goRight = hi[axis] >= n.Split;
       if (goLeft && goRight)
       {
-        this->queryNode(node + 1, axis, partial, lo, hi, visit); // both sides
+        if (this->queryNode(node + 1, axis, partial, lo, hi, visit)) // both sides
+        {
+          return true;
+        }
         node = n.Right;
       }
       else

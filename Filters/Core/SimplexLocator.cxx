@@ -159,14 +159,10 @@ std::int32_t TriangleLocator::locate(
     const double lo[2] = { x[0] - tol, x[1] - tol };
     const double hi[2] = { x[0] + tol, x[1] + tol };
     this->Tree.queryBox(lo, hi, [&](std::int32_t c) {
-      if (found >= 0)
-      {
-        return;
-      }
       if (this->holds(c, p, false))
       {
         found = c;
-        return;
+        return true; // the first holder in the tree's order: stop
       }
       if (tol > 0.0 && this->Orientation[c] != 0)
       {
@@ -180,6 +176,7 @@ std::int32_t TriangleLocator::locate(
           nearest = c;
         }
       }
+      return false;
     });
   }
   const std::int32_t c = found >= 0 ? found : nearest;
@@ -247,10 +244,6 @@ std::int32_t TetrahedronLocator::locate(const double x[3], double weights[4]) co
   };
   std::int32_t found = -1;
   this->Tree.query(x, [&](std::int32_t c) {
-    if (found >= 0)
-    {
-      return;
-    }
     const std::int32_t* ids = this->corners(c);
     const double* a = &this->XYZ[3 * static_cast<std::size_t>(ids[0])];
     double e[3][3];
@@ -267,7 +260,7 @@ std::int32_t TetrahedronLocator::locate(const double x[3], double weights[4]) co
     const double volume = det3(e[0], e[1], e[2]);
     if (volume == 0.0)
     {
-      return; // a flat tetrahedron holds no volume; its neighbours do
+      return false; // a flat tetrahedron holds no volume; its neighbours do
     }
     const double l1 = det3(q, e[1], e[2]) / volume;
     const double l2 = det3(e[0], q, e[2]) / volume;
@@ -281,7 +274,9 @@ std::int32_t TetrahedronLocator::locate(const double x[3], double weights[4]) co
       weights[1] = l1;
       weights[2] = l2;
       weights[3] = l3;
+      return true;
     }
+    return false;
   });
   return found;
 }
