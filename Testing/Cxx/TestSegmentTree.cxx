@@ -76,6 +76,18 @@ void checkAgainstBruteForce(unsigned seed, int count)
       found.insert(c);
       reported.push_back(c);
     });
+    // A visitor that returns true stops the query at once: it sees exactly the
+    // first k cells of the full report, in the same order.
+    if (!reported.empty())
+    {
+      const std::size_t k = 1 + rng() % reported.size();
+      std::vector<int> stopped;
+      tree.query(p, [&](std::int32_t c) {
+        stopped.push_back(c);
+        return stopped.size() == k;
+      });
+      ASSERT_EQ(stopped, std::vector<int>(reported.begin(), reported.begin() + k));
+    }
     // Every box that holds p is reported; boxes grow only by float rounding,
     // so anything else reported must hold p within that rounding.
     for (int c : expected)
