@@ -479,7 +479,7 @@ void BM_WholeProbe(benchmark::State& state, const std::string& how)
       source = frontMesh(0.0015, 1000.0);
       g_queryCache["graded"] = standardQueries(source, 50000, nullptr);
     }
-    auto& target = g_meshCache["graded_second"];
+    auto& target = g_meshCache["whole_probe_target"]; // not the locator case's second mesh
     if (!target)
     {
       target = frontMesh(0.00107, 1000.0); // about 1e6 points
