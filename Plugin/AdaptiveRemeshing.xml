@@ -215,7 +215,24 @@
   <ProxyGroup name="cell_locators">
     <!-- Offered wherever ParaView lets users pick a cell locator, such as
          Resample With Dataset's Cell Locator. -->
-    <Proxy class="vtkSegmentTreeCellLocator" name="SegmentTreeCellLocator" label="Segment Tree"/>
+    <Proxy class="vtkSegmentTreeCellLocator" name="SegmentTreeCellLocator" label="Segment Tree">
+      <Documentation>
+        The paper's static segment tree of segment trees over the cells'
+        bounding boxes: its depth follows the number of cells, not their sizes,
+        so strongly graded meshes cost no more than uniform ones.
+      </Documentation>
+      <IntVectorProperty name="UseLastCellHint" command="SetUseLastCellHint"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          For planar triangles, walk from the cell the previous query on the
+          same thread found before asking the tree (probes ask in their own
+          point order, so the next cell is usually close). The walk accepts only
+          a triangle holding the point strictly inside, so answers do not change.
+          Costs 12 bytes per cell.
+        </Documentation>
+      </IntVectorProperty>
+    </Proxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">
