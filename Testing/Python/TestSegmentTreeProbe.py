@@ -43,6 +43,11 @@ n1 = check(SegmentTreeProbe(Input=new, Source=field), "SegmentTreeProbe")
 resample = ResampleWithDataset(SourceDataArrays=field, DestinationMesh=new)
 resample.CellLocator = "Segment Tree"
 n2 = check(resample, "ResampleWithDataset")
+# The locator's own property, from the XML: without the last-cell walk the
+# answers are the same.
+assert resample.CellLocator.UseLastCellHint == 1
+resample.CellLocator.UseLastCellHint = 0
+assert check(resample, "ResampleWithDataset without the hint") == n2
 
 # Points outside the source get NaN from the probe, never a silent zero.
 outside = Transform(Input=new)
