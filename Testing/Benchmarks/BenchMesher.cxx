@@ -163,6 +163,38 @@ Result runFront(const Shape& shape)
   return r;
 }
 
+// The advancing front's interior size field for a shape: the cone field over
+// its boundary nodes (input vertices and the nodes that split the edges, with
+// the sizes the mesher gave them), as Mesher2D builds it. Gmsh gets this very
+// field, so both mesh the same sizes along the edges and inside.
+arm::SizeField frontField(const Shape& shape)
+{
+  arm::BoundaryInput in;
+  in.Points = shape.Points;
+  in.Sizes = shape.Sizes;
+  std::vector<std::int32_t> loop(shape.Points.size());
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    loop[i] = static_cast<std::int32_t>(i);
+  }
+  in.Loops = { loop };
+  arm::MesherOptions options;
+  options.OptimizePasses = 0;
+  const arm::MeshResult mesh = arm::generateMesh(in, options);
+  std::vector<arm::Vec2> points;
+  std::vector<double> sizes;
+  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    if (mesh.Markers[i] >= 0)
+    {
+      points.push_back(mesh.Points[i]);
+      sizes.push_back(mesh.Sizes[i]);
+    }
+  }
+  const double hMax = *std::max_element(shape.Sizes.begin(), shape.Sizes.end());
+  return arm::SizeField(points, sizes, options.Gradation, hMax);
+}
+
 // algorithm: 5 = Delaunay, 6 = Frontal-Delaunay.
 Result runGmsh(const Shape& shape, int algorithm)
 {
@@ -182,14 +214,13 @@ Result runGmsh(const Shape& shape, int algorithm)
   gmsh::model::geo::addPlaneSurface({ loop });
   gmsh::model::geo::synchronize();
   gmsh::option::setNumber("Mesh.Algorithm", algorithm);
-  // Gmsh meshes the same size field as the advancing front: the vertex sizes
-  // spread with the same gradation (the front's default, 1.25), so both make
-  // about the same number of triangles.
-  // A uniform size needs no callback (it would only slow Gmsh down).
+  // Gmsh meshes the same size field as the advancing front (frontField), on
+  // the edges and inside. A uniform size needs no callback (it would only slow
+  // Gmsh down).
   const double hMax = *std::max_element(shape.Sizes.begin(), shape.Sizes.end());
   const double hMin = *std::min_element(shape.Sizes.begin(), shape.Sizes.end());
-  const arm::SizeField field(shape.Points, shape.Sizes, 1.25, hMax);
   const bool graded = hMin < hMax;
+  const arm::SizeField field = graded ? frontField(shape) : arm::SizeField(shape.Points, shape.Sizes, 1.25, hMax);
   gmsh::option::setNumber("Mesh.MeshSizeFromPoints", graded ? 0 : 1);
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", graded ? 0 : 1);
   if (graded)
