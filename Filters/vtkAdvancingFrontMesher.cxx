@@ -12,6 +12,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "AbortRequested.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -181,7 +182,7 @@ int vtkAdvancingFrontMesher::RequestData(
   options.OptimizePasses = this->OptimizationPasses;
   options.Front.Progress = [this](double fraction) {
     this->UpdateProgress(fraction);
-    return !this->CheckAbort();
+    return !arm_vtk::abortRequested(this);
   };
 
   const arm::MeshResult mesh = arm::generateMesh(boundary, options);

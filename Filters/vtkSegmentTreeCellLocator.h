@@ -79,7 +79,11 @@ public:
     vtkIdList* pointIds, vtkIdType hint = -1);
 
   void BuildLocator() override;
-  void ForceBuildLocator() override;
+  void ForceBuildLocator()
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 1, 90)
+    override
+#endif
+    ;
   void FreeSearchStructure() override;
   void GenerateRepresentation(int level, vtkPolyData* pd) override;
 

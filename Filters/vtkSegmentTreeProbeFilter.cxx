@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
+#include "AbortRequested.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocalObject.h"
@@ -322,7 +323,7 @@ int vtkSegmentTreeProbeFilter::RequestData(
       }
     });
     this->UpdateProgress(static_cast<double>(stop) / static_cast<double>(nPoints));
-    if (this->CheckAbort())
+    if (arm_vtk::abortRequested(this))
     {
       output->Initialize();
       return 1;
