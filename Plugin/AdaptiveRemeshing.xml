@@ -102,10 +102,12 @@
                          number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>
-          Rounds of local optimisation after the front closes: edge flips that
-          raise the smallest angle, and node moves kept only when they raise it.
-          Boundary nodes and edges never change. 0 keeps the advancing front's
-          mesh as it is.
+          Rounds of local optimisation after the front closes: collapses of
+          interior edges far below their target size, edge flips that raise the
+          smallest angle, node moves kept only when they raise it, and a search
+          that moves the nodes of the worst triangles. Input vertices and
+          boundary edges never change. 0 keeps the advancing front's mesh as it
+          is.
         </Documentation>
       </IntVectorProperty>
       <Hints>

@@ -1,8 +1,11 @@
-// Local optimisation of a triangle mesh after the front has closed: edge flips
-// that raise the smallest angle of the two triangles sharing an edge, and node
-// moves toward the centroid of their neighbours that are kept only when the
-// smallest angle around the node gets larger. Boundary and constraint edges are
-// never flipped and nodes on them never move, so the mesh still conforms.
+// Local optimisation of a triangle mesh after the front has closed: collapses
+// of interior edges far below their target size, edge flips that raise the
+// smallest angle of the two triangles sharing an edge, node moves toward the
+// centroid of their neighbours kept only when the smallest angle around the
+// node gets larger, and a compass search that moves the nodes of the worst
+// triangles. Boundary and constraint edges are never flipped, and nodes on them
+// never go and only slide along straight input edges, so the mesh still
+// conforms.
 #pragma once
 
 #include "Geometry.h"

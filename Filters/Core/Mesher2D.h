@@ -37,9 +37,11 @@ struct MesherOptions
   double Gradation = 1.25;
   /// Keep the input boundary vertices as the only boundary nodes.
   bool KeepBoundaryVertices = false;
-  /// Rounds of edge flips and guarded smoothing after the front closes (0: none).
-  /// On by default: the front alone leaves a few triangles near 20 degrees where
-  /// fronts of different sizes meet, and two rounds lift them (see README).
+  /// Rounds of collapses, flips, guarded smoothing and compass search after the
+  /// front closes (0: none). On by default: the front alone leaves triangles
+  /// near 15-25 degrees where fronts of different sizes meet and rows of short
+  /// edges in graded regions; two rounds lift every Data shape above 32 degrees
+  /// with 98% of edges in range (see README).
   int OptimizePasses = 2;
   FrontOptions Front;
 };
