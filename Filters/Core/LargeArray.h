@@ -44,31 +44,33 @@ struct LargeArrayAllocator
       throw std::bad_array_new_length();
     }
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < Threshold)
+#if defined(__linux__)
+    if (bytes >= Threshold)
     {
-      return static_cast<T*>(::operator new(bytes));
-    }
-    void* p = std::aligned_alloc(HugePage, rounded(bytes));
-    if (!p)
-    {
-      throw std::bad_alloc();
-    }
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p, rounded(bytes), MADV_HUGEPAGE);
+      void* p = std::aligned_alloc(HugePage, rounded(bytes));
+      if (!p)
+      {
+        throw std::bad_alloc();
+      }
+#if defined(MADV_HUGEPAGE)
+      madvise(p, rounded(bytes), MADV_HUGEPAGE);
 #endif
-    return static_cast<T*>(p);
+      return static_cast<T*>(p);
+    }
+#endif
+    return static_cast<T*>(::operator new(bytes));
   }
 
   void deallocate(T* p, std::size_t n) noexcept
   {
-    if (n * sizeof(T) < Threshold)
-    {
-      ::operator delete(p);
-    }
-    else
+#if defined(__linux__)
+    if (n * sizeof(T) >= Threshold)
     {
       std::free(p);
+      return;
     }
+#endif
+    ::operator delete(p);
   }
 
   template <class U>

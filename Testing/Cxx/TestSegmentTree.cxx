@@ -1,9 +1,11 @@
+#include "LargeArray.h"
 #include "SegmentTree.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <set>
 #include <vector>
@@ -146,4 +148,18 @@ TEST(SegmentTree, PaddingFindsPointsJustOutside)
   tree.query(near, [&](std::int32_t) { ++hits; });
   tree.query(far, [&](std::int32_t) { hits += 10; });
   EXPECT_EQ(hits, 1);
+}
+
+TEST(LargeArray, LargeBlocksAreHugePageAlignedAndReleased)
+{
+  arm::LargeArray<std::int32_t> small(100, 7);
+  EXPECT_EQ(small[99], 7);
+  arm::LargeArray<std::int32_t> large(3 << 20, 5); // 12 MB
+  EXPECT_EQ(large.front(), 5);
+  EXPECT_EQ(large.back(), 5);
+#if defined(__linux__)
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(large.data()) % (std::uintptr_t(2) << 20), 0u);
+#endif
+  arm::release(large);
+  EXPECT_EQ(large.capacity(), 0u); // `large = {}` would keep it
 }
