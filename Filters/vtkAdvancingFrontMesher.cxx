@@ -30,8 +30,12 @@ vtkAdvancingFrontMesher::vtkAdvancingFrontMesher()
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MeshSize");
-  this->SetInputArrayToProcess(
-    1, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MeshSize");
+  this->SetControlSizeArrayName("MeshSize");
+}
+
+vtkAdvancingFrontMesher::~vtkAdvancingFrontMesher()
+{
+  this->SetControlSizeArrayName(nullptr);
 }
 
 void vtkAdvancingFrontMesher::SetSourceConnection(vtkAlgorithmOutput* output)
@@ -158,11 +162,12 @@ int vtkAdvancingFrontMesher::RequestData(
   }
   if (controls && controls->GetNumberOfPoints() > 0)
   {
-    vtkDataArray* controlSizes = this->GetInputArrayToProcess(1, inputVector);
+    const char* name = this->ControlSizeArrayName ? this->ControlSizeArrayName : "";
+    vtkDataArray* controlSizes = controls->GetPointData()->GetArray(name);
     if (!controlSizes)
     {
-      vtkErrorMacro("The size control points (input 1) carry no size array; name it with "
-                    "SetInputArrayToProcess(1, ...) (default \"MeshSize\").");
+      vtkErrorMacro("The size control points (input 1) have no point array named \""
+        << name << "\"; name their size array with SetControlSizeArrayName.");
       return 1;
     }
     for (vtkIdType i = 0; i < controls->GetNumberOfPoints(); ++i)
@@ -256,4 +261,6 @@ void vtkAdvancingFrontMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepBoundaryVertices: " << this->KeepBoundaryVertices << "\n";
   os << indent << "SineTolerance: " << this->SineTolerance << "\n";
   os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
+  os << indent << "ControlSizeArrayName: "
+     << (this->ControlSizeArrayName ? this->ControlSizeArrayName : "(none)") << "\n";
 }

@@ -17,7 +17,7 @@
  * between their end sizes unless KeepBoundaryVertices is on.
  *
  * Input 1 (optional) holds size control points: any vtkPointSet with a point
- * array (SetInputArrayToProcess(1, ...), default "MeshSize") that refines the
+ * array (ControlSizeArrayName, default "MeshSize") that refines the
  * interior. The interior size field follows boundary and control sizes, limited
  * by Gradation, the largest ratio between neighbouring sizes.
  *
@@ -45,6 +45,7 @@ class ADAPTIVEREMESHINGFILTERS_EXPORT vtkAdvancingFrontMesher : public vtkUnstru
 public:
   static vtkAdvancingFrontMesher* New();
   vtkTypeMacro(vtkAdvancingFrontMesher, vtkUnstructuredGridAlgorithm);
+
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -83,12 +84,21 @@ public:
   vtkGetMacro(OptimizationPasses, int);
   ///@}
 
+  ///@{
+  /// Name of the point array of the size control points (input 1) that gives
+  /// the target size at each of them. Default "MeshSize". (A named property
+  /// rather than a second input array to process: ParaView 5.11 crashes when a
+  /// filter's second input port carries one and a filter feeds that port.)
+  vtkSetStringMacro(ControlSizeArrayName);
+  vtkGetStringMacro(ControlSizeArrayName);
+  ///@}
+
   /// Connect the optional size control points (input port 1).
   void SetSourceConnection(vtkAlgorithmOutput* output);
 
 protected:
   vtkAdvancingFrontMesher();
-  ~vtkAdvancingFrontMesher() override = default;
+  ~vtkAdvancingFrontMesher() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -98,6 +108,7 @@ protected:
   bool KeepBoundaryVertices = false;
   double SineTolerance = 0.1;
   int OptimizationPasses = 2;
+  char* ControlSizeArrayName = nullptr;
 
 private:
   vtkAdvancingFrontMesher(const vtkAdvancingFrontMesher&) = delete;

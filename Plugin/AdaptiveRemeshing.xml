@@ -42,10 +42,20 @@
           <Optional/>
         </Hints>
         <Documentation>
-          Optional size control points: a point set whose MeshSize point array
-          gives the target size at each point, refining the interior.
+          Optional size control points: a point set whose point array named by
+          Control Size Array (default MeshSize) gives the target size at each
+          point, refining the interior.
         </Documentation>
       </InputProperty>
+      <StringVectorProperty name="ControlSizeArrayName" label="Control Size Array"
+                            command="SetControlSizeArrayName"
+                            number_of_elements="1" default_values="MeshSize"
+                            panel_visibility="advanced">
+        <Documentation>
+          Name of the point array of the Source (size control points) that gives
+          the target size at each control point.
+        </Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="SizeArray" label="Size Array"
                             command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"

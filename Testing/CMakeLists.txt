@@ -56,6 +56,11 @@ if (ADAPTIVE_REMESHING_PARAVIEW)
       "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSegmentTreeProbe.py"
       "$<TARGET_FILE:AdaptiveRemeshing>" "${PROJECT_SOURCE_DIR}/Data")
   set_tests_properties(pvpython.SegmentTreeProbe PROPERTIES TIMEOUT 300)
+  add_test(NAME pvpython.AdaptiveLoop
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${PROJECT_SOURCE_DIR}/Examples/Python/adaptive_loop.py"
+      "$<TARGET_FILE:AdaptiveRemeshing>" "${PROJECT_SOURCE_DIR}/Data")
+  set_tests_properties(pvpython.AdaptiveLoop PROPERTIES TIMEOUT 300)
 endif ()
 
 # The Filters module on its own, with find_package(VTK) against ParaView's VTK,

@@ -231,4 +231,18 @@ TEST(AdvancingFrontMesher, SizeArrayAndControlPointsRefine)
     }
   }
   EXPECT_LT(arm::dist(at, { 0.5, 0.5 }), 0.05);
+
+  // The control points' size array is found by its name; a wrong name is an
+  // error that names it, with an empty output.
+  const vtkIdType refinedCells = mesh->GetNumberOfCells();
+  cs->SetName("h");
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(refined);
+  refined->Modified();
+  refined->Update();
+  EXPECT_TRUE(errors->saw("no point array named \"MeshSize\"")) << errors->Messages;
+  EXPECT_EQ(refined->GetOutput()->GetNumberOfCells(), 0);
+  refined->SetControlSizeArrayName("h");
+  refined->Update();
+  EXPECT_EQ(refined->GetOutput()->GetNumberOfCells(), refinedCells);
 }
