@@ -583,6 +583,11 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     optimizeMesh(result.Points, result.Triangles, result.Sizes,
       [&field](Vec2 x) { return field(x); }, fixedNodes, faces, options.OptimizePasses, slide);
     result.Markers.resize(result.Points.size()); // only interior nodes were removed
+    // Moved nodes: the size reported is the field's where the node ended up.
+    for (std::size_t i = boundaryNodes; i < result.Points.size(); ++i)
+    {
+      result.Sizes[i] = field(result.Points[i]);
+    }
   }
   result.Ok = true;
   return result;
