@@ -28,6 +28,7 @@ set(ADAPTIVE_REMESHING_CORE_SOURCES
   Filters/Core/Geometry.cxx
   Filters/Core/Mesher2D.cxx
   Filters/Core/MeshOptimizer.cxx
+  Filters/Core/PatchRemesher.cxx
   Filters/Core/SegmentTree.cxx
   Filters/Core/SimplexLocator.cxx
   Filters/Core/SizeField.cxx)

@@ -10,6 +10,7 @@ add_executable(CoreTests
   Cxx/TestFrontTree.cxx
   Cxx/TestSizeField.cxx
   Cxx/TestMesher.cxx
+  Cxx/TestPatchRemesher.cxx
   Cxx/TestMesherErrors.cxx
   Cxx/TestSegmentTree.cxx
   Cxx/TestSimplexLocator.cxx

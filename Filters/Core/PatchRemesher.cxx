@@ -1,0 +1,209 @@
+#include "PatchRemesher.h"
+
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
+namespace arm
+{
+namespace
+{
+std::uint64_t directed(std::int32_t a, std::int32_t b)
+{
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+    static_cast<std::uint32_t>(b);
+}
+
+std::string where(Vec2 p)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+} // namespace
+
+PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
+{
+  PatchResult result;
+  auto fail = [&result](const std::string& message) {
+    result = PatchResult();
+    result.Error = message;
+    return result;
+  };
+  const auto nPoints = static_cast<std::int32_t>(in.Points.size());
+  if (in.Selected.size() != in.Triangles.size() || in.Sizes.size() != in.Points.size())
+  {
+    return fail("the selection needs one flag per triangle and the sizes one value per point");
+  }
+
+  // The selected triangles, counter-clockwise, and their directed edges.
+  std::vector<std::array<std::int32_t, 3>> patch;
+  for (std::size_t t = 0; t < in.Triangles.size(); ++t)
+  {
+    if (!in.Selected[t])
+    {
+      continue;
+    }
+    std::array<std::int32_t, 3> tri = in.Triangles[t];
+    for (auto v : tri)
+    {
+      if (v < 0 || v >= nPoints)
+      {
+        return fail("triangle " + std::to_string(t) + " refers to a point that does not exist");
+      }
+    }
+    const int o = orient(in.Points[tri[0]], in.Points[tri[1]], in.Points[tri[2]]);
+    if (o == 0)
+    {
+      return fail("the patch holds a degenerate triangle at " + where(in.Points[tri[0]]));
+    }
+    if (o < 0)
+    {
+      std::swap(tri[1], tri[2]);
+    }
+    patch.push_back(tri);
+  }
+  if (patch.empty())
+  {
+    return fail("no triangle is selected");
+  }
+  std::unordered_map<std::uint64_t, int> edges;
+  edges.reserve(3 * patch.size());
+  for (const auto& tri : patch)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (++edges[directed(tri[k], tri[(k + 1) % 3])] > 1)
+      {
+        return fail("two selected triangles overlap at the edge from " +
+          where(in.Points[tri[k]]) + " to " + where(in.Points[tri[(k + 1) % 3]]));
+      }
+    }
+  }
+  // The patch's boundary: directed edges whose twin is not in the patch, with
+  // the patch on their left. Each boundary vertex must start exactly one.
+  std::vector<std::int32_t> next(in.Points.size(), -1);
+  std::vector<std::int32_t> boundaryVertices;
+  for (const auto& tri : patch)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = tri[k];
+      const std::int32_t b = tri[(k + 1) % 3];
+      if (edges.count(directed(b, a)) != 0)
+      {
+        continue;
+      }
+      if (next[a] >= 0)
+      {
+        return fail("the patch meets itself at the single vertex " + where(in.Points[a]) +
+          "; select or deselect a triangle there so that its boundary is simple loops");
+      }
+      next[a] = b;
+      boundaryVertices.push_back(a);
+    }
+  }
+
+  // Loops, with the boundary vertices numbered in the mesher's input.
+  std::vector<std::int32_t> local(in.Points.size(), -1);
+  BoundaryInput boundary;
+  for (std::int32_t v : boundaryVertices)
+  {
+    if (local[v] >= 0)
+    {
+      continue;
+    }
+    std::vector<std::int32_t> loop;
+    std::int32_t u = v;
+    // Each step takes a new vertex (next[] is a permutation of the boundary
+    // vertices), so the walk ends within boundaryVertices.size() steps.
+    while (local[u] < 0)
+    {
+      local[u] = static_cast<std::int32_t>(boundary.Points.size());
+      boundary.Points.push_back(in.Points[u]);
+      boundary.Sizes.push_back(in.Sizes[u]);
+      loop.push_back(local[u]);
+      u = next[u];
+    }
+    if (u != v)
+    {
+      return fail("the patch's boundary does not close at " + where(in.Points[v]));
+    }
+    boundary.Loops.push_back(std::move(loop));
+  }
+  // The patch's inner points carry the new sizes inside it.
+  std::vector<char> inner(in.Points.size(), 0);
+  for (const auto& tri : patch)
+  {
+    for (auto v : tri)
+    {
+      if (local[v] < 0 && !inner[v])
+      {
+        inner[v] = 1;
+        boundary.ControlPoints.push_back(in.Points[v]);
+        boundary.ControlSizes.push_back(in.Sizes[v]);
+      }
+    }
+  }
+
+  options.KeepBoundaryVertices = true;
+  MeshResult mesh = generateMesh(boundary, options);
+  if (!mesh.Ok)
+  {
+    return fail("meshing the patch failed: " + mesh.Error);
+  }
+
+  // Kept points: every input point but the patch's inner ones, in order.
+  std::vector<std::int32_t> outIndex(in.Points.size(), -1);
+  for (std::int32_t v = 0; v < nPoints; ++v)
+  {
+    if (!inner[v])
+    {
+      outIndex[v] = static_cast<std::int32_t>(result.Points.size());
+      result.Points.push_back(in.Points[v]);
+      result.Sizes.push_back(in.Sizes[v]);
+      result.InputIndex.push_back(v);
+    }
+  }
+  // The patch mesh's points: its boundary nodes are the input's, exactly.
+  std::vector<std::int32_t> fromMesh(mesh.Points.size(), -1);
+  for (std::int32_t v : boundaryVertices)
+  {
+    fromMesh[mesh.InputToMesh[local[v]]] = outIndex[v];
+  }
+  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    if (fromMesh[i] < 0)
+    {
+      fromMesh[i] = static_cast<std::int32_t>(result.Points.size());
+      result.Points.push_back(mesh.Points[i]);
+      result.Sizes.push_back(mesh.Sizes[i]);
+      result.InputIndex.push_back(-1);
+    }
+  }
+  for (std::size_t t = 0; t < in.Triangles.size(); ++t)
+  {
+    if (!in.Selected[t])
+    {
+      const auto& tri = in.Triangles[t];
+      result.Triangles.push_back({ outIndex[tri[0]], outIndex[tri[1]], outIndex[tri[2]] });
+      for (auto v : result.Triangles.back())
+      {
+        if (v < 0)
+        {
+          return fail("an unselected triangle uses an inner point of the patch");
+        }
+      }
+    }
+  }
+  result.KeptTriangles = result.Triangles.size();
+  for (const auto& tri : mesh.Triangles)
+  {
+    result.Triangles.push_back({ fromMesh[tri[0]], fromMesh[tri[1]], fromMesh[tri[2]] });
+  }
+  result.Ok = true;
+  return result;
+}
+
+} // namespace arm

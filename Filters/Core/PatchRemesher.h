@@ -1,0 +1,51 @@
+// Remeshing one patch of a triangle mesh: the selected triangles are replaced
+// by a new advancing-front mesh of the region they cover, graded by new sizes
+// at the mesh's nodes; every other triangle, and every node on the patch's
+// boundary, stays exactly as it was, so the new patch and the kept mesh meet
+// edge to edge.
+#pragma once
+
+#include "Geometry.h"
+#include "Mesher2D.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace arm
+{
+
+struct PatchInput
+{
+  std::vector<Vec2> Points;
+  /// The new target size at each point (> 0 and finite at the patch's points).
+  std::vector<double> Sizes;
+  /// Triangles of either orientation (all of one mesh), as point indices.
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+  /// Non-zero for the triangles to remesh.
+  std::vector<char> Selected;
+};
+
+struct PatchResult
+{
+  bool Ok = false;
+  std::string Error;
+  std::vector<Vec2> Points;
+  /// Sizes of the kept points as given; of the new points, the field's.
+  std::vector<double> Sizes;
+  /// The kept triangles first, in their order and orientation, then the
+  /// patch's, counter-clockwise.
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+  std::size_t KeptTriangles = 0;
+  /// For each output point, its index in the input, or -1 for a new point.
+  std::vector<std::int32_t> InputIndex;
+};
+
+/// The patch must be a region bounded by simple loops that do not touch each
+/// other (holes in it are fine): a selection that meets itself at a single
+/// vertex, or a degenerate triangle in it, is an error that names where.
+/// `options.KeepBoundaryVertices` is forced on; the other options apply.
+PatchResult remeshPatch(const PatchInput& input, MesherOptions options);
+
+} // namespace arm

@@ -1,0 +1,190 @@
+#include "MesherCases.h"
+#include "PatchRemesher.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace
+{
+// A uniform mesh of the unit square at h = 0.1, as a solver's old mesh.
+arm::MeshResult oldMesh()
+{
+  armtest::Shape s;
+  s.Loops = { armtest::rectLoop(0, 0, 1, 1, false) };
+  arm::MesherOptions o;
+  o.TargetSize = 0.1;
+  arm::MeshResult mesh = arm::generateMesh(armtest::toInput(s), o);
+  EXPECT_TRUE(mesh.Ok) << mesh.Error;
+  return mesh;
+}
+
+arm::Vec2 centroid(const arm::MeshResult& m, const std::array<std::int32_t, 3>& t)
+{
+  return (1.0 / 3.0) * (m.Points[t[0]] + m.Points[t[1]] + m.Points[t[2]]);
+}
+
+armtest::CheckInput squareCheck(const std::vector<arm::Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles)
+{
+  armtest::CheckInput check;
+  check.Points = points;
+  for (const auto& t : triangles)
+  {
+    check.Triangles.push_back({ t[0], t[1], t[2] });
+  }
+  const auto corners = armtest::rectLoop(0, 0, 1, 1, false);
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    check.BoundaryEdges.push_back({ corners[i], corners[(i + 1) % corners.size()] });
+  }
+  check.InputVertices = corners;
+  check.DomainArea = 1.0;
+  return check;
+}
+} // namespace
+
+TEST(PatchRemesher, RefinesADiscAndKeepsEverythingElse)
+{
+  const arm::MeshResult old = oldMesh();
+  arm::PatchInput in;
+  in.Points = old.Points;
+  in.Triangles = old.Triangles;
+  const arm::Vec2 c{ 0.5, 0.5 };
+  for (const auto& p : in.Points)
+  {
+    // 0.02 at the centre, back to 0.1 at the patch's edge.
+    in.Sizes.push_back(std::min(0.1, 0.02 + 0.4 * arm::dist(p, c)));
+  }
+  for (const auto& t : in.Triangles)
+  {
+    in.Selected.push_back(arm::dist(centroid(old, t), c) < 0.3);
+  }
+  const arm::PatchResult r = arm::remeshPatch(in, arm::MesherOptions());
+  ASSERT_TRUE(r.Ok) << r.Error;
+  // A valid triangulation of the square as a whole.
+  EXPECT_EQ(armtest::checkMesh(squareCheck(r.Points, r.Triangles)), "");
+  // The kept triangles are the unselected ones, point for point.
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < in.Triangles.size(); ++t)
+  {
+    if (in.Selected[t])
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const arm::Vec2 a = in.Points[in.Triangles[t][k]];
+      const arm::Vec2 b = r.Points[r.Triangles[kept][k]];
+      ASSERT_EQ(a.x, b.x);
+      ASSERT_EQ(a.y, b.y);
+    }
+    ++kept;
+  }
+  EXPECT_EQ(kept, r.KeptTriangles);
+  // Finer inside: more triangles than were selected, and edges of about the
+  // new size 0.02 at the centre, where the old mesh had 0.1.
+  const auto selected = static_cast<std::size_t>(std::count(in.Selected.begin(), in.Selected.end(), 1));
+  EXPECT_GT(r.Triangles.size() - r.KeptTriangles, 2 * selected);
+  double longestNearCentre = 0.0;
+  for (std::size_t t = r.KeptTriangles; t < r.Triangles.size(); ++t)
+  {
+    const auto& tri = r.Triangles[t];
+    const arm::Vec2 m = (1.0 / 3.0) * (r.Points[tri[0]] + r.Points[tri[1]] + r.Points[tri[2]]);
+    if (arm::dist(m, c) < 0.03)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        longestNearCentre = std::max(longestNearCentre, arm::dist(r.Points[tri[k]], r.Points[tri[(k + 1) % 3]]));
+      }
+    }
+  }
+  EXPECT_GT(longestNearCentre, 0.0);
+  EXPECT_LT(longestNearCentre, 0.04);
+  // Every old point outside the patch's interior is still there.
+  std::size_t oldPoints = 0;
+  for (auto i : r.InputIndex)
+  {
+    oldPoints += i >= 0;
+  }
+  EXPECT_LT(oldPoints, in.Points.size());
+  const armtest::QualityStats q = armtest::qualityOf(r.Points, squareCheck(r.Points, r.Triangles).Triangles);
+  std::printf("  measured: %zu triangles (%zu kept), min angle %.2f, mean quality %.4f\n",
+    r.Triangles.size(), r.KeptTriangles, q.MinAngle, q.MeanQuality);
+  EXPECT_GE(q.MinAngle, 20.0);
+}
+
+TEST(PatchRemesher, PatchOnTheOuterBoundaryWithAHole)
+{
+  // A band along the bottom edge, minus an island: two loops, one a hole.
+  const arm::MeshResult old = oldMesh();
+  arm::PatchInput in;
+  in.Points = old.Points;
+  in.Triangles = old.Triangles;
+  in.Sizes.assign(in.Points.size(), 0.05);
+  for (const auto& t : in.Triangles)
+  {
+    const arm::Vec2 m = centroid(old, t);
+    const bool island = arm::dist(m, { 0.5, 0.2 }) < 0.08;
+    in.Selected.push_back(m.y < 0.4 && !island);
+  }
+  const arm::PatchResult r = arm::remeshPatch(in, arm::MesherOptions());
+  ASSERT_TRUE(r.Ok) << r.Error;
+  EXPECT_EQ(armtest::checkMesh(squareCheck(r.Points, r.Triangles)), "");
+}
+
+TEST(PatchRemesher, BadSelectionsGiveClearErrors)
+{
+  const arm::MeshResult old = oldMesh();
+  arm::PatchInput in;
+  in.Points = old.Points;
+  in.Triangles = old.Triangles;
+  in.Sizes.assign(in.Points.size(), 0.05);
+  in.Selected.assign(in.Triangles.size(), 0);
+  arm::PatchResult r = arm::remeshPatch(in, arm::MesherOptions());
+  EXPECT_FALSE(r.Ok);
+  EXPECT_NE(r.Error.find("no triangle is selected"), std::string::npos) << r.Error;
+
+  // Two triangles that share a single vertex and no edge: a pinched patch.
+  std::map<std::int32_t, std::vector<std::size_t>> around;
+  for (std::size_t t = 0; t < in.Triangles.size(); ++t)
+  {
+    for (auto v : in.Triangles[t])
+    {
+      around[v].push_back(t);
+    }
+  }
+  bool made = false;
+  for (const auto& [v, list] : around)
+  {
+    for (std::size_t i = 0; i < list.size() && !made; ++i)
+    {
+      for (std::size_t j = i + 1; j < list.size() && !made; ++j)
+      {
+        const auto& a = in.Triangles[list[i]];
+        const auto& b = in.Triangles[list[j]];
+        int shared = 0;
+        for (auto x : a)
+        {
+          shared += std::count(b.begin(), b.end(), x);
+        }
+        if (shared == 1)
+        {
+          in.Selected[list[i]] = 1;
+          in.Selected[list[j]] = 1;
+          made = true;
+        }
+      }
+    }
+    if (made)
+    {
+      break;
+    }
+  }
+  ASSERT_TRUE(made);
+  r = arm::remeshPatch(in, arm::MesherOptions());
+  EXPECT_FALSE(r.Ok);
+  EXPECT_NE(r.Error.find("meets itself at the single vertex"), std::string::npos) << r.Error;
+}
