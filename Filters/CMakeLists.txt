@@ -1,5 +1,6 @@
 set(classes
   vtkAdvancingFrontMesher
+  vtkPatchRemesher
   vtkSegmentTreeCellLocator
   vtkSegmentTreeProbeFilter
   vtkTrianglePolyReader)

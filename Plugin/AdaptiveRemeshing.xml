@@ -124,6 +124,80 @@
         <ShowInMenu category="Adaptive Remeshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="PatchRemesher" class="vtkPatchRemesher" label="Patch Remesher">
+      <Documentation short_help="Remeshes the flagged cells of a triangle mesh."
+                     long_help="Replaces the flagged cells of a planar triangle mesh by an advancing-front mesh graded by new sizes.">
+        The adaptive step for part of a domain: the cells whose Patch Array is
+        non-zero (or every cell, with Remesh All) are replaced by a new mesh
+        of the region they cover, graded by the new target edge lengths in the
+        Size Array at the mesh's points. Every other cell and every point on
+        the patch's boundary stays as it was. Carry the solution over with
+        Segment Tree Probe (Input: this output, Source: the old mesh).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="cell_arrays" attribute_type="cell" optional="1"/>
+        <InputArrayDomain name="point_arrays" attribute_type="point"/>
+        <Documentation>A planar mesh of triangles (the old mesh).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="PatchArrayName" label="Patch Array"
+                            command="SetPatchArrayName"
+                            number_of_elements="1" default_values="RemeshPatch">
+        <ArrayListDomain name="array_list" input_domain_name="cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Cell array whose non-zero cells form the patch to remesh.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="RemeshAll" label="Remesh All" command="SetRemeshAll"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Remesh every cell (the whole domain, its boundary points kept),
+          ignoring Patch Array.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SizeArrayName" label="Size Array"
+                            command="SetSizeArrayName"
+                            number_of_elements="1" default_values="MeshSize">
+        <ArrayListDomain name="array_list" input_domain_name="point_arrays"
+                         data_type="VTK_FLOAT VTK_DOUBLE">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Point array of the new target edge lengths at the mesh's points.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Gradation" command="SetGradation"
+                            number_of_elements="1" default_values="1.25">
+        <DoubleRangeDomain name="range" min="1.001" max="10"/>
+        <Documentation>Largest ratio between neighbouring element sizes.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="OptimizationPasses" label="Optimization Passes"
+                         command="SetOptimizationPasses"
+                         number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>
+          Rounds of local optimisation of the new patch, as in Advancing Front
+          Mesher. 0 keeps the advancing front's mesh as it is.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Adaptive Remeshing"/>
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="SegmentTreeProbe" class="vtkSegmentTreeProbeFilter"
                  label="Segment Tree Probe">
       <Documentation

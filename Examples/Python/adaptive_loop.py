@@ -10,6 +10,9 @@ would supply it instead. The size
 field asks for edges that keep the linear interpolation error of u about
 equal everywhere: h = C / |grad u|, clamped to [H_MIN, H_MAX].
 
+Then the same step for one patch only: the old cells near the corner are
+remeshed with Patch Remesher and every other old cell is kept.
+
 usage: pvpython --force-offscreen-rendering adaptive_loop.py <plugin> <Data dir> [output.vtu]
 """
 import math
@@ -93,11 +96,30 @@ print("new mesh: %d triangles, edges near the corner %.4f (shortest) %.4f (mean)
       % (new_mesh.GetNumberOfCells(), new_near[0], new_near[1]))
 print("largest difference between the probed and the exact u: %.4f" % worst)
 
+# The same step as a patch: only the old cells near the corner are remeshed
+# (Patch Remesher); the rest of the old mesh stays as it is.
+distance = Calculator(Input=sized, ResultArrayName="d",
+                      Function="sqrt((coordsX-0.4)^2+(coordsY-0.4)^2)")
+on_cells = PointDatatoCellData(Input=distance)
+on_cells.PassPointData = 1
+flagged = PythonCalculator(Input=on_cells, ArrayAssociation="Cell Data",
+                           ArrayName="RemeshPatch", Expression="1 * (inputs[0].CellData['d'] < 0.2)")
+patched = PatchRemesher(Input=flagged, PatchArray="RemeshPatch", SizeArray="MeshSize")
+patched_mesh = servermanager.Fetch(patched)
+remeshed = patched_mesh.GetCellData().GetArray("Remeshed")
+kept = sum(1 for c in range(patched_mesh.GetNumberOfCells()) if remeshed.GetTuple1(c) == 0)
+patch_near = edge_lengths_near(patched_mesh, 0.05)
+print("patch step: %d triangles (%d kept from the old mesh), edges near the corner %.4f (mean)"
+      % (patched_mesh.GetNumberOfCells(), kept, patch_near[1]))
+
 # What the step must achieve (ctest runs this script): the new mesh is graded
 # toward the singularity, and the solution arrived (the old mesh's own linear
 # interpolation error of r^(2/3) at h = 0.05 is below 0.05).
 assert new_near[1] < 0.5 * old_near[1], "the new mesh is not refined at the corner"
 assert worst < 0.05, "the probed solution is off by %g" % worst
+# The patch step keeps the old cells away from the corner and refines near it.
+assert 0 < kept < old_mesh.GetNumberOfCells(), "the patch step kept %d cells" % kept
+assert patch_near[1] < 0.5 * old_near[1], "the patch is not refined at the corner"
 
 if output:
     SaveData(output, proxy=probed)

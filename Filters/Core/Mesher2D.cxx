@@ -18,6 +18,7 @@ struct Segment
   std::int32_t U;
   std::int32_t V;
   std::int32_t Owner; // loop index, or loop count + constraint index
+  bool Keep = false;  // never split
 };
 
 std::string where(Vec2 p)
@@ -226,7 +227,9 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     }
     for (std::size_t i = 0; i < loop.size(); ++i)
     {
-      segs.push_back({ loop[i], loop[(i + 1) % loop.size()], static_cast<std::int32_t>(l) });
+      const bool keep = l < in.KeptLoopEdges.size() && i < in.KeptLoopEdges[l].size() &&
+        in.KeptLoopEdges[l][i] != 0;
+      segs.push_back({ loop[i], loop[(i + 1) % loop.size()], static_cast<std::int32_t>(l), keep });
     }
   }
   for (std::size_t c = 0; c < in.Constraints.size(); ++c)
@@ -439,7 +442,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
       result.Markers[mv] = s.Owner;
     }
     chains[k] = { mu };
-    if (!options.KeepBoundaryVertices)
+    if (!options.KeepBoundaryVertices && !s.Keep)
     {
       const Vec2 a = pts[s.U];
       const Vec2 b = pts[s.V];

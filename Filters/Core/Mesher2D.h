@@ -23,6 +23,10 @@ struct BoundaryInput
   /// Closed loops as point indices, the closing edge implied (last back to first).
   /// Orientation and order do not matter: holes are found from nesting.
   std::vector<std::vector<std::int32_t>> Loops;
+  /// Optional, parallel to Loops: a non-zero flag keeps the edge from
+  /// Loops[l][i] to the next vertex as one edge (not split by the sizes), as
+  /// where a new patch meets a kept mesh.
+  std::vector<std::vector<char>> KeptLoopEdges;
   /// Open polylines inside the domain that the mesh must conform to.
   std::vector<std::vector<std::int32_t>> Constraints;
   /// Interior size control points.

@@ -1,6 +1,8 @@
 #include "PatchRemesher.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -68,6 +70,34 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
   {
     return fail("no triangle is selected");
   }
+  // Directed edges of the kept triangles, counter-clockwise: a patch edge whose
+  // twin is among them is an interface the new mesh must meet as it is.
+  std::unordered_map<std::uint64_t, int> keptEdges;
+  for (std::size_t t = 0; t < in.Triangles.size(); ++t)
+  {
+    if (in.Selected[t])
+    {
+      continue;
+    }
+    std::array<std::int32_t, 3> tri = in.Triangles[t];
+    bool valid = true;
+    for (auto v : tri)
+    {
+      valid = valid && v >= 0 && v < nPoints;
+    }
+    if (!valid)
+    {
+      return fail("triangle " + std::to_string(t) + " refers to a point that does not exist");
+    }
+    if (orient(in.Points[tri[0]], in.Points[tri[1]], in.Points[tri[2]]) < 0)
+    {
+      std::swap(tri[1], tri[2]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      keptEdges[directed(tri[k], tri[(k + 1) % 3])] = 1;
+    }
+  }
   std::unordered_map<std::uint64_t, int> edges;
   edges.reserve(3 * patch.size());
   for (const auto& tri : patch)
@@ -115,6 +145,7 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
       continue;
     }
     std::vector<std::int32_t> loop;
+    std::vector<char> kept;
     std::int32_t u = v;
     // Each step takes a new vertex (next[] is a permutation of the boundary
     // vertices), so the walk ends within boundaryVertices.size() steps.
@@ -122,8 +153,9 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
     {
       local[u] = static_cast<std::int32_t>(boundary.Points.size());
       boundary.Points.push_back(in.Points[u]);
-      boundary.Sizes.push_back(in.Sizes[u]);
+      boundary.Sizes.push_back(0.0); // set below from the boundary's spacing
       loop.push_back(local[u]);
+      kept.push_back(keptEdges.count(directed(next[u], u)) != 0);
       u = next[u];
     }
     if (u != v)
@@ -131,23 +163,110 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
       return fail("the patch's boundary does not close at " + where(in.Points[v]));
     }
     boundary.Loops.push_back(std::move(loop));
+    boundary.KeptLoopEdges.push_back(std::move(kept));
   }
-  // The patch's inner points carry the new sizes inside it.
+  // Interface edges cannot be split, so their spacing is the size there: a
+  // node on one gets the mean length of its interface edges. Nodes only on the
+  // mesh's own boundary, whose edges the mesher may split, get the new sizes.
+  std::vector<char> onInterface(boundary.Points.size(), 0);
+  {
+    std::vector<double> lengthSum(boundary.Points.size(), 0.0);
+    std::vector<int> count(boundary.Points.size(), 0);
+    for (std::size_t l = 0; l < boundary.Loops.size(); ++l)
+    {
+      const auto& loop = boundary.Loops[l];
+      for (std::size_t i = 0; i < loop.size(); ++i)
+      {
+        if (!boundary.KeptLoopEdges[l][i])
+        {
+          continue;
+        }
+        const std::int32_t a = loop[i];
+        const std::int32_t b = loop[(i + 1) % loop.size()];
+        const double len = dist(boundary.Points[a], boundary.Points[b]);
+        for (std::int32_t w : { a, b })
+        {
+          lengthSum[w] += len;
+          ++count[w];
+        }
+      }
+    }
+    for (std::int32_t v : boundaryVertices)
+    {
+      const std::int32_t b = local[v];
+      onInterface[b] = count[b] > 0;
+      boundary.Sizes[b] = count[b] > 0 ? lengthSum[b] / count[b] : in.Sizes[v];
+    }
+  }
+  // The patch's inner points carry the new sizes inside it, raised where they
+  // are finer than the gradation allows next to the kept boundary:
+  //   h(x) >= h_b - (g - 1) |x - x_b|   for every boundary node b.
+  // A bucket grid of the boundary nodes, cells as wide as the farthest reach
+  // h_b / (g - 1), so only the 3 x 3 cells around a point can matter.
+  const double slope = options.Gradation - 1.0;
+  double reach = 0.0;
+  Vec2 lo{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  for (std::size_t b = 0; b < boundary.Points.size(); ++b)
+  {
+    if (onInterface[b])
+    {
+      reach = std::max(reach, boundary.Sizes[b] / slope);
+    }
+    lo = { std::min(lo.x, boundary.Points[b].x), std::min(lo.y, boundary.Points[b].y) };
+  }
+  reach = reach > 0.0 ? reach : 1.0; // no interface: nothing to raise
+  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> buckets;
+  auto cellOf = [&](Vec2 p) {
+    return std::make_pair(static_cast<std::int64_t>(std::floor((p.x - lo.x) / reach)),
+      static_cast<std::int64_t>(std::floor((p.y - lo.y) / reach)));
+  };
+  auto key = [](std::int64_t i, std::int64_t j) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+      static_cast<std::uint32_t>(j);
+  };
+  for (std::size_t b = 0; b < boundary.Points.size(); ++b)
+  {
+    if (!onInterface[b])
+    {
+      continue;
+    }
+    const auto c = cellOf(boundary.Points[b]);
+    buckets[key(c.first, c.second)].push_back(static_cast<std::int32_t>(b));
+  }
   std::vector<char> inner(in.Points.size(), 0);
   for (const auto& tri : patch)
   {
     for (auto v : tri)
     {
-      if (local[v] < 0 && !inner[v])
+      if (local[v] >= 0 || inner[v])
       {
-        inner[v] = 1;
-        boundary.ControlPoints.push_back(in.Points[v]);
-        boundary.ControlSizes.push_back(in.Sizes[v]);
+        continue;
       }
+      inner[v] = 1;
+      const Vec2 p = in.Points[v];
+      double h = in.Sizes[v];
+      const auto c = cellOf(p);
+      for (std::int64_t i = c.first - 1; i <= c.first + 1; ++i)
+      {
+        for (std::int64_t j = c.second - 1; j <= c.second + 1; ++j)
+        {
+          const auto found = buckets.find(key(i, j));
+          if (found == buckets.end())
+          {
+            continue;
+          }
+          for (std::int32_t b : found->second)
+          {
+            h = std::max(h, boundary.Sizes[b] - slope * dist(p, boundary.Points[b]));
+          }
+        }
+      }
+      boundary.ControlPoints.push_back(p);
+      boundary.ControlSizes.push_back(h);
     }
   }
 
-  options.KeepBoundaryVertices = true;
+  options.KeepBoundaryVertices = false; // only the interface edges stay whole
   MeshResult mesh = generateMesh(boundary, options);
   if (!mesh.Ok)
   {

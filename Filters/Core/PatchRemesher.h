@@ -1,8 +1,11 @@
 // Remeshing one patch of a triangle mesh: the selected triangles are replaced
 // by a new advancing-front mesh of the region they cover, graded by new sizes
-// at the mesh's nodes; every other triangle, and every node on the patch's
-// boundary, stays exactly as it was, so the new patch and the kept mesh meet
-// edge to edge.
+// at the mesh's nodes. Every other triangle stays exactly as it was, and so
+// does every edge where the patch meets them, so the new patch and the kept
+// mesh meet edge to edge; where the patch reaches the mesh's own boundary,
+// that boundary is split by the new sizes (its vertices stay). Next to the
+// interface the new sizes are raised where they are finer than the gradation
+// allows from the interface's spacing.
 #pragma once
 
 #include "Geometry.h"
@@ -45,7 +48,7 @@ struct PatchResult
 /// The patch must be a region bounded by simple loops that do not touch each
 /// other (holes in it are fine): a selection that meets itself at a single
 /// vertex, or a degenerate triangle in it, is an error that names where.
-/// `options.KeepBoundaryVertices` is forced on; the other options apply.
+/// `options.KeepBoundaryVertices` is ignored; the other options apply.
 PatchResult remeshPatch(const PatchInput& input, MesherOptions options);
 
 } // namespace arm

@@ -60,7 +60,9 @@ TEST(PatchRemesher, RefinesADiscAndKeepsEverythingElse)
   }
   for (const auto& t : in.Triangles)
   {
-    in.Selected.push_back(arm::dist(centroid(old, t), c) < 0.3);
+    // Wide enough for the gradation (0.25 per unit length) to get from the
+    // interface's spacing 0.1 down to 0.02 at the centre.
+    in.Selected.push_back(arm::dist(centroid(old, t), c) < 0.42);
   }
   const arm::PatchResult r = arm::remeshPatch(in, arm::MesherOptions());
   ASSERT_TRUE(r.Ok) << r.Error;
@@ -87,7 +89,7 @@ TEST(PatchRemesher, RefinesADiscAndKeepsEverythingElse)
   // Finer inside: more triangles than were selected, and edges of about the
   // new size 0.02 at the centre, where the old mesh had 0.1.
   const auto selected = static_cast<std::size_t>(std::count(in.Selected.begin(), in.Selected.end(), 1));
-  EXPECT_GT(r.Triangles.size() - r.KeptTriangles, 2 * selected);
+  EXPECT_GT(r.Triangles.size() - r.KeptTriangles, selected);
   double longestNearCentre = 0.0;
   for (std::size_t t = r.KeptTriangles; t < r.Triangles.size(); ++t)
   {
