@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace
 {
@@ -189,4 +190,68 @@ TEST(PatchRemesher, BadSelectionsGiveClearErrors)
   r = arm::remeshPatch(in, arm::MesherOptions());
   EXPECT_FALSE(r.Ok);
   EXPECT_NE(r.Error.find("meets itself at the single vertex"), std::string::npos) << r.Error;
+}
+
+TEST(PatchRemesher, RandomPatchesAreValidOrRefused)
+{
+  // Unions of random discs of an old mesh, random new sizes: every run either
+  // gives a valid triangulation of the square with the kept triangles intact,
+  // or refuses with a message (a pinched selection); the seed is printed.
+  const arm::MeshResult old = oldMesh();
+  int valid = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed)
+  {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    arm::PatchInput in;
+    in.Points = old.Points;
+    in.Triangles = old.Triangles;
+    const arm::Vec2 focus{ u(rng), u(rng) };
+    const double fine = 0.01 + 0.05 * u(rng);
+    for (const auto& p : in.Points)
+    {
+      in.Sizes.push_back(std::min(0.1, fine + 0.3 * arm::dist(p, focus)));
+    }
+    const int discs = 1 + static_cast<int>(rng() % 3);
+    std::vector<std::pair<arm::Vec2, double>> region;
+    for (int d = 0; d < discs; ++d)
+    {
+      region.push_back({ { u(rng), u(rng) }, 0.1 + 0.3 * u(rng) });
+    }
+    for (const auto& t : in.Triangles)
+    {
+      const arm::Vec2 m = centroid(old, t);
+      bool inside = false;
+      for (const auto& [c, r] : region)
+      {
+        inside = inside || arm::dist(m, c) < r;
+      }
+      in.Selected.push_back(inside);
+    }
+    if (std::count(in.Selected.begin(), in.Selected.end(), 1) == 0)
+    {
+      continue;
+    }
+    const arm::PatchResult r = arm::remeshPatch(in, arm::MesherOptions());
+    if (!r.Ok)
+    {
+      EXPECT_NE(r.Error.find("meets itself"), std::string::npos) << "seed " << seed << ": " << r.Error;
+      continue;
+    }
+    ++valid;
+    EXPECT_EQ(armtest::checkMesh(squareCheck(r.Points, r.Triangles)), "") << "seed " << seed;
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < in.Triangles.size(); ++t)
+    {
+      if (!in.Selected[t])
+      {
+        const arm::Vec2 a = in.Points[in.Triangles[t][0]];
+        const arm::Vec2 b = r.Points[r.Triangles[kept][0]];
+        ASSERT_TRUE(a.x == b.x && a.y == b.y) << "seed " << seed;
+        ++kept;
+      }
+    }
+    EXPECT_EQ(kept, r.KeptTriangles) << "seed " << seed;
+  }
+  EXPECT_GT(valid, 40);
 }
