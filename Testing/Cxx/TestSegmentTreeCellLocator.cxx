@@ -318,6 +318,7 @@ TEST(SegmentTreeCellLocator, FindCellsWithinBounds)
   EXPECT_GT(locator->GetMemoryBytes(), 0u);
   locator->FreeSearchStructure();
   EXPECT_EQ(locator->GetDimension(), 0);
+  EXPECT_EQ(locator->GetMemoryBytes(), 0u); // released, not just cleared
 }
 
 TEST(SegmentTreeCellLocator, LastCellHintDoesNotChangeAnswers)
