@@ -14,19 +14,32 @@ FrontTree::FrontTree()
 
 void FrontTree::insert(std::int32_t face, double midX, double midY)
 {
-  this->X.emplace(midX, face);
-  this->Y.emplace(midY, face);
+  const auto inX = this->X.emplace(midX, face);
+  const auto inY = this->Y.emplace(midY, face);
   if (static_cast<std::size_t>(face) >= this->MidX.size())
   {
-    this->MidX.resize(2 * static_cast<std::size_t>(face) + 16);
-    this->MidY.resize(this->MidX.size());
+    this->reserve(2 * static_cast<std::size_t>(face) + 16);
   }
   this->MidX[face] = midX;
   this->MidY[face] = midY;
+  this->AtX[face] = inX.first;
+  this->AtY[face] = inY.first;
 }
 
 void FrontTree::erase(std::int32_t face, double midX, double midY)
 {
+  // By the iterators kept at insertion: no search. A face inserted once and
+  // erased once (the front's use) has them valid; the keys must still match.
+  if (static_cast<std::size_t>(face) < this->AtX.size() && this->AtX[face] != this->X.end() &&
+    this->AtX[face]->second == face && this->AtX[face]->first == midX &&
+    this->AtY[face]->first == midY)
+  {
+    this->X.erase(this->AtX[face]);
+    this->Y.erase(this->AtY[face]);
+    this->AtX[face] = this->X.end();
+    this->AtY[face] = this->Y.end();
+    return;
+  }
   this->X.erase(Key(midX, face));
   this->Y.erase(Key(midY, face));
 }

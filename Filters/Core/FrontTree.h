@@ -42,6 +42,8 @@ public:
     {
       this->MidX.resize(faces);
       this->MidY.resize(faces);
+      this->AtX.resize(faces, this->X.end());
+      this->AtY.resize(faces, this->Y.end());
     }
   }
 
@@ -55,6 +57,9 @@ private:
   std::pmr::set<Key> Y;
   std::vector<double> MidX; // by face number, for the filter of the shorter slab
   std::vector<double> MidY;
+  // Where each face sits in X and Y (end() once erased), so erasing needs no search.
+  std::vector<std::pmr::set<Key>::iterator> AtX;
+  std::vector<std::pmr::set<Key>::iterator> AtY;
   std::vector<std::int32_t> SlabX; // scratch: the slabs walked so far
   std::vector<std::int32_t> SlabY;
 };

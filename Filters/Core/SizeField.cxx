@@ -62,9 +62,9 @@ SizeField::SizeField(
 double SizeField::operator()(Vec2 x) const
 {
   double best = this->HMax;
-  if (this->Points.empty())
+  if (this->Points.empty() || this->HMin >= this->HMax)
   {
-    return best;
+    return best; // no source, or none below the cap: one size everywhere
   }
   const int cx = static_cast<int>(std::floor((x.x - this->Origin.x) / this->Cell));
   const int cy = static_cast<int>(std::floor((x.y - this->Origin.y) / this->Cell));
