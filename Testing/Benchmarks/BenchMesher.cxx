@@ -128,7 +128,8 @@ void quality(const std::vector<arm::Vec2>& p, const std::vector<std::array<std::
   r.Triangles = t.size();
 }
 
-Result runFront(const Shape& shape)
+// The shape as the mesher's input: one loop through its points.
+arm::BoundaryInput boundaryOf(const Shape& shape)
 {
   arm::BoundaryInput in;
   in.Points = shape.Points;
@@ -139,6 +140,12 @@ Result runFront(const Shape& shape)
     loop[i] = static_cast<std::int32_t>(i);
   }
   in.Loops = { loop };
+  return in;
+}
+
+Result runFront(const Shape& shape)
+{
+  const arm::BoundaryInput in = boundaryOf(shape);
   arm::MesherOptions options;
   g_peak = g_current.load();
   const std::size_t base = g_current.load();
@@ -169,15 +176,7 @@ Result runFront(const Shape& shape)
 // field, so both mesh the same sizes along the edges and inside.
 arm::SizeField frontField(const Shape& shape)
 {
-  arm::BoundaryInput in;
-  in.Points = shape.Points;
-  in.Sizes = shape.Sizes;
-  std::vector<std::int32_t> loop(shape.Points.size());
-  for (std::size_t i = 0; i < loop.size(); ++i)
-  {
-    loop[i] = static_cast<std::int32_t>(i);
-  }
-  in.Loops = { loop };
+  const arm::BoundaryInput in = boundaryOf(shape);
   arm::MesherOptions options;
   options.OptimizePasses = 0;
   const arm::MeshResult mesh = arm::generateMesh(in, options);

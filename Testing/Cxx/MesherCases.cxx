@@ -167,4 +167,23 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
   return report;
 }
 
+CheckInput unitSquareCheck(
+  const std::vector<arm::Vec2>& points, const std::vector<std::array<std::int32_t, 3>>& triangles)
+{
+  CheckInput check;
+  check.Points = points;
+  for (const auto& t : triangles)
+  {
+    check.Triangles.push_back({ t[0], t[1], t[2] });
+  }
+  const auto corners = rectLoop(0, 0, 1, 1, false);
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    check.BoundaryEdges.push_back({ corners[i], corners[(i + 1) % corners.size()] });
+  }
+  check.InputVertices = corners;
+  check.DomainArea = 1.0;
+  return check;
+}
+
 } // namespace armtest

@@ -5,6 +5,7 @@
 #include "MeshChecker.h"
 #include "Mesher2D.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ std::vector<arm::Vec2> circleLoop(double cx, double cy, double r, int n, bool cl
 std::vector<arm::Vec2> rectLoop(double x0, double y0, double x1, double y1, bool clockwise);
 
 arm::BoundaryInput toInput(const Shape& shape);
+
+/// The checker's input for a mesh of the unit square (corners as the input).
+CheckInput unitSquareCheck(
+  const std::vector<arm::Vec2>& points, const std::vector<std::array<std::int32_t, 3>>& triangles);
 
 /// The domain's area from the shape alone: signed shoelace sum of the loops.
 double shapeArea(const Shape& shape);

@@ -225,19 +225,7 @@ TEST(MeshOptimizer, CollapsesEdgesFarBelowTheirTarget)
     EXPECT_EQ(mesh.Points[i].x, boundary[i].x);
     EXPECT_EQ(mesh.Points[i].y, boundary[i].y);
   }
-  armtest::CheckInput check;
-  check.Points = mesh.Points;
-  for (const auto& t : mesh.Triangles)
-  {
-    check.Triangles.push_back({ t[0], t[1], t[2] });
-  }
-  const auto corners = armtest::rectLoop(0, 0, 1, 1, false);
-  for (std::size_t i = 0; i < corners.size(); ++i)
-  {
-    check.BoundaryEdges.push_back({ corners[i], corners[(i + 1) % corners.size()] });
-  }
-  check.InputVertices = corners;
-  check.DomainArea = 1.0;
+  const armtest::CheckInput check = armtest::unitSquareCheck(mesh.Points, mesh.Triangles);
   EXPECT_EQ(armtest::checkMesh(check), "");
   EXPECT_GE(armtest::qualityOf(check.Points, check.Triangles).MinAngle, 30.0);
 }

@@ -27,24 +27,6 @@ arm::Vec2 centroid(const arm::MeshResult& m, const std::array<std::int32_t, 3>& 
   return (1.0 / 3.0) * (m.Points[t[0]] + m.Points[t[1]] + m.Points[t[2]]);
 }
 
-armtest::CheckInput squareCheck(const std::vector<arm::Vec2>& points,
-  const std::vector<std::array<std::int32_t, 3>>& triangles)
-{
-  armtest::CheckInput check;
-  check.Points = points;
-  for (const auto& t : triangles)
-  {
-    check.Triangles.push_back({ t[0], t[1], t[2] });
-  }
-  const auto corners = armtest::rectLoop(0, 0, 1, 1, false);
-  for (std::size_t i = 0; i < corners.size(); ++i)
-  {
-    check.BoundaryEdges.push_back({ corners[i], corners[(i + 1) % corners.size()] });
-  }
-  check.InputVertices = corners;
-  check.DomainArea = 1.0;
-  return check;
-}
 } // namespace
 
 TEST(PatchRemesher, RefinesADiscAndKeepsEverythingElse)
@@ -68,7 +50,7 @@ TEST(PatchRemesher, RefinesADiscAndKeepsEverythingElse)
   const arm::PatchResult r = arm::remeshPatch(in, arm::MesherOptions());
   ASSERT_TRUE(r.Ok) << r.Error;
   // A valid triangulation of the square as a whole.
-  EXPECT_EQ(armtest::checkMesh(squareCheck(r.Points, r.Triangles)), "");
+  EXPECT_EQ(armtest::checkMesh(armtest::unitSquareCheck(r.Points, r.Triangles)), "");
   // The kept triangles are the unselected ones, point for point.
   std::size_t kept = 0;
   for (std::size_t t = 0; t < in.Triangles.size(); ++t)
@@ -113,7 +95,7 @@ TEST(PatchRemesher, RefinesADiscAndKeepsEverythingElse)
     oldPoints += i >= 0;
   }
   EXPECT_LT(oldPoints, in.Points.size());
-  const armtest::QualityStats q = armtest::qualityOf(r.Points, squareCheck(r.Points, r.Triangles).Triangles);
+  const armtest::QualityStats q = armtest::qualityOf(r.Points, armtest::unitSquareCheck(r.Points, r.Triangles).Triangles);
   std::printf("  measured: %zu triangles (%zu kept), min angle %.2f, mean quality %.4f\n",
     r.Triangles.size(), r.KeptTriangles, q.MinAngle, q.MeanQuality);
   EXPECT_GE(q.MinAngle, 20.0);
@@ -135,7 +117,7 @@ TEST(PatchRemesher, PatchOnTheOuterBoundaryWithAHole)
   }
   const arm::PatchResult r = arm::remeshPatch(in, arm::MesherOptions());
   ASSERT_TRUE(r.Ok) << r.Error;
-  EXPECT_EQ(armtest::checkMesh(squareCheck(r.Points, r.Triangles)), "");
+  EXPECT_EQ(armtest::checkMesh(armtest::unitSquareCheck(r.Points, r.Triangles)), "");
 }
 
 TEST(PatchRemesher, BadSelectionsGiveClearErrors)
@@ -239,7 +221,7 @@ TEST(PatchRemesher, RandomPatchesAreValidOrRefused)
       continue;
     }
     ++valid;
-    EXPECT_EQ(armtest::checkMesh(squareCheck(r.Points, r.Triangles)), "") << "seed " << seed;
+    EXPECT_EQ(armtest::checkMesh(armtest::unitSquareCheck(r.Points, r.Triangles)), "") << "seed " << seed;
     std::size_t kept = 0;
     for (std::size_t t = 0; t < in.Triangles.size(); ++t)
     {
