@@ -13,8 +13,11 @@
  * Input: a vtkPointSet (vtkUnstructuredGrid or vtkPolyData) of triangles in a
  * plane of constant z. Output: a vtkUnstructuredGrid of triangles (kept cells
  * first, in order) with point arrays "MeshSize" and "InputPointId" (the
- * point's id in the input, -1 for a new point) and a cell array "Remeshed"
- * (1 for the patch's new triangles).
+ * point's id in the input, -1 for a new point), the input's cell data (a new
+ * triangle takes the values of the old cell its centroid lies in, so material
+ * ids stay where they were) and a cell array "Remeshed" (1 for the patch's new
+ * triangles). Point data is not carried: probe it from the input with
+ * vtkSegmentTreeProbeFilter.
  *
  * The patch must be bounded by simple loops that do not touch each other
  * (holes are fine); a selection that meets itself at a single vertex, cells

@@ -282,6 +282,16 @@ TEST(PatchRemesherFilter, RefinesTheFlaggedCellsOnly)
     flagged += in;
   }
   old->GetCellData()->AddArray(flag);
+  // A material id by side: cells must keep theirs, new cells take their place's.
+  vtkNew<vtkIntArray> material;
+  material->SetName("Material");
+  for (vtkIdType c = 0; c < old->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    old->GetCellBounds(c, b);
+    material->InsertNextValue(0.5 * (b[0] + b[1]) < 0.5 ? 1 : 2);
+  }
+  old->GetCellData()->AddArray(material);
 
   vtkNew<vtkPatchRemesher> remesher;
   remesher->SetInputData(old);
@@ -298,6 +308,30 @@ TEST(PatchRemesherFilter, RefinesTheFlaggedCellsOnly)
   }
   EXPECT_EQ(mesh->GetNumberOfCells() - added, old->GetNumberOfCells() - flagged);
   EXPECT_GT(added, flagged);
+  vtkDataArray* outMaterial = mesh->GetCellData()->GetArray("Material");
+  ASSERT_NE(outMaterial, nullptr);
+  vtkIdType kept = 0;
+  for (vtkIdType c = 0; c < old->GetNumberOfCells(); ++c)
+  {
+    if (flag->GetValue(c) == 0)
+    {
+      EXPECT_EQ(outMaterial->GetComponent(kept++, 0), material->GetValue(c));
+    }
+  }
+  int wrongSide = 0;
+  for (vtkIdType c = kept; c < mesh->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    mesh->GetCellBounds(c, b);
+    const double x = 0.5 * (b[0] + b[1]);
+    // Old cells straddle x = 0.5 by up to an edge length; away from it the
+    // material must match the side.
+    if (std::fabs(x - 0.5) > 0.1)
+    {
+      wrongSide += outMaterial->GetComponent(c, 0) != (x < 0.5 ? 1 : 2);
+    }
+  }
+  EXPECT_EQ(wrongSide, 0);
 
   // Without the flags: a clear error and an empty output.
   old->GetCellData()->RemoveArray("RemeshPatch");
