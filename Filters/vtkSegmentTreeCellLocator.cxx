@@ -273,6 +273,23 @@ vtkIdType vtkSegmentTreeCellLocator::FindCellPoints(const double x[3], double to
   return c;
 }
 
+// The corners straight in, without the data set's generic (array-dispatched)
+// copy: half the cost of a query on small meshes.
+void vtkSegmentTreeCellLocator::FillSimplex(
+  vtkGenericCell* cell, int type, const std::int32_t* ids, int count)
+{
+  cell->SetCellType(type);
+  cell->PointIds->SetNumberOfIds(count);
+  cell->Points->SetNumberOfPoints(count);
+  for (int k = 0; k < count; ++k)
+  {
+    double p[3];
+    this->DataSet->GetPoint(ids[k], p);
+    cell->PointIds->SetId(k, ids[k]);
+    cell->Points->SetPoint(k, p);
+  }
+}
+
 vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkGenericCell* cell,
   int& subId, double pcoords[3], double* weights, bool fillCell, vtkIdType hint)
 {
@@ -304,19 +321,7 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
       pcoords[2] = 0.0;
       if (cell && fillCell)
       {
-        // The three corners straight in, without the data set's generic
-        // (array-dispatched) copy: half the cost of a query on small meshes.
-        const std::int32_t* ids = in.Triangles.corners(c);
-        cell->SetCellTypeToTriangle();
-        cell->PointIds->SetNumberOfIds(3);
-        cell->Points->SetNumberOfPoints(3);
-        for (int k = 0; k < 3; ++k)
-        {
-          double p[3];
-          this->DataSet->GetPoint(ids[k], p);
-          cell->PointIds->SetId(k, ids[k]);
-          cell->Points->SetPoint(k, p);
-        }
+        this->FillSimplex(cell, VTK_TRIANGLE, in.Triangles.corners(c), 3);
       }
     }
     return c;
@@ -331,7 +336,7 @@ vtkIdType vtkSegmentTreeCellLocator::Locate(const double x[3], double tol2, vtkG
       pcoords[2] = weights[3];
       if (cell && fillCell)
       {
-        this->DataSet->GetCell(c, cell);
+        this->FillSimplex(cell, VTK_TETRA, in.Tetrahedra.corners(c), 4);
       }
       return c;
     }

@@ -30,6 +30,7 @@
 #include "vtkAbstractCellLocator.h"
 #include "vtkVersionMacros.h"
 
+#include <cstdint>
 #include <memory>
 
 class ADAPTIVEREMESHINGFILTERS_EXPORT vtkSegmentTreeCellLocator : public vtkAbstractCellLocator
@@ -105,6 +106,8 @@ protected:
 
   vtkIdType Locate(const double x[3], double tol2, vtkGenericCell* cell, int& subId,
     double pcoords[3], double* weights, bool fillCell, vtkIdType hint);
+
+  void FillSimplex(vtkGenericCell* cell, int type, const std::int32_t* ids, int count);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

@@ -35,8 +35,11 @@ class SegmentTree
 public:
   /// Ranks per leaf, and list length below which a node scans instead of
   /// holding a subtree of the next axis. Chosen by the benchmark.
-  static constexpr int LeafRanks = 8;
-  static constexpr int ScanCutoff = 16;
+  /// In 3D a query passes three levels, so smaller leaves pay off there:
+  /// 4 and 8 answer 1e6 tetrahedra 1.2x faster than 8 and 16 (84 against
+  /// 59 bytes a cell); in 2D 8 and 16 measured best (4/8, 8/8, 16/16 tried).
+  static constexpr int LeafRanks = Dim == 3 ? 4 : 8;
+  static constexpr int ScanCutoff = Dim == 3 ? 8 : 16;
 
   /// `boxes` holds 2 * Dim doubles per cell: lo0, hi0, lo1, hi1 (, lo2, hi2).
   /// Every box is grown by `pad` on each side. Boxes with non-finite bounds are

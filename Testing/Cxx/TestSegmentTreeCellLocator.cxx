@@ -113,6 +113,21 @@ void compareWithBruteForce(vtkDataSet* ds, int randomPoints, unsigned seed)
         sum += weights[k];
       }
       EXPECT_NEAR(sum, 1.0, 1e-9);
+      // The generic cell holds the cell found: its type and its points.
+      if (got >= 0)
+      {
+        EXPECT_EQ(cell->GetCellType(), ds->GetCellType(got));
+        vtkNew<vtkIdList> cellIds;
+        ds->GetCellPoints(got, cellIds);
+        ASSERT_EQ(cell->GetNumberOfPoints(), cellIds->GetNumberOfIds());
+        for (vtkIdType k = 0; k < cellIds->GetNumberOfIds(); ++k)
+        {
+          EXPECT_EQ(cell->GetPointId(k), cellIds->GetId(k));
+          double p[3];
+          ds->GetPoint(cellIds->GetId(k), p);
+          EXPECT_EQ(cell->GetPoints()->GetPoint(k)[2], p[2]);
+        }
+      }
     }
     // Deterministic: the same query gives the same cell.
     EXPECT_EQ(locator->FindCell(q.data(), 0.0, cell, subId, pcoords, weights), got);
