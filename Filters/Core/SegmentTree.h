@@ -34,10 +34,11 @@ class SegmentTree
 {
 public:
   /// Ranks per leaf, and list length below which a node scans instead of
-  /// holding a subtree of the next axis. Chosen by the benchmark.
-  /// In 3D a query passes three levels, so smaller leaves pay off there:
-  /// 4 and 8 answer 1e6 tetrahedra 1.2x faster than 8 and 16 (84 against
-  /// 59 bytes a cell); in 2D 8 and 16 measured best (4/8, 8/8, 16/16 tried).
+  /// holding a subtree of the next axis, from the benchmark. In 3D a query
+  /// passes three levels, so smaller leaves pay off there: 4 and 8 answer 1e6
+  /// tetrahedra 1.2x faster than 8 and 16 (84 against 59 bytes a cell). In 2D,
+  /// 4/8, 8/8 and 16/16 were no faster than 8/16 beyond this machine's noise,
+  /// and 4/8 and 8/8 cost more than 150 bytes a cell on graded meshes.
   static constexpr int LeafRanks = Dim == 3 ? 4 : 8;
   static constexpr int ScanCutoff = Dim == 3 ? 8 : 16;
 
