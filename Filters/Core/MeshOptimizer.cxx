@@ -594,18 +594,8 @@ std::int64_t Optimizer::smoothPass()
     for (double w : { 1.0, 0.5 })
     {
       const Vec2 candidate = old + w * (target - old);
-      bool valid = true;
-      double newWorst = 1.0;
-      for (std::int32_t j = this->Start[v]; j < this->Start[v + 1] && valid; ++j)
-      {
-        const auto& t = this->T[this->Incident[j]];
-        const int s = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        const Vec2 b = this->P[t[(s + 1) % 3]];
-        const Vec2 c = this->P[t[(s + 2) % 3]];
-        valid = orient(candidate, b, c) > 0;
-        newWorst = std::min(newWorst, minAngleSine(candidate, b, c));
-      }
-      if (valid && newWorst > worst * (1.0 + 1e-12))
+      // starWorst is -1 when a triangle would turn, below any worst (> 0).
+      if (this->starWorst(v, candidate) > worst * (1.0 + 1e-12))
       {
         this->P[v] = candidate;
         this->refreshStar(v);
