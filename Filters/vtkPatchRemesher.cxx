@@ -8,7 +8,6 @@
 #include "vtkCharArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -18,7 +17,6 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
-#include "vtkSegmentTreeCellLocator.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
@@ -183,35 +181,9 @@ int vtkPatchRemesher::RequestData(
   vtkCellData* inCD = input->GetCellData();
   vtkCellData* outCD = output->GetCellData();
   outCD->CopyAllocate(inCD, static_cast<vtkIdType>(r.Triangles.size()));
+  for (std::size_t t = 0; t < r.Triangles.size(); ++t)
   {
-    vtkIdType next = 0;
-    for (vtkIdType c = 0; c < nCells; ++c)
-    {
-      if (!in.Selected[c])
-      {
-        outCD->CopyData(inCD, c, next++);
-      }
-    }
-    vtkIdType anySelected = 0;
-    while (!in.Selected[anySelected])
-    {
-      ++anySelected;
-    }
-    vtkNew<vtkSegmentTreeCellLocator> locator;
-    locator->SetDataSet(input);
-    locator->BuildLocator();
-    vtkNew<vtkGenericCell> cell;
-    const double tol = 1e-9 * extent;
-    for (std::size_t t = r.KeptTriangles; t < r.Triangles.size(); ++t)
-    {
-      const auto& tri = r.Triangles[t];
-      double x[3] = { (r.Points[tri[0]].x + r.Points[tri[1]].x + r.Points[tri[2]].x) / 3.0,
-        (r.Points[tri[0]].y + r.Points[tri[1]].y + r.Points[tri[2]].y) / 3.0, z0 };
-      int subId = 0;
-      double pcoords[3], weights[3];
-      const vtkIdType from = locator->FindCell(x, tol * tol, cell, subId, pcoords, weights);
-      outCD->CopyData(inCD, from >= 0 ? from : anySelected, static_cast<vtkIdType>(t));
-    }
+    outCD->CopyData(inCD, r.SourceTriangle[t], static_cast<vtkIdType>(t));
   }
   vtkNew<vtkCharArray> remeshed;
   remeshed->SetName("Remeshed");

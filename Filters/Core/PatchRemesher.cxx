@@ -1,5 +1,7 @@
 #include "PatchRemesher.h"
 
+#include "SimplexLocator.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -41,6 +43,7 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
 
   // The selected triangles, counter-clockwise, and their directed edges.
   std::vector<std::array<std::int32_t, 3>> patch;
+  std::vector<std::int32_t> patchSource; // input index of each
   for (std::size_t t = 0; t < in.Triangles.size(); ++t)
   {
     if (!in.Selected[t])
@@ -65,6 +68,7 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
       std::swap(tri[1], tri[2]);
     }
     patch.push_back(tri);
+    patchSource.push_back(static_cast<std::int32_t>(t));
   }
   if (patch.empty())
   {
@@ -307,6 +311,7 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
     {
       const auto& tri = in.Triangles[t];
       result.Triangles.push_back({ outIndex[tri[0]], outIndex[tri[1]], outIndex[tri[2]] });
+      result.SourceTriangle.push_back(static_cast<std::int32_t>(t));
       for (auto v : result.Triangles.back())
       {
         if (v < 0)
@@ -317,9 +322,32 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
     }
   }
   result.KeptTriangles = result.Triangles.size();
+  // Each new triangle's source: the selected triangle under its centroid
+  // (the new triangles tile the same region, so one holds it; the first
+  // selected triangle should rounding put a centroid on no triangle at all).
+  std::vector<double> xy;
+  xy.reserve(2 * in.Points.size());
+  for (const Vec2& p : in.Points)
+  {
+    xy.push_back(p.x);
+    xy.push_back(p.y);
+  }
+  std::vector<std::int32_t> corners;
+  corners.reserve(3 * patch.size());
+  for (const auto& tri : patch)
+  {
+    corners.insert(corners.end(), tri.begin(), tri.end());
+  }
+  TriangleLocator locator;
+  locator.build(std::move(xy), std::move(corners), 0.0);
   for (const auto& tri : mesh.Triangles)
   {
     result.Triangles.push_back({ fromMesh[tri[0]], fromMesh[tri[1]], fromMesh[tri[2]] });
+    const Vec2 c = (1.0 / 3.0) * (mesh.Points[tri[0]] + mesh.Points[tri[1]] + mesh.Points[tri[2]]);
+    const double at[2] = { c.x, c.y };
+    double weights[3];
+    const std::int32_t holder = locator.locate(at, 0.0, -1, weights);
+    result.SourceTriangle.push_back(patchSource[holder >= 0 ? holder : 0]);
   }
   result.Ok = true;
   return result;

@@ -41,6 +41,10 @@ struct PatchResult
   /// patch's, counter-clockwise.
   std::vector<std::array<std::int32_t, 3>> Triangles;
   std::size_t KeptTriangles = 0;
+  /// For each output triangle, the input triangle it comes from: a kept one
+  /// itself, a new one the selected triangle that holds its centroid (for
+  /// carrying cell data such as material ids).
+  std::vector<std::int32_t> SourceTriangle;
   /// For each output point, its index in the input, or -1 for a new point.
   std::vector<std::int32_t> InputIndex;
 };

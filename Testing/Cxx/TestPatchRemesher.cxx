@@ -69,6 +69,29 @@ TEST(PatchRemesher, RefinesADiscAndKeepsEverythingElse)
     ++kept;
   }
   EXPECT_EQ(kept, r.KeptTriangles);
+  // Sources: a kept triangle its own input index, a new one a selected input
+  // triangle that holds its centroid.
+  ASSERT_EQ(r.SourceTriangle.size(), r.Triangles.size());
+  for (std::size_t t = 0, k = 0; t < in.Triangles.size(); ++t)
+  {
+    if (!in.Selected[t])
+    {
+      EXPECT_EQ(r.SourceTriangle[k++], static_cast<std::int32_t>(t));
+    }
+  }
+  for (std::size_t t = r.KeptTriangles; t < r.Triangles.size(); ++t)
+  {
+    const auto& tri = r.Triangles[t];
+    const arm::Vec2 m = (1.0 / 3.0) * (r.Points[tri[0]] + r.Points[tri[1]] + r.Points[tri[2]]);
+    const std::int32_t from = r.SourceTriangle[t];
+    ASSERT_TRUE(in.Selected[from]);
+    const auto& s = in.Triangles[from];
+    const int o = arm::orient(in.Points[s[0]], in.Points[s[1]], in.Points[s[2]]);
+    EXPECT_TRUE(arm::orient(in.Points[s[0]], in.Points[s[1]], m) * o >= 0 &&
+      arm::orient(in.Points[s[1]], in.Points[s[2]], m) * o >= 0 &&
+      arm::orient(in.Points[s[2]], in.Points[s[0]], m) * o >= 0)
+      << "new triangle " << t;
+  }
   // Finer inside: more triangles than were selected, and edges of about the
   // new size 0.02 at the centre, where the old mesh had 0.1.
   const auto selected = static_cast<std::size_t>(std::count(in.Selected.begin(), in.Selected.end(), 1));
