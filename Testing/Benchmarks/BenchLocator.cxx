@@ -5,6 +5,7 @@
 // a second mesh in its storage order (a real probe). Then the paper's case
 // (20,000 points in an 800-element graded mesh against a straightforward
 // search) and a whole probe of a graded mesh against vtkProbeFilter.
+#include "SquareMeshes.h"
 #include "vtkAdvancingFrontMesher.h"
 #include "vtkSegmentTreeCellLocator.h"
 #include "vtkSegmentTreeProbeFilter.h"
@@ -95,36 +96,8 @@ vtkSmartPointer<vtkUnstructuredGrid> gridTriangles(int n, const std::function<vo
 vtkSmartPointer<vtkUnstructuredGrid> frontMesh(
   double h, double ratio, double gradation = 1.25, double cx = 0.3, double cy = 0.3)
 {
-  vtkNew<vtkPoints> pts;
-  pts->InsertNextPoint(0, 0, 0);
-  pts->InsertNextPoint(1, 0, 0);
-  pts->InsertNextPoint(1, 1, 0);
-  pts->InsertNextPoint(0, 1, 0);
-  vtkNew<vtkCellArray> lines;
-  const vtkIdType loop[5] = { 0, 1, 2, 3, 0 };
-  lines->InsertNextCell(5, loop);
-  vtkNew<vtkPolyData> boundary;
-  boundary->SetPoints(pts);
-  boundary->SetLines(lines);
-  vtkNew<vtkAdvancingFrontMesher> mesher;
-  mesher->SetInputData(boundary);
-  mesher->SetTargetSize(h);
-  mesher->SetGradation(gradation);
-  mesher->SetOptimizationPasses(0);
-  if (ratio > 1.0)
-  {
-    vtkNew<vtkPoints> cp;
-    cp->InsertNextPoint(cx, cy, 0);
-    vtkNew<vtkDoubleArray> cs;
-    cs->SetName("MeshSize");
-    cs->InsertNextValue(h / ratio);
-    vtkNew<vtkPolyData> controls;
-    controls->SetPoints(cp);
-    controls->GetPointData()->AddArray(cs);
-    mesher->SetInputData(1, controls);
-  }
-  mesher->Update();
-  return mesher->GetOutput();
+  // The raw front (no optimisation rounds), as the locator sees a mesher's output.
+  return armtest::meshUnitSquare(h, false, ratio > 1.0 ? h / ratio : 0.0, cx, cy, gradation, 0);
 }
 
 // n^3 cubes, each split into 6 tetrahedra.

@@ -14,8 +14,8 @@
 
 namespace armtest
 {
-vtkSmartPointer<vtkUnstructuredGrid> meshUnitSquare(
-  double size, bool hole, double controlSize, double controlX, double controlY)
+vtkSmartPointer<vtkUnstructuredGrid> meshUnitSquare(double size, bool hole, double controlSize,
+  double controlX, double controlY, double gradation, int optimizationPasses)
 {
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> lines;
@@ -40,6 +40,8 @@ vtkSmartPointer<vtkUnstructuredGrid> meshUnitSquare(
   vtkNew<vtkAdvancingFrontMesher> mesher;
   mesher->SetInputData(boundary);
   mesher->SetTargetSize(size);
+  mesher->SetGradation(gradation);
+  mesher->SetOptimizationPasses(optimizationPasses);
   if (controlSize > 0.0)
   {
     vtkNew<vtkPoints> cp;

@@ -8,7 +8,9 @@
 
 namespace armtest
 {
-/// controlSize <= 0: no control point.
-vtkSmartPointer<vtkUnstructuredGrid> meshUnitSquare(
-  double size, bool hole, double controlSize = 0.0, double controlX = 0.5, double controlY = 0.5);
+/// controlSize <= 0: no control point. The last two are the mesher's
+/// Gradation and OptimizationPasses.
+vtkSmartPointer<vtkUnstructuredGrid> meshUnitSquare(double size, bool hole,
+  double controlSize = 0.0, double controlX = 0.5, double controlY = 0.5,
+  double gradation = 1.25, int optimizationPasses = 2);
 }
