@@ -147,7 +147,7 @@ void Front::removeFace(std::int32_t f)
 {
   Face& face = this->Faces[f];
   face.Active = false;
-  this->Tree.erase(f, face.MidX, face.MidY);
+  this->Tree.erase(f);
   this->Edges.erase(edgeKey(face.A, face.B));
   --this->ActiveCount;
 }

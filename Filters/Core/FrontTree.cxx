@@ -26,22 +26,18 @@ void FrontTree::insert(std::int32_t face, double midX, double midY)
   this->AtY[face] = inY.first;
 }
 
-void FrontTree::erase(std::int32_t face, double midX, double midY)
+void FrontTree::erase(std::int32_t face)
 {
-  // By the iterators kept at insertion: no search. A face inserted once and
-  // erased once (the front's use) has them valid; the keys must still match.
-  if (static_cast<std::size_t>(face) < this->AtX.size() && this->AtX[face] != this->X.end() &&
-    this->AtX[face]->second == face && this->AtX[face]->first == midX &&
-    this->AtY[face]->first == midY)
+  // By the positions kept at insertion: no search. A face not in the trees
+  // (never inserted, or erased already) is left alone.
+  if (static_cast<std::size_t>(face) >= this->AtX.size() || this->AtX[face] == this->X.end())
   {
-    this->X.erase(this->AtX[face]);
-    this->Y.erase(this->AtY[face]);
-    this->AtX[face] = this->X.end();
-    this->AtY[face] = this->Y.end();
     return;
   }
-  this->X.erase(Key(midX, face));
-  this->Y.erase(Key(midY, face));
+  this->X.erase(this->AtX[face]);
+  this->Y.erase(this->AtY[face]);
+  this->AtX[face] = this->X.end();
+  this->AtY[face] = this->Y.end();
 }
 
 void FrontTree::rangeQuery(

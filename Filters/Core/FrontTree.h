@@ -28,8 +28,8 @@ public:
   FrontTree& operator=(const FrontTree&) = delete;
 
   void insert(std::int32_t face, double midX, double midY);
-  /// Removes a face; midX/midY must be the values it was inserted with.
-  void erase(std::int32_t face, double midX, double midY);
+  /// Removes a face (nothing if it is not in the trees).
+  void erase(std::int32_t face);
 
   /// Faces whose mid-point lies in [x0,x1] x [y0,y1], in increasing face order.
   void rangeQuery(double x0, double x1, double y0, double y1, std::vector<std::int32_t>& out);

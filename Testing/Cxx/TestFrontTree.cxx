@@ -31,12 +31,10 @@ TEST(FrontTree, RangeQueryMatchesBruteForceUnderInsertAndErase)
     }
     else
     {
+      // Erasing a face that is gone already must change nothing.
       const auto k = rng() % items.size();
-      if (items[k].Live)
-      {
-        tree.erase(static_cast<std::int32_t>(k), items[k].X, items[k].Y);
-        items[k].Live = false;
-      }
+      tree.erase(static_cast<std::int32_t>(k));
+      items[k].Live = false;
     }
     if (step % 50 == 0)
     {
