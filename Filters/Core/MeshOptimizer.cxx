@@ -58,8 +58,11 @@ public:
 
   std::int64_t collapsePass(const std::function<double(Vec2)>& sizeAt);
   std::int64_t flipPass();
+  std::int64_t valenceFlipPass();
+  void flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, double qu);
   std::int64_t smoothPass();
   std::int64_t searchPass(double angle);
+  std::int64_t meanPass();
   /// Drops the nodes removed by collapses and renumbers the triangles.
   void compact();
 
@@ -79,6 +82,7 @@ private:
     return -1;
   }
   double starWorst(std::int32_t v, Vec2 x) const;
+  double starRatio(std::int32_t v, Vec2 x, double& worst, double& spread) const;
   double quality(std::int32_t t) const
   {
     return minAngleSine(this->P[this->T[t][0]], this->P[this->T[t][1]], this->P[this->T[t][2]]);
@@ -452,6 +456,112 @@ std::int64_t Optimizer::searchPass(double angle)
   return moves;
 }
 
+// The sum of the radius ratios of the triangles around v with v at x; in
+// `worst` their smallest-angle sine and in `spread` the largest deviation of
+// v's edges from their targets (length over target, or its inverse); -1 when
+// one of the triangles would turn clockwise.
+double Optimizer::starRatio(std::int32_t v, Vec2 x, double& worst, double& spread) const
+{
+  double sum = 0.0;
+  worst = 1.0;
+  spread = 1.0;
+  for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+  {
+    const auto& t = this->T[this->Incident[j]];
+    const int s = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    const std::int32_t ib = t[(s + 1) % 3];
+    const Vec2 b = this->P[ib];
+    const Vec2 c = this->P[t[(s + 2) % 3]];
+    if (orient(x, b, c) <= 0)
+    {
+      return -1.0;
+    }
+    sum += radiusRatio(x, b, c);
+    worst = std::min(worst, minAngleSine(x, b, c));
+    const double r = dist(x, b) / (0.5 * (this->Sizes[v] + this->Sizes[ib]));
+    spread = std::max({ spread, r, 1.0 / r });
+  }
+  return sum;
+}
+
+// The passes before raise the smallest angles; this one raises the mean
+// quality (the radius ratio, which the bars and Gmsh's report use). Around
+// every node whose star averages below 0.97, a compass search like
+// searchPass's moves it to raise the star's sum of radius ratios without
+// lowering its smallest angle. At most 24 trials per node. Two passes lift the
+// mean on the graded contraction by 0.005 and leave uniform meshes as they are.
+std::int64_t Optimizer::meanPass()
+{
+  const double limit = 0.97;
+  const int trials = 24;
+  std::int64_t moves = 0;
+  const auto n = static_cast<std::int32_t>(this->P.size());
+  for (std::int32_t v = 0; v < n; ++v)
+  {
+    const bool slides = this->FixedNodes[v] && static_cast<std::size_t>(v) < this->Slide.size() &&
+      (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
+    const int count = this->Start[v + 1] - this->Start[v];
+    if ((this->FixedNodes[v] && !slides) || count == 0)
+    {
+      continue;
+    }
+    // The star's smallest angle must not drop, nor its edges stray farther
+    // from their targets than they are, or than 1.15 times either way: moves
+    // for shape alone would stretch edges where sizes change fast.
+    double floor = 0.0;
+    double spread = 0.0;
+    double best = this->starRatio(v, this->P[v], floor, spread);
+    const double spreadLimit = std::max(spread, 1.15);
+    if (best < 0.0 || best >= limit * count)
+    {
+      continue;
+    }
+    double length = 0.0;
+    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    {
+      for (auto w : this->T[this->Incident[j]])
+      {
+        length += dist(this->P[v], this->P[w]); // v itself adds 0
+      }
+    }
+    double step = 0.05 * length / (2.0 * count);
+    const Vec2 u = slides ? this->Slide[v] : Vec2{ 1.0, 0.0 };
+    const Vec2 w = slides ? Vec2{ 0.0, 0.0 } : Vec2{ 0.0, 1.0 };
+    const Vec2 directions[4] = { u, -1.0 * u, w, -1.0 * w };
+    const int dirs = slides ? 2 : 4;
+    bool moved = false;
+    for (int trial = 0; trial < trials && step > 0.0;)
+    {
+      bool improved = false;
+      for (int d = 0; d < dirs && trial < trials; ++d, ++trial)
+      {
+        const Vec2 x = this->P[v] + step * directions[d];
+        double worst = 0.0;
+        double newSpread = 0.0;
+        const double q = this->starRatio(v, x, worst, newSpread);
+        if (q > best * (1.0 + 1e-12) && worst >= floor && newSpread <= spreadLimit)
+        {
+          this->P[v] = x;
+          best = q;
+          improved = true;
+          moved = true;
+          break;
+        }
+      }
+      if (!improved)
+      {
+        step *= 0.5;
+      }
+    }
+    if (moved)
+    {
+      this->refreshStar(v);
+      ++moves;
+    }
+  }
+  return moves;
+}
+
 void Optimizer::compact()
 {
   std::vector<std::int32_t> index(this->P.size(), -1);
@@ -479,6 +589,114 @@ void Optimizer::compact()
       w = index[w];
     }
   }
+}
+
+// Replaces edge k of t (a->b), shared with edge ku of u, by the edge c-d of
+// the two apexes; qt and qu are the new triangles' qualities.
+void Optimizer::flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, double qu)
+{
+  const std::int32_t a = this->T[t][k];
+  const std::int32_t b = this->T[t][(k + 1) % 3];
+  const std::int32_t c = this->T[t][(k + 2) % 3];
+  const std::int32_t d = this->T[u][(ku + 2) % 3];
+  // Outer edges and their neighbours: t had b->c, c->a; u had a->d, d->b.
+  const std::int32_t nBC = this->Across[3 * t + (k + 1) % 3];
+  const std::int32_t nCA = this->Across[3 * t + (k + 2) % 3];
+  const std::int32_t nAD = this->Across[3 * u + (ku + 1) % 3];
+  const std::int32_t nDB = this->Across[3 * u + (ku + 2) % 3];
+  const char fBC = this->Fixed[3 * t + (k + 1) % 3];
+  const char fCA = this->Fixed[3 * t + (k + 2) % 3];
+  const char fAD = this->Fixed[3 * u + (ku + 1) % 3];
+  const char fDB = this->Fixed[3 * u + (ku + 2) % 3];
+  // New t = (c, a, d): edges c->a, a->d, d->c. New u = (d, b, c): d->b, b->c, c->d.
+  this->T[t] = { c, a, d };
+  this->T[u] = { d, b, c };
+  this->Q[t] = qt;
+  this->Q[u] = qu;
+  auto set = [&](std::int32_t tri, int e, std::int32_t across, char fixed) {
+    this->Across[3 * tri + e] = across;
+    this->Fixed[3 * tri + e] = fixed;
+    if (across >= 0)
+    {
+      // Point the neighbour's matching edge back at tri.
+      const std::int32_t from = this->T[tri][e];
+      const std::int32_t to = this->T[tri][(e + 1) % 3];
+      const int back = this->edgeIndex(across, to, from);
+      this->Across[3 * across + back] = tri;
+    }
+  };
+  set(t, 0, nCA, fCA);
+  set(t, 1, nAD, fAD);
+  set(t, 2, u, 0);
+  set(u, 0, nDB, fDB);
+  set(u, 1, nBC, fBC);
+  set(u, 2, t, 0);
+}
+
+// Interior nodes of valence 4 and 8 (and 5 next to 7) are where the
+// triangles are worst once every angle is above the bar: four triangles at a
+// node cannot all be near equilateral. A flip of a-b to c-d takes one edge from
+// a and b and gives one to c and d; it is made when that lowers the sum of
+// (valence - 6)^2 over the four interior nodes, both new triangles keep 30
+// degrees and the new edge is at most 1.4 times its target. Every flip lowers that non-negative integer sum, and a pass visits
+// each edge once.
+std::int64_t Optimizer::valenceFlipPass()
+{
+  const double floorSine = std::sin(30.0 * M_PI / 180.0);
+  const double longEdge = 1.4; // the new edge stays below the bar, sqrt 2
+  std::vector<int> valence(this->P.size(), 0);
+  for (const auto& tri : this->T)
+  {
+    for (auto v : tri)
+    {
+      ++valence[v];
+    }
+  }
+  auto deviation = [&](std::int32_t v, int change) {
+    const int x = valence[v] + change - 6;
+    return this->FixedNodes[v] ? 0 : x * x;
+  };
+  std::int64_t flips = 0;
+  const auto nt = static_cast<std::int32_t>(this->T.size());
+  for (std::int32_t t = 0; t < nt; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t u = this->Across[3 * t + k];
+      if (this->Fixed[3 * t + k] || u < 0)
+      {
+        continue;
+      }
+      const std::int32_t a = this->T[t][k];
+      const std::int32_t b = this->T[t][(k + 1) % 3];
+      const std::int32_t c = this->T[t][(k + 2) % 3];
+      const int ku = this->edgeIndex(u, b, a);
+      const std::int32_t d = this->T[u][(ku + 2) % 3];
+      const int before = deviation(a, 0) + deviation(b, 0) + deviation(c, 0) + deviation(d, 0);
+      const int after = deviation(a, -1) + deviation(b, -1) + deviation(c, 1) + deviation(d, 1);
+      if (after >= before)
+      {
+        continue;
+      }
+      const double qt = minAngleSine(this->P[c], this->P[a], this->P[d]);
+      const double qu = minAngleSine(this->P[d], this->P[b], this->P[c]);
+      if (std::min(qt, qu) < floorSine ||
+        dist(this->P[c], this->P[d]) > longEdge * 0.5 * (this->Sizes[c] + this->Sizes[d]) ||
+        orient(this->P[c], this->P[a], this->P[d]) <= 0 ||
+        orient(this->P[d], this->P[b], this->P[c]) <= 0)
+      {
+        continue;
+      }
+      this->flip(t, k, u, ku, qt, qu);
+      --valence[a];
+      --valence[b];
+      ++valence[c];
+      ++valence[d];
+      ++flips;
+      break;
+    }
+  }
+  return flips;
 }
 
 std::int64_t Optimizer::flipPass()
@@ -510,38 +728,7 @@ std::int64_t Optimizer::flipPass()
       {
         continue;
       }
-      // Outer edges and their neighbours: t had b->c, c->a; u had a->d, d->b.
-      const std::int32_t nBC = this->Across[3 * t + (k + 1) % 3];
-      const std::int32_t nCA = this->Across[3 * t + (k + 2) % 3];
-      const std::int32_t nAD = this->Across[3 * u + (ku + 1) % 3];
-      const std::int32_t nDB = this->Across[3 * u + (ku + 2) % 3];
-      const char fBC = this->Fixed[3 * t + (k + 1) % 3];
-      const char fCA = this->Fixed[3 * t + (k + 2) % 3];
-      const char fAD = this->Fixed[3 * u + (ku + 1) % 3];
-      const char fDB = this->Fixed[3 * u + (ku + 2) % 3];
-      // New t = (c, a, d): edges c->a, a->d, d->c. New u = (d, b, c): d->b, b->c, c->d.
-      this->T[t] = { c, a, d };
-      this->T[u] = { d, b, c };
-      this->Q[t] = qt;
-      this->Q[u] = qu;
-      auto set = [&](std::int32_t tri, int e, std::int32_t across, char fixed) {
-        this->Across[3 * tri + e] = across;
-        this->Fixed[3 * tri + e] = fixed;
-        if (across >= 0)
-        {
-          // Point the neighbour's matching edge back at tri.
-          const std::int32_t from = this->T[tri][e];
-          const std::int32_t to = this->T[tri][(e + 1) % 3];
-          const int back = this->edgeIndex(across, to, from);
-          this->Across[3 * across + back] = tri;
-        }
-      };
-      set(t, 0, nCA, fCA);
-      set(t, 1, nAD, fAD);
-      set(t, 2, u, 0);
-      set(u, 0, nDB, fDB);
-      set(u, 1, nBC, fBC);
-      set(u, 2, t, 0);
+      this->flip(t, k, u, ku, qt, qu);
       ++flips;
       break; // triangle t changed: go on with the next one
     }
@@ -635,6 +822,20 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
     // smallest angle and lifts it by 2-4 degrees on uniform squares, at the price
     // of about 0.003 in mean quality on graded meshes (measured on Data shapes).
     stats.Moves += optimizer.searchPass(45.0);
+    // Valence flips, each followed by smoothing and the search, while they
+    // still find work (on the 1e6 square: 95, 9 and 4 flips).
+    for (int round = 0; round < 3; ++round)
+    {
+      const std::int64_t flips = optimizer.valenceFlipPass();
+      stats.Flips += flips;
+      stats.Moves += optimizer.smoothPass() + optimizer.searchPass(45.0);
+      if (flips * 10000 < static_cast<std::int64_t>(triangles.size()))
+      {
+        break;
+      }
+    }
+    stats.Moves += optimizer.meanPass();
+    stats.Moves += optimizer.meanPass();
   }
   optimizer.compact();
   return stats;
