@@ -488,12 +488,12 @@ double Optimizer::starRatio(std::int32_t v, Vec2 x, double& worst, double& sprea
 // quality (the radius ratio, which the bars and Gmsh's report use). Around
 // every node whose star averages below 0.97, a compass search like
 // searchPass's moves it to raise the star's sum of radius ratios without
-// lowering its smallest angle. At most 24 trials per node. Two passes lift the
-// mean on the graded contraction by 0.005 and leave uniform meshes as they are.
+// lowering its smallest angle. At most 12 trials per node (24, or a second
+// pass, gain less than 0.0005 on the graded contraction).
 std::int64_t Optimizer::meanPass()
 {
   const double limit = 0.97;
-  const int trials = 24;
+  const int trials = 12;
   std::int64_t moves = 0;
   const auto n = static_cast<std::int32_t>(this->P.size());
   for (std::int32_t v = 0; v < n; ++v)
@@ -822,19 +822,21 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
     // smallest angle and lifts it by 2-4 degrees on uniform squares, at the price
     // of about 0.003 in mean quality on graded meshes (measured on Data shapes).
     stats.Moves += optimizer.searchPass(45.0);
-    // Valence flips, each followed by smoothing and the search, while they
-    // still find work (on the 1e6 square: 95, 9 and 4 flips).
+    // Valence flips, each followed by smoothing and the search below 35
+    // degrees, while they still find work (on the 1e6 square: 95, 9 and 4
+    // flips). A search below 45 degrees here lifts the smallest angle on the
+    // graded contraction by 4 more degrees but costs as much as the front's
+    // whole post-pass did before.
     for (int round = 0; round < 3; ++round)
     {
       const std::int64_t flips = optimizer.valenceFlipPass();
       stats.Flips += flips;
-      stats.Moves += optimizer.smoothPass() + optimizer.searchPass(45.0);
+      stats.Moves += optimizer.smoothPass() + optimizer.searchPass(35.0);
       if (flips * 10000 < static_cast<std::int64_t>(triangles.size()))
       {
         break;
       }
     }
-    stats.Moves += optimizer.meanPass();
     stats.Moves += optimizer.meanPass();
   }
   optimizer.compact();
