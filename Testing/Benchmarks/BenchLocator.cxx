@@ -49,6 +49,21 @@ double seconds(Clock::time_point t0)
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// The fastest of `runs` timings of f(): the paper's case takes milliseconds,
+// where one run on this shared machine is mostly noise.
+template <class F>
+double fastestOf(int runs, F&& f)
+{
+  double best = HUGE_VAL;
+  for (int r = 0; r < runs; ++r)
+  {
+    const auto t0 = Clock::now();
+    f();
+    best = std::min(best, seconds(t0));
+  }
+  return best;
+}
+
 std::size_t heapInUse()
 {
   // Large arrays come from mmap (aligned, huge-page advised): count those too.
@@ -365,13 +380,14 @@ void BM_PaperCase(benchmark::State& state)
     vtkNew<vtkIdList> cellPoints;
     double weights[3];
     vtkIdType treeHits = 0;
-    const auto t1 = Clock::now();
-    for (const auto& q : queries)
-    {
-      const double x[3] = { q[0], q[1], q[2] };
-      treeHits += locator->FindCellPoints(x, 0.0, cell, weights, cellPoints) >= 0;
-    }
-    const double tree = seconds(t1);
+    const double tree = fastestOf(5, [&] {
+      treeHits = 0;
+      for (const auto& q : queries)
+      {
+        const double x[3] = { q[0], q[1], q[2] };
+        treeHits += locator->FindCellPoints(x, 0.0, cell, weights, cellPoints) >= 0;
+      }
+    });
 
     // Straightforward: every cell until one holds the point.
     std::vector<arm::Vec2> corners(3 * mesh->GetNumberOfCells());
@@ -386,28 +402,30 @@ void BM_PaperCase(benchmark::State& state)
         corners[3 * c + k] = { p[0], p[1] };
       }
     }
-    vtkIdType bruteHits = 0;
     const vtkIdType nCells = mesh->GetNumberOfCells(); // not a virtual call per cell
-    const auto t2 = Clock::now();
-    for (const auto& q : queries)
-    {
-      const arm::Vec2 p{ q[0], q[1] };
-      for (vtkIdType c = 0; c < nCells; ++c)
+    auto scan = [&](const Points& points, vtkIdType& hits) {
+      hits = 0;
+      for (const auto& q : points)
       {
-        const arm::Vec2 a = corners[3 * c], b = corners[3 * c + 1], d = corners[3 * c + 2];
-        if (arm::orient(a, b, p) >= 0 && arm::orient(b, d, p) >= 0 && arm::orient(d, a, p) >= 0)
+        const arm::Vec2 p{ q[0], q[1] };
+        for (vtkIdType c = 0; c < nCells; ++c)
         {
-          ++bruteHits;
-          break;
+          const arm::Vec2 a = corners[3 * c], b = corners[3 * c + 1], d = corners[3 * c + 2];
+          if (arm::orient(a, b, p) >= 0 && arm::orient(b, d, p) >= 0 && arm::orient(d, a, p) >= 0)
+          {
+            ++hits;
+            break;
+          }
         }
       }
-    }
-    const double brute = seconds(t2);
+    };
+    vtkIdType bruteHits = 0;
+    const double brute = fastestOf(5, [&] { scan(queries, bruteHits); });
 
     // The straightforward search a VTK user would write: every cell's own
     // vtkCell::EvaluatePosition until one holds the point.
     vtkIdType vtkHits = 0;
-    vtkNew<vtkGenericCell> scan;
+    vtkNew<vtkGenericCell> scanCell;
     const auto t3 = Clock::now();
     for (const auto& q : queries)
     {
@@ -416,8 +434,8 @@ void BM_PaperCase(benchmark::State& state)
       int subId;
       for (vtkIdType c = 0; c < nCells; ++c)
       {
-        mesh->GetCell(c, scan);
-        if (scan->EvaluatePosition(x, closest, subId, pcoords, dist2, w) == 1)
+        mesh->GetCell(c, scanCell);
+        if (scanCell->EvaluatePosition(x, closest, subId, pcoords, dist2, w) == 1)
         {
           ++vtkHits;
           break;
@@ -425,6 +443,42 @@ void BM_PaperCase(benchmark::State& state)
       }
     }
     const double bruteVtk = seconds(t3);
+
+    // The points of a regular 400 x 50 grid over the bounding box in row
+    // order, as the case of [19] the paper takes it from locates the nodes of
+    // a fine regular mesh: each query starts from the cell the previous one
+    // found (FindCellPoints' hint), then the tree.
+    const double* bounds = mesh->GetBounds();
+    Points grid;
+    for (int j = 0; j < 50; ++j)
+    {
+      for (int i = 0; i < 400; ++i)
+      {
+        grid.push_back({ bounds[0] + (i + 0.5) * (bounds[1] - bounds[0]) / 400,
+          bounds[2] + (j + 0.5) * (bounds[3] - bounds[2]) / 50, 0.0 });
+      }
+    }
+    vtkIdType gridHits = 0;
+    const double treeGrid = fastestOf(5, [&] {
+      gridHits = 0;
+      vtkIdType hint = -1;
+      for (const auto& q : grid)
+      {
+        const double x[3] = { q[0], q[1], q[2] };
+        const vtkIdType c = locator->FindCellPoints(x, 0.0, cell, weights, cellPoints, hint);
+        gridHits += c >= 0;
+        hint = c >= 0 ? c : hint;
+      }
+    });
+    vtkIdType gridBruteHits = 0;
+    const double bruteGrid = fastestOf(5, [&] { scan(grid, gridBruteHits); });
+    state.counters["grid_speedup"] = bruteGrid / treeGrid;
+    state.counters["grid_hits_equal"] = gridHits == gridBruteHits ? 1 : 0;
+    std::printf("paper case, 20000 grid points in row order with the previous cell as hint: "
+                "segment tree %.4f s, straightforward %.4f s: speedup %.0f (%.0f with the "
+                "build); hits %lld vs %lld\n",
+      treeGrid, bruteGrid, bruteGrid / treeGrid, bruteGrid / (treeGrid + build),
+      static_cast<long long>(gridHits), static_cast<long long>(gridBruteHits));
     state.SetIterationTime(tree);
     state.counters["cells"] = static_cast<double>(mesh->GetNumberOfCells());
     state.counters["speedup"] = brute / tree;
