@@ -444,10 +444,11 @@ void BM_PaperCase(benchmark::State& state)
     }
     const double bruteVtk = seconds(t3);
 
-    // The points of a regular 400 x 50 grid over the bounding box in row
-    // order, as the case of [19] the paper takes it from locates the nodes of
-    // a fine regular mesh: each query starts from the cell the previous one
-    // found (FindCellPoints' hint), then the tree.
+    // The paper does not say how its 20,000 points lie; the method of [19],
+    // where the case comes from, interpolates through a fine regular mesh. So
+    // a second set: the nodes of a regular 400 x 50 grid over the bounding box
+    // in row order, each query starting from the cell the previous one found
+    // (FindCellPoints' hint), then the tree.
     const double* bounds = mesh->GetBounds();
     Points grid;
     for (int j = 0; j < 50; ++j)
