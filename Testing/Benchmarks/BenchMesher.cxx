@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <new>
 #include <string>
@@ -109,6 +110,7 @@ struct Result
   std::size_t Triangles = 0;
   double MinAngle = 0.0;
   double MeanQuality = 0.0;
+  double EdgesInRange = 0.0; // fraction within sqrt 2 of the size at their mid-points
   std::size_t PeakBytes = 0;
 };
 
@@ -128,6 +130,35 @@ void quality(const std::vector<arm::Vec2>& p, const std::vector<std::array<std::
   r.Triangles = t.size();
 }
 
+// The fraction of edges whose length is within a factor sqrt 2 of the size
+// asked at their mid-point (the bar), so that quality is compared at
+// the same fidelity to the size field.
+template <class Index>
+double edgesInRange(const std::vector<arm::Vec2>& p, const std::vector<std::array<Index, 3>>& t,
+  const std::function<double(arm::Vec2)>& sizeAt)
+{
+  std::vector<std::pair<Index, Index>> edges;
+  edges.reserve(3 * t.size());
+  for (const auto& tri : t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.emplace_back(std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::size_t inRange = 0;
+  for (const auto& e : edges)
+  {
+    const arm::Vec2 a = p[e.first];
+    const arm::Vec2 b = p[e.second];
+    const double r = arm::dist(a, b) / sizeAt(0.5 * (a + b));
+    inRange += r >= M_SQRT1_2 && r <= M_SQRT2;
+  }
+  return edges.empty() ? 0.0 : static_cast<double>(inRange) / edges.size();
+}
+
 // The shape as the mesher's input: one loop through its points.
 arm::BoundaryInput boundaryOf(const Shape& shape)
 {
@@ -142,6 +173,8 @@ arm::BoundaryInput boundaryOf(const Shape& shape)
   in.Loops = { loop };
   return in;
 }
+
+arm::SizeField frontField(const Shape& shape);
 
 Result runFront(const Shape& shape)
 {
@@ -167,6 +200,10 @@ Result runFront(const Shape& shape)
       static_cast<std::size_t>(t[2]) });
   }
   quality(mesh.Points, tris, r);
+  const double hMin = *std::min_element(shape.Sizes.begin(), shape.Sizes.end());
+  const double hMax = *std::max_element(shape.Sizes.begin(), shape.Sizes.end());
+  const arm::SizeField field = hMin < hMax ? frontField(shape) : arm::SizeField({}, {}, 1.25, hMax);
+  r.EdgesInRange = edgesInRange(mesh.Points, tris, [&field](arm::Vec2 x) { return field(x); });
   return r;
 }
 
@@ -257,6 +294,7 @@ Result runGmsh(const Shape& shape, int algorithm)
     tris[e] = { elementNodes[3 * e], elementNodes[3 * e + 1], elementNodes[3 * e + 2] };
   }
   quality(p, tris, r);
+  r.EdgesInRange = edgesInRange(p, tris, [&field](arm::Vec2 x) { return field(x); });
   if (graded)
   {
     gmsh::model::mesh::removeSizeCallback();
@@ -272,6 +310,7 @@ void report(benchmark::State& state, const std::string& key, const Result& r)
   state.counters["tri_per_s"] = r.Triangles / r.Seconds;
   state.counters["min_angle"] = r.MinAngle;
   state.counters["mean_q"] = r.MeanQuality;
+  state.counters["edges_in_range"] = r.EdgesInRange;
   state.counters["peak_MB"] = r.PeakBytes / 1e6;
   state.counters["B_per_tri"] = static_cast<double>(r.PeakBytes) / r.Triangles;
   auto& best = g_results[key];
@@ -348,8 +387,8 @@ BENCHMARK(BM_Contraction_GmshFrontal)->UseManualTime()->Unit(benchmark::kMillise
 
 void printSummary()
 {
-  std::printf("\n| case | mesher | triangles | time (s) | triangles/s | front / this | min angle | mean quality | peak MB |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("\n| case | mesher | triangles | time (s) | triangles/s | front / this | min angle | mean quality | edges in range | peak MB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> logN;
   std::vector<double> logT;
   for (const auto& [key, r] : g_results)
@@ -360,9 +399,9 @@ void printSummary()
     const double ratio = front == g_results.end()
       ? 0.0
       : (front->second.Triangles / front->second.Seconds) / (r.Triangles / r.Seconds);
-    std::printf("| %s | %s | %zu | %.3f | %.0f | %.2f | %.1f | %.3f | %.1f |\n", group.c_str(),
-      mesher.c_str(), r.Triangles, r.Seconds, r.Triangles / r.Seconds, ratio, r.MinAngle,
-      r.MeanQuality, r.PeakBytes / 1e6);
+    std::printf("| %s | %s | %zu | %.3f | %.0f | %.2f | %.1f | %.3f | %.1f%% | %.1f |\n",
+      group.c_str(), mesher.c_str(), r.Triangles, r.Seconds, r.Triangles / r.Seconds, ratio,
+      r.MinAngle, r.MeanQuality, 100.0 * r.EdgesInRange, r.PeakBytes / 1e6);
     if (mesher == "front" && group.rfind("square/", 0) == 0)
     {
       logN.push_back(std::log(static_cast<double>(r.Triangles)));
