@@ -799,12 +799,24 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
   std::vector<std::array<std::int32_t, 3>>& triangles, std::vector<double>& sizes,
   const std::function<double(Vec2)>& sizeAt, const std::vector<char>& fixedNodes,
   const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes,
-  const std::vector<Vec2>& slide)
+  const std::vector<Vec2>& slide, const std::function<bool(double)>& progress)
 {
   Optimizer optimizer(points, triangles, fixedNodes, fixedEdges, slide, sizes);
   OptimizeStats stats;
+  // Steps: the rounds, the last search, three valence rounds, the mean pass.
+  const double steps = passes + 5.0;
+  double done = 0.0;
+  auto carryOn = [&](double step) {
+    done += step;
+    stats.Aborted = stats.Aborted || (progress && !progress(std::min(1.0, done / steps)));
+    return !stats.Aborted;
+  };
   for (int pass = 0; pass < passes; ++pass)
   {
+    if (pass > 0 && !carryOn(1.0))
+    {
+      break;
+    }
     const std::int64_t collapses = sizeAt ? optimizer.collapsePass(sizeAt) : 0;
     const std::int64_t flips = optimizer.flipPass();
     const std::int64_t moves = optimizer.smoothPass() + optimizer.searchPass(35.0);
@@ -816,7 +828,8 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
       break;
     }
   }
-  if (passes > 0)
+  done = passes - 1.0; // rounds that stopped early count as done
+  if (passes > 0 && carryOn(1.0))
   {
     // A last search over every triangle below 45 degrees: it never lowers the
     // smallest angle and lifts it by 2-4 degrees on uniform squares, at the price
@@ -827,7 +840,7 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
     // flips). A search below 45 degrees here lifts the smallest angle on the
     // graded contraction by 4 more degrees but costs as much as the front's
     // whole post-pass did before.
-    for (int round = 0; round < 3; ++round)
+    for (int round = 0; round < 3 && carryOn(1.0); ++round)
     {
       const std::int64_t flips = optimizer.valenceFlipPass();
       stats.Flips += flips;
@@ -837,7 +850,11 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
         break;
       }
     }
-    stats.Moves += optimizer.meanPass();
+    done = passes + 3.0;
+    if (carryOn(1.0))
+    {
+      stats.Moves += optimizer.meanPass();
+    }
   }
   optimizer.compact();
   return stats;

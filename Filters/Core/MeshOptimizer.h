@@ -23,6 +23,8 @@ struct OptimizeStats
   std::int64_t Collapses = 0;
   std::int64_t Flips = 0;
   std::int64_t Moves = 0;
+  /// `progress` returned false: the mesh is valid but not fully optimised.
+  bool Aborted = false;
 };
 
 /// `sizes` holds the target size at each node and `sizeAt` evaluates the size
@@ -34,10 +36,12 @@ struct OptimizeStats
 /// dropped from `points` and `sizes` at the end, keeping the order of the others.
 /// Triangles stay counter-clockwise; every accepted change is checked with the
 /// exact orientation test. At most `passes` rounds of collapses, flips and moves.
+/// `progress`, when given, is called between passes with the fraction done
+/// (0 to 1); when it returns false the optimisation stops there.
 OptimizeStats optimizeMesh(std::vector<Vec2>& points,
   std::vector<std::array<std::int32_t, 3>>& triangles, std::vector<double>& sizes,
   const std::function<double(Vec2)>& sizeAt, const std::vector<char>& fixedNodes,
   const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes,
-  const std::vector<Vec2>& slide = {});
+  const std::vector<Vec2>& slide = {}, const std::function<bool(double)>& progress = {});
 
 } // namespace arm

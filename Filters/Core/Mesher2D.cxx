@@ -558,8 +558,18 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   const SizeField field(std::move(nodePoints), std::move(nodeSizes), options.Gradation, hMax);
 
   const std::size_t boundaryNodes = result.Points.size();
+  // With the post-pass the front reports the first 85% of the progress (the
+  // post-pass takes about 15% of the time at 1e6 triangles).
+  const double frontShare = options.OptimizePasses > 0 ? 0.85 : 1.0;
+  FrontOptions frontOptions = options.Front;
+  if (options.Front.Progress && frontShare < 1.0)
+  {
+    frontOptions.Progress = [&options, frontShare](double fraction) {
+      return options.Front.Progress(frontShare * fraction);
+    };
+  }
   FrontResult front = advanceFront(
-    std::move(result.Points), std::move(result.Sizes), faces, field, domainArea, options.Front);
+    std::move(result.Points), std::move(result.Sizes), faces, field, domainArea, frontOptions);
   if (!front.Ok)
   {
     return fail(front.Error);
@@ -583,8 +593,20 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
         slide[chains[k][i]] = (1.0 / len) * d;
       }
     }
-    optimizeMesh(result.Points, result.Triangles, result.Sizes,
-      [&field](Vec2 x) { return field(x); }, fixedNodes, faces, options.OptimizePasses, slide);
+    std::function<bool(double)> progress;
+    if (options.Front.Progress)
+    {
+      progress = [&options, frontShare](double fraction) {
+        return options.Front.Progress(frontShare + (1.0 - frontShare) * fraction);
+      };
+    }
+    const OptimizeStats stats = optimizeMesh(result.Points, result.Triangles, result.Sizes,
+      [&field](Vec2 x) { return field(x); }, fixedNodes, faces, options.OptimizePasses, slide,
+      progress);
+    if (stats.Aborted)
+    {
+      return fail("meshing was aborted");
+    }
     result.Markers.resize(result.Points.size()); // only interior nodes were removed
     // Moved nodes: the size reported is the field's where the node ended up.
     for (std::size_t i = boundaryNodes; i < result.Points.size(); ++i)

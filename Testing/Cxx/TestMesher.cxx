@@ -229,3 +229,34 @@ TEST(MeshOptimizer, CollapsesEdgesFarBelowTheirTarget)
   EXPECT_EQ(armtest::checkMesh(check), "");
   EXPECT_GE(armtest::qualityOf(check.Points, check.Triangles).MinAngle, 30.0);
 }
+
+// Progress rises from the front's share to the post-pass's and ends at or
+// below 1; a callback that says stop during the post-pass ends the run with an
+// error, as one during the front does.
+TEST(Mesher, ProgressRisesAndAbortStopsTheRun)
+{
+  const arm::BoundaryInput in = armtest::toInput(square());
+  std::vector<double> seen;
+  arm::MesherOptions options = withSize(0.006); // about 32,000 triangles
+  options.Front.Progress = [&seen](double fraction) {
+    seen.push_back(fraction);
+    return true;
+  };
+  const arm::MeshResult mesh = arm::generateMesh(in, options);
+  ASSERT_TRUE(mesh.Ok) << mesh.Error;
+  ASSERT_GE(seen.size(), 4u);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_GE(seen.front(), 0.0);
+  EXPECT_LE(seen.back(), 1.0);
+  EXPECT_LT(seen.front(), 0.85); // the front reports
+  EXPECT_GT(seen.back(), 0.85);  // and so does the post-pass
+
+  for (const double stopAt : { 0.1, 0.9 })
+  {
+    options.Front.Progress = [stopAt](double fraction) { return fraction < stopAt; };
+    const arm::MeshResult stopped = arm::generateMesh(in, options);
+    EXPECT_FALSE(stopped.Ok) << "stop at " << stopAt;
+    EXPECT_NE(stopped.Error.find("aborted"), std::string::npos) << stopped.Error;
+    EXPECT_TRUE(stopped.Triangles.empty());
+  }
+}
