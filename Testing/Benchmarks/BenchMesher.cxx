@@ -111,6 +111,7 @@ struct Result
   double MinAngle = 0.0;
   double MeanQuality = 0.0;
   double EdgesInRange = 0.0; // fraction within sqrt 2 of the size at their mid-points
+  double SizeDeviation = 0.0; // mean |ln(length / size)| over the edges
   std::size_t PeakBytes = 0;
 };
 
@@ -134,8 +135,8 @@ void quality(const std::vector<arm::Vec2>& p, const std::vector<std::array<std::
 // asked at their mid-point (the bar), so that quality is compared at
 // the same fidelity to the size field.
 template <class Index>
-double edgesInRange(const std::vector<arm::Vec2>& p, const std::vector<std::array<Index, 3>>& t,
-  const std::function<double(arm::Vec2)>& sizeAt)
+void sizeFidelity(const std::vector<arm::Vec2>& p, const std::vector<std::array<Index, 3>>& t,
+  const std::function<double(arm::Vec2)>& sizeAt, Result& result)
 {
   std::vector<std::pair<Index, Index>> edges;
   edges.reserve(3 * t.size());
@@ -149,14 +150,18 @@ double edgesInRange(const std::vector<arm::Vec2>& p, const std::vector<std::arra
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   std::size_t inRange = 0;
+  double deviation = 0.0;
   for (const auto& e : edges)
   {
     const arm::Vec2 a = p[e.first];
     const arm::Vec2 b = p[e.second];
     const double r = arm::dist(a, b) / sizeAt(0.5 * (a + b));
     inRange += r >= M_SQRT1_2 && r <= M_SQRT2;
+    deviation += std::fabs(std::log(r));
   }
-  return edges.empty() ? 0.0 : static_cast<double>(inRange) / edges.size();
+  const double n = std::max<double>(1.0, static_cast<double>(edges.size()));
+  result.EdgesInRange = inRange / n;
+  result.SizeDeviation = deviation / n;
 }
 
 // The shape as the mesher's input: one loop through its points.
@@ -203,7 +208,7 @@ Result runFront(const Shape& shape)
   const double hMin = *std::min_element(shape.Sizes.begin(), shape.Sizes.end());
   const double hMax = *std::max_element(shape.Sizes.begin(), shape.Sizes.end());
   const arm::SizeField field = hMin < hMax ? frontField(shape) : arm::SizeField({}, {}, 1.25, hMax);
-  r.EdgesInRange = edgesInRange(mesh.Points, tris, [&field](arm::Vec2 x) { return field(x); });
+  sizeFidelity(mesh.Points, tris, [&field](arm::Vec2 x) { return field(x); }, r);
   return r;
 }
 
@@ -294,7 +299,7 @@ Result runGmsh(const Shape& shape, int algorithm)
     tris[e] = { elementNodes[3 * e], elementNodes[3 * e + 1], elementNodes[3 * e + 2] };
   }
   quality(p, tris, r);
-  r.EdgesInRange = edgesInRange(p, tris, [&field](arm::Vec2 x) { return field(x); });
+  sizeFidelity(p, tris, [&field](arm::Vec2 x) { return field(x); }, r);
   if (graded)
   {
     gmsh::model::mesh::removeSizeCallback();
@@ -311,6 +316,7 @@ void report(benchmark::State& state, const std::string& key, const Result& r)
   state.counters["min_angle"] = r.MinAngle;
   state.counters["mean_q"] = r.MeanQuality;
   state.counters["edges_in_range"] = r.EdgesInRange;
+  state.counters["size_deviation"] = r.SizeDeviation;
   state.counters["peak_MB"] = r.PeakBytes / 1e6;
   state.counters["B_per_tri"] = static_cast<double>(r.PeakBytes) / r.Triangles;
   auto& best = g_results[key];
@@ -387,8 +393,8 @@ BENCHMARK(BM_Contraction_GmshFrontal)->UseManualTime()->Unit(benchmark::kMillise
 
 void printSummary()
 {
-  std::printf("\n| case | mesher | triangles | time (s) | triangles/s | front / this | min angle | mean quality | edges in range | peak MB |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("\n| case | mesher | triangles | time (s) | triangles/s | front / this | min angle | mean quality | edges in range | size deviation | peak MB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> logN;
   std::vector<double> logT;
   for (const auto& [key, r] : g_results)
@@ -399,9 +405,9 @@ void printSummary()
     const double ratio = front == g_results.end()
       ? 0.0
       : (front->second.Triangles / front->second.Seconds) / (r.Triangles / r.Seconds);
-    std::printf("| %s | %s | %zu | %.3f | %.0f | %.2f | %.1f | %.3f | %.1f%% | %.1f |\n",
+    std::printf("| %s | %s | %zu | %.3f | %.0f | %.2f | %.1f | %.3f | %.1f%% | %.3f | %.1f |\n",
       group.c_str(), mesher.c_str(), r.Triangles, r.Seconds, r.Triangles / r.Seconds, ratio,
-      r.MinAngle, r.MeanQuality, 100.0 * r.EdgesInRange, r.PeakBytes / 1e6);
+      r.MinAngle, r.MeanQuality, 100.0 * r.EdgesInRange, r.SizeDeviation, r.PeakBytes / 1e6);
     if (mesher == "front" && group.rfind("square/", 0) == 0)
     {
       logN.push_back(std::log(static_cast<double>(r.Triangles)));
