@@ -23,8 +23,14 @@ struct FrontOptions
   /// and the vector from that edge's origin to q exceeds -SineTolerance.
   double SineTolerance = 0.1;
   /// Candidates farther than this (relative to the local size) from the ideal
-  /// point are not tried on a first attempt: the acceptable deviation.
-  double MaxDeviation = 0.6;
+  /// point are not tried on a first attempt: the acceptable deviation. The
+  /// ideal point is not made when a front point is closer than this. 0.7
+  /// rather than 0.6 lets the front take a neighbouring point where a new one
+  /// would make a row of short edges: on the graded contraction at 39,000
+  /// triangles mean quality 0.974 -> 0.979 (front alone 0.948 -> 0.958, min
+  /// angle 8 -> 22 degrees); 0.75 and more leave too few points on the small
+  /// graded shapes.
+  double MaxDeviation = 0.7;
   /// An existing front point is taken as apex at once when the triangle's
   /// smallest angle is at least this (degrees); below it the ideal point is
   /// preferred.
