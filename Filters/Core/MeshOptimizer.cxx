@@ -82,7 +82,16 @@ private:
     return -1;
   }
   double starWorst(std::int32_t v, Vec2 x) const;
+  /// A fixed node that splits a straight input edge: it may move along it.
+  bool slides(std::int32_t v) const
+  {
+    return this->FixedNodes[v] && static_cast<std::size_t>(v) < this->Slide.size() &&
+      (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
+  }
   double starRatio(std::int32_t v, Vec2 x, double& worst, double& spread) const;
+  template <class Score>
+  bool compassSearch(
+    std::int32_t v, bool slides, double stepShare, int trials, double current, Score&& score);
   double quality(std::int32_t t) const
   {
     return minAngleSine(this->P[this->T[t][0]], this->P[this->T[t][1]], this->P[this->T[t][2]]);
@@ -379,12 +388,60 @@ double Optimizer::starWorst(std::int32_t v, Vec2 x) const
   return worst;
 }
 
+// Moves v by a compass search to raise score(x) above `current`: four
+// directions (two along the edge for a node that slides on the boundary), a
+// first step of `stepShare` of the mean edge length around v, halved when no
+// direction helps; at most `trials` evaluations. True when v moved.
+template <class Score>
+bool Optimizer::compassSearch(
+  std::int32_t v, bool slides, double stepShare, int trials, double current, Score&& score)
+{
+  double length = 0.0;
+  for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+  {
+    for (auto w : this->T[this->Incident[j]])
+    {
+      length += dist(this->P[v], this->P[w]); // v itself adds 0
+    }
+  }
+  double step = stepShare * length / (2.0 * (this->Start[v + 1] - this->Start[v]));
+  const Vec2 u = slides ? this->Slide[v] : Vec2{ 1.0, 0.0 };
+  const Vec2 w = slides ? Vec2{ 0.0, 0.0 } : Vec2{ 0.0, 1.0 };
+  const Vec2 directions[4] = { u, -1.0 * u, w, -1.0 * w };
+  const int count = slides ? 2 : 4;
+  bool moved = false;
+  for (int trial = 0; trial < trials && step > 0.0;)
+  {
+    bool improved = false;
+    for (int d = 0; d < count && trial < trials; ++d, ++trial)
+    {
+      const Vec2 x = this->P[v] + step * directions[d];
+      const double q = score(x);
+      if (q > current * (1.0 + 1e-12))
+      {
+        this->P[v] = x;
+        current = q;
+        improved = true;
+        moved = true;
+        break;
+      }
+    }
+    if (!improved)
+    {
+      step *= 0.5;
+    }
+  }
+  if (moved)
+  {
+    this->refreshStar(v);
+  }
+  return moved;
+}
+
 // Centroid smoothing leaves a few nodes where no average position helps the
 // worst triangle. Around every node of a triangle below the search angle, a
 // compass search moves the node to raise the smallest angle of its star (a
-// max-min problem, which has no useful gradient): four directions (two along
-// the edge for a node that slides on the boundary), the step halved when none
-// helps. At most 40 trials per node.
+// max-min problem, which has no useful gradient). At most 40 trials per node.
 std::int64_t Optimizer::searchPass(double angle)
 {
   const double searchSine = std::sin(angle * M_PI / 180.0);
@@ -401,8 +458,7 @@ std::int64_t Optimizer::searchPass(double angle)
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   for (const std::int32_t v : nodes)
   {
-    const bool slides = this->FixedNodes[v] && static_cast<std::size_t>(v) < this->Slide.size() &&
-      (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
+    const bool slides = this->slides(v);
     if (this->FixedNodes[v] && !slides)
     {
       continue;
@@ -412,44 +468,9 @@ std::int64_t Optimizer::searchPass(double angle)
     {
       continue;
     }
-    double length = 0.0;
-    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    if (this->compassSearch(v, slides, 0.1, 40, worst,
+          [this, v](Vec2 x) { return this->starWorst(v, x); }))
     {
-      for (auto w : this->T[this->Incident[j]])
-      {
-        length += dist(this->P[v], this->P[w]); // v itself adds 0
-      }
-    }
-    double step = 0.1 * length / (2.0 * (this->Start[v + 1] - this->Start[v]));
-    const Vec2 u = slides ? this->Slide[v] : Vec2{ 1.0, 0.0 };
-    const Vec2 w = slides ? Vec2{ 0.0, 0.0 } : Vec2{ 0.0, 1.0 };
-    const Vec2 directions[4] = { u, -1.0 * u, w, -1.0 * w };
-    const int count = slides ? 2 : 4;
-    bool moved = false;
-    for (int trial = 0; trial < 40 && step > 0.0;)
-    {
-      bool improved = false;
-      for (int d = 0; d < count && trial < 40; ++d, ++trial)
-      {
-        const Vec2 x = this->P[v] + step * directions[d];
-        const double q = this->starWorst(v, x);
-        if (q > worst * (1.0 + 1e-12))
-        {
-          this->P[v] = x;
-          worst = q;
-          improved = true;
-          moved = true;
-          break;
-        }
-      }
-      if (!improved)
-      {
-        step *= 0.5;
-      }
-    }
-    if (moved)
-    {
-      this->refreshStar(v);
       ++moves;
     }
   }
@@ -498,8 +519,7 @@ std::int64_t Optimizer::meanPass()
   const auto n = static_cast<std::int32_t>(this->P.size());
   for (std::int32_t v = 0; v < n; ++v)
   {
-    const bool slides = this->FixedNodes[v] && static_cast<std::size_t>(v) < this->Slide.size() &&
-      (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
+    const bool slides = this->slides(v);
     const int count = this->Start[v + 1] - this->Start[v];
     if ((this->FixedNodes[v] && !slides) || count == 0)
     {
@@ -510,52 +530,20 @@ std::int64_t Optimizer::meanPass()
     // for shape alone would stretch edges where sizes change fast.
     double floor = 0.0;
     double spread = 0.0;
-    double best = this->starRatio(v, this->P[v], floor, spread);
+    const double best = this->starRatio(v, this->P[v], floor, spread);
     const double spreadLimit = std::max(spread, 1.15);
     if (best < 0.0 || best >= limit * count)
     {
       continue;
     }
-    double length = 0.0;
-    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    auto score = [&](Vec2 x) {
+      double worst = 0.0;
+      double newSpread = 0.0;
+      const double q = this->starRatio(v, x, worst, newSpread);
+      return worst >= floor && newSpread <= spreadLimit ? q : -1.0;
+    };
+    if (this->compassSearch(v, slides, 0.05, trials, best, score))
     {
-      for (auto w : this->T[this->Incident[j]])
-      {
-        length += dist(this->P[v], this->P[w]); // v itself adds 0
-      }
-    }
-    double step = 0.05 * length / (2.0 * count);
-    const Vec2 u = slides ? this->Slide[v] : Vec2{ 1.0, 0.0 };
-    const Vec2 w = slides ? Vec2{ 0.0, 0.0 } : Vec2{ 0.0, 1.0 };
-    const Vec2 directions[4] = { u, -1.0 * u, w, -1.0 * w };
-    const int dirs = slides ? 2 : 4;
-    bool moved = false;
-    for (int trial = 0; trial < trials && step > 0.0;)
-    {
-      bool improved = false;
-      for (int d = 0; d < dirs && trial < trials; ++d, ++trial)
-      {
-        const Vec2 x = this->P[v] + step * directions[d];
-        double worst = 0.0;
-        double newSpread = 0.0;
-        const double q = this->starRatio(v, x, worst, newSpread);
-        if (q > best * (1.0 + 1e-12) && worst >= floor && newSpread <= spreadLimit)
-        {
-          this->P[v] = x;
-          best = q;
-          improved = true;
-          moved = true;
-          break;
-        }
-      }
-      if (!improved)
-      {
-        step *= 0.5;
-      }
-    }
-    if (moved)
-    {
-      this->refreshStar(v);
       ++moves;
     }
   }
@@ -743,8 +731,7 @@ std::int64_t Optimizer::smoothPass()
   const auto n = static_cast<std::int32_t>(this->P.size());
   for (std::int32_t v = 0; v < n; ++v)
   {
-    const bool slides = this->FixedNodes[v] && static_cast<std::size_t>(v) < this->Slide.size() &&
-      (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
+    const bool slides = this->slides(v);
     if ((this->FixedNodes[v] && !slides) || this->Start[v] == this->Start[v + 1])
     {
       continue;
