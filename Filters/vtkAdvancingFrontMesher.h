@@ -78,8 +78,9 @@ public:
   /// Rounds of local optimisation after the front closes: collapses of interior
   /// edges far below their target, edge flips that raise the smallest angle,
   /// node moves kept only when they raise it, and a compass search around the
-  /// worst triangles; input vertices and boundary edges never change. 0 gives
-  /// the advancing front's mesh as it is. Default 2.
+  /// worst triangles; then flips that even out node valences and moves that
+  /// raise the mean quality. Input vertices and boundary edges never change. 0
+  /// gives the advancing front's mesh as it is. Default 2.
   vtkSetClampMacro(OptimizationPasses, int, 0, 100);
   vtkGetMacro(OptimizationPasses, int);
   ///@}

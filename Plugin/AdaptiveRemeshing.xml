@@ -115,9 +115,10 @@
           Rounds of local optimisation after the front closes: collapses of
           interior edges far below their target size, edge flips that raise the
           smallest angle, node moves kept only when they raise it, and a search
-          that moves the nodes of the worst triangles. Input vertices and
-          boundary edges never change. 0 keeps the advancing front's mesh as it
-          is.
+          that moves the nodes of the worst triangles; after them, flips that
+          even out node valences and moves that raise the mean quality. Input
+          vertices and boundary edges never change. 0 keeps the advancing
+          front's mesh as it is.
         </Documentation>
       </IntVectorProperty>
       <Hints>
