@@ -381,15 +381,30 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   }
   const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
 
-  // The size field of the boundary: input vertices and control points.
+  // The size field of the boundary: input vertices and control points. An
+  // input vertex stays, so the mesh next to it can be no coarser than its
+  // shortest input edge: its size is at most that edge's length (a short edge
+  // at the bottom of a thin slot, a small step in a wall), and the field grades
+  // away from there.
+  std::vector<double> shortestEdge(pts.size(), HUGE_VAL);
+  for (const Segment& sg : segs)
+  {
+    const double len = dist(pts[sg.U], pts[sg.V]);
+    shortestEdge[sg.U] = std::min(shortestEdge[sg.U], len);
+    shortestEdge[sg.V] = std::min(shortestEdge[sg.V], len);
+  }
+  auto inputSize = [&](std::int32_t id) {
+    const double h = hasSizes ? in.Sizes[id] : options.TargetSize;
+    return std::min(h, shortestEdge[id]);
+  };
   double hMax = hasSizes ? 0.0 : options.TargetSize;
   std::vector<Vec2> sourcePoints;
   std::vector<double> sourceSizes;
   for (std::int32_t id : usedIds)
   {
     sourcePoints.push_back(pts[id]);
-    sourceSizes.push_back(hasSizes ? in.Sizes[id] : options.TargetSize);
-    hMax = std::max(hMax, sourceSizes.back());
+    sourceSizes.push_back(inputSize(id));
+    hMax = std::max(hMax, hasSizes ? in.Sizes[id] : options.TargetSize);
   }
   for (std::size_t i = 0; i < in.ControlPoints.size(); ++i)
   {
@@ -413,7 +428,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   result.DomainArea = domainArea;
   result.InputToMesh.assign(pts.size(), -1);
   auto nodeSizeAtInput = [&](std::int32_t id) {
-    return std::min(hasSizes ? in.Sizes[id] : options.TargetSize, boundaryField(pts[id]));
+    return std::min(inputSize(id), boundaryField(pts[id]));
   };
   for (std::int32_t id : usedIds)
   {

@@ -118,6 +118,35 @@ TEST(Mesher, CombWithThinSlots)
   expectGoodMesh(s, withSize(0.05));
 }
 
+// The same comb with one target size for everything, larger than the slots
+// are wide: the slots' 0.04 bottoms set the size next to them (a vertex's size
+// is at most its shortest input edge), so the teeth still mesh well. Before
+// that rule the smallest angle was 22.6 degrees at both sizes.
+TEST(Mesher, CombWithSlotsNarrowerThanTheTargetSize)
+{
+  std::vector<arm::Vec2> comb{ { 0, 0 }, { 1, 0 }, { 1, 0.5 } };
+  for (int k = 0; k < 4; ++k)
+  {
+    const double x = 0.8 - 0.2 * k;
+    comb.insert(comb.end(), { { x + 0.02, 0.5 }, { x + 0.02, 0.1 }, { x - 0.02, 0.1 }, { x - 0.02, 0.5 } });
+  }
+  comb.push_back({ 0, 0.5 });
+  Shape s;
+  s.Loops = { comb };
+  for (const double h : { 0.1, 0.2 })
+  {
+    const armtest::Report r = armtest::meshAndCheck(s, withSize(h));
+    ASSERT_EQ(r.Validity, "") << "h = " << h;
+    std::printf("  measured at h = %g: %zu triangles, min angle %.2f, mean quality %.4f, edges in range %.3f\n",
+      h, r.Triangles, r.Quality.MinAngle, r.Quality.MeanQuality, r.EdgeFractionInRange);
+    EXPECT_LE(r.AngleShortfall, 0.0) << "h = " << h << ": min angle " << r.Quality.MinAngle;
+    EXPECT_GE(r.Quality.MeanQuality, 0.90) << "h = " << h;
+    // The sizes must grow from 0.04 to h along 0.4-long walls, faster than the
+    // sqrt 2 band allows everywhere: 93-97% of the edges are in it.
+    EXPECT_GE(r.EdgeFractionInRange, 0.90) << "h = " << h;
+  }
+}
+
 TEST(Mesher, ContractionGradedBySizesAndControlPoints)
 {
   Shape s;
