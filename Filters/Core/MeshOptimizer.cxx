@@ -36,6 +36,11 @@ inline double minAngleSine(Vec2 a, Vec2 b, Vec2 c)
 // on uniform meshes (measured at 1e6 triangles; 45 and 55 were tried too).
 const double GoodStarSine = std::sin(50.0 * M_PI / 180.0);
 
+// Moves for shape alone (meanPass, odtPass) would stretch edges where sizes
+// change fast: they may not leave an edge of the moved node farther from its
+// target than this factor either way (or than it already was).
+const double MaxSpread = 1.15;
+
 class Optimizer
 {
 public:
@@ -63,6 +68,7 @@ public:
   std::int64_t smoothPass();
   std::int64_t searchPass(double angle);
   std::int64_t meanPass();
+  std::int64_t odtPass();
   /// Drops the nodes removed by collapses and renumbers the triangles.
   void compact();
 
@@ -89,6 +95,7 @@ private:
       (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
   }
   double starRatio(std::int32_t v, Vec2 x, double& worst, double& spread) const;
+  double starScore(std::int32_t v, Vec2 x, double floor, double spreadLimit) const;
   template <class Score>
   bool compassSearch(
     std::int32_t v, bool slides, double stepShare, int trials, double current, Score&& score);
@@ -505,6 +512,17 @@ double Optimizer::starRatio(std::int32_t v, Vec2 x, double& worst, double& sprea
   return sum;
 }
 
+// The star's sum of radius ratios with v at x, or -1 when that would lower its
+// smallest angle below `floor` or move one of v's edges farther from its target
+// than `spreadLimit` (see starRatio).
+double Optimizer::starScore(std::int32_t v, Vec2 x, double floor, double spreadLimit) const
+{
+  double worst = 0.0;
+  double spread = 0.0;
+  const double sum = this->starRatio(v, x, worst, spread);
+  return sum >= 0.0 && worst >= floor && spread <= spreadLimit ? sum : -1.0;
+}
+
 // The passes before raise the smallest angles; this one raises the mean
 // quality (the radius ratio, which the bars and Gmsh's report use). Around
 // every node whose star averages below 0.97, a compass search like
@@ -525,25 +543,86 @@ std::int64_t Optimizer::meanPass()
     {
       continue;
     }
-    // The star's smallest angle must not drop, nor its edges stray farther
-    // from their targets than they are, or than 1.15 times either way: moves
-    // for shape alone would stretch edges where sizes change fast.
     double floor = 0.0;
     double spread = 0.0;
     const double best = this->starRatio(v, this->P[v], floor, spread);
-    const double spreadLimit = std::max(spread, 1.15);
     if (best < 0.0 || best >= limit * count)
     {
       continue;
     }
-    auto score = [&](Vec2 x) {
-      double worst = 0.0;
-      double newSpread = 0.0;
-      const double q = this->starRatio(v, x, worst, newSpread);
-      return worst >= floor && newSpread <= spreadLimit ? q : -1.0;
-    };
+    const double spreadLimit = std::max(spread, MaxSpread);
+    auto score = [&](Vec2 x) { return this->starScore(v, x, floor, spreadLimit); };
     if (this->compassSearch(v, slides, 0.05, trials, best, score))
     {
+      ++moves;
+    }
+  }
+  return moves;
+}
+
+// Optimal-Delaunay-triangulation smoothing (Chen and Xu's ODT): a node moves
+// to the average of its triangles' circumcentres weighted by area times the
+// density 1/h^2 of the size field, the point that best fits the star to the
+// sizes. Only nodes of stars with an angle below 55 degrees are tried, and a
+// move is kept only when it raises the star's sum of radius ratios without
+// lowering its smallest angle or moving its edges farther from their targets
+// (as in meanPass). One pass gains 0.0005-0.0015 in mean quality on the Data
+// shapes for about 1% of the time at 1e6 triangles; more passes gain little.
+std::int64_t Optimizer::odtPass()
+{
+  const double skipSine = std::sin(55.0 * M_PI / 180.0);
+  std::int64_t moves = 0;
+  const auto n = static_cast<std::int32_t>(this->P.size());
+  for (std::int32_t v = 0; v < n; ++v)
+  {
+    const int count = this->Start[v + 1] - this->Start[v];
+    if (this->FixedNodes[v] || count == 0)
+    {
+      continue;
+    }
+    double cached = 1.0;
+    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    {
+      cached = std::min(cached, this->Q[this->Incident[j]]);
+    }
+    if (cached >= skipSine)
+    {
+      continue; // every angle around v within 5 degrees of 60
+    }
+    double floor = 0.0;
+    double spread = 0.0;
+    const double before = this->starRatio(v, this->P[v], floor, spread);
+    if (before < 0.0)
+    {
+      continue;
+    }
+    Vec2 sum{ 0.0, 0.0 };
+    double weight = 0.0;
+    bool flat = false;
+    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    {
+      const auto& t = this->T[this->Incident[j]];
+      const Vec2 a = this->P[t[0]];
+      const Vec2 ab = this->P[t[1]] - a;
+      const Vec2 ac = this->P[t[2]] - a;
+      const double d = 2.0 * cross(ab, ac);
+      flat = flat || !(d > 0.0);
+      const Vec2 centre{ a.x + (ac.y * dot(ab, ab) - ab.y * dot(ac, ac)) / d,
+        a.y + (ab.x * dot(ac, ac) - ac.x * dot(ab, ab)) / d };
+      const double h = (this->Sizes[t[0]] + this->Sizes[t[1]] + this->Sizes[t[2]]) / 3.0;
+      const double w = 0.25 * d / (h * h);
+      sum = sum + w * centre;
+      weight += w;
+    }
+    const Vec2 target = (1.0 / weight) * sum;
+    if (flat || !std::isfinite(target.x) || !std::isfinite(target.y))
+    {
+      continue;
+    }
+    if (this->starScore(v, target, floor, std::max(spread, MaxSpread)) > before * (1.0 + 1e-12))
+    {
+      this->P[v] = target;
+      this->refreshStar(v);
       ++moves;
     }
   }
@@ -840,6 +919,7 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
     done = passes + 3.0;
     if (carryOn(1.0))
     {
+      stats.Moves += optimizer.odtPass();
       stats.Moves += optimizer.meanPass();
     }
   }
