@@ -1,5 +1,7 @@
 #include "AdvancingFront.h"
 
+#include "SegmentTree.h"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -44,12 +46,14 @@ public:
   {
   }
 
-  FrontResult run(const std::vector<std::array<std::int32_t, 2>>& initial, double domainArea);
+  FrontResult run(const std::vector<std::array<std::int32_t, 2>>& initial, double domainArea,
+    const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes);
 
 private:
   std::int32_t addFace(std::int32_t a, std::int32_t b);
   void removeFace(std::int32_t f);
   bool tryFace(std::int32_t f);
+  void activateHoles(const double lo[2], const double hi[2]);
   bool closeSmallLoop(std::int32_t f, double h, double minimumAngle);
   bool triangleIsValid(std::int32_t ia, std::int32_t ib, std::int32_t ic, Vec2 c, double tol) const;
   bool edgeConflicts(std::int32_t ip, std::int32_t iq, Vec2 p, Vec2 q) const;
@@ -67,6 +71,13 @@ private:
     for (const auto& t : this->Triangles)
     {
       area += 0.5 * cross(this->Points[t[1]] - this->Points[t[0]], this->Points[t[2]] - this->Points[t[0]]);
+    }
+    for (std::size_t g = 0; g < this->Holes.size(); ++g)
+    {
+      for (const auto& e : this->HoleActive[g] ? std::vector<std::array<std::int32_t, 2>>() : *this->Holes[g])
+      {
+        area += 0.5 * cross(this->Points[e[0]], this->Points[e[1]]);
+      }
     }
     // The newest triangle must not overlap any front face or contain a front point.
     const auto& t = this->Triangles.back();
@@ -104,6 +115,12 @@ private:
   const FrontOptions& Options;
   FrontTree Tree;
   std::vector<Face> Faces;
+  // Holes not yet in the front, found by their bounding boxes.
+  std::vector<const std::vector<std::array<std::int32_t, 2>>*> Holes;
+  std::vector<char> HoleActive;
+  SegmentTree<2> HoleBoxes;
+  std::size_t InactiveHoles = 0;
+  std::vector<std::int32_t> Reached;
   std::unordered_map<std::uint64_t, std::int32_t> Edges; // active directed face -> id
   // Work list: shortest face first, failed faces pushed back with a larger key.
   using Work = std::pair<double, std::int32_t>;
@@ -457,6 +474,37 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
   return true;
 }
 
+// Holes whose bounding box meets [lo, hi] join the front. A new triangle lies
+// inside its face's range box, so a hole is in the front before any triangle
+// can reach it.
+void Front::activateHoles(const double lo[2], const double hi[2])
+{
+  if (this->InactiveHoles == 0)
+  {
+    return;
+  }
+  this->Reached.clear();
+  this->HoleBoxes.queryBox(lo, hi, [this](std::int32_t g) {
+    if (!this->HoleActive[g])
+    {
+      this->Reached.push_back(g);
+    }
+  });
+  for (std::int32_t g : this->Reached)
+  {
+    if (this->HoleActive[g])
+    {
+      continue; // reported twice
+    }
+    this->HoleActive[g] = 1;
+    --this->InactiveHoles;
+    for (const auto& e : *this->Holes[g])
+    {
+      this->addFace(e[0], e[1]);
+    }
+  }
+}
+
 bool Front::tryFace(std::int32_t f)
 {
   const Face face = this->Faces[f];
@@ -489,8 +537,10 @@ bool Front::tryFace(std::int32_t f)
   const double reach = std::max({ side, len, h });
   const double halfWidth = this->Options.RangeFactor * reach * (level >= 3 ? (1 << (level - 2)) : 1);
 
-  this->Tree.rangeQuery(ideal.x - halfWidth, ideal.x + halfWidth, ideal.y - halfWidth,
-    ideal.y + halfWidth, this->Range);
+  const double rangeLo[2] = { ideal.x - halfWidth, ideal.y - halfWidth };
+  const double rangeHi[2] = { ideal.x + halfWidth, ideal.y + halfWidth };
+  this->activateHoles(rangeLo, rangeHi);
+  this->Tree.rangeQuery(rangeLo[0], rangeHi[0], rangeLo[1], rangeHi[1], this->Range);
 
   this->RangePoints.clear();
   for (std::int32_t g : this->Range)
@@ -592,9 +642,37 @@ bool Front::tryFace(std::int32_t f)
   return true;
 }
 
-FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, double domainArea)
+FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, double domainArea,
+  const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes)
 {
   FrontResult result;
+  std::vector<double> boxes;
+  for (const auto& hole : holes)
+  {
+    if (hole.empty())
+    {
+      continue;
+    }
+    double box[4] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+    for (const auto& e : hole)
+    {
+      const Vec2 p = this->Points[e[0]];
+      box[0] = std::min(box[0], p.x);
+      box[1] = std::max(box[1], p.x);
+      box[2] = std::min(box[2], p.y);
+      box[3] = std::max(box[3], p.y);
+    }
+    boxes.insert(boxes.end(), box, box + 4);
+    this->Holes.push_back(&hole);
+  }
+  this->HoleActive.assign(this->Holes.size(), 0);
+  this->InactiveHoles = this->Holes.size();
+  this->HoleBoxes.build(boxes.data(), static_cast<std::int32_t>(this->Holes.size()), 0.0);
+  std::size_t boundaryFaces = initial.size();
+  for (const auto& hole : holes)
+  {
+    boundaryFaces += hole.size();
+  }
   for (const auto& e : initial)
   {
     if (this->Edges.count(edgeKey(e[0], e[1])) != 0)
@@ -615,13 +693,13 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     const double hMin = this->Field.minSize();
     const double fill = domainArea / (0.433 * hMin * hMin);
     maxTriangles = static_cast<std::int64_t>(std::min(10.0 * fill, 4e9)) +
-      4 * static_cast<std::int64_t>(initial.size()) + 1000;
+      4 * static_cast<std::int64_t>(boundaryFaces) + 1000;
   }
   // The count at the largest size is a lower bound (exact for a uniform field):
   // reserving it spares the copies of growing arrays. A triangle makes about
   // 1.5 faces and half a point.
   const double atLargest = std::min<double>(static_cast<double>(maxTriangles),
-    domainArea / (0.433 * this->Field.maxSize() * this->Field.maxSize()) + 2.0 * initial.size());
+    domainArea / (0.433 * this->Field.maxSize() * this->Field.maxSize()) + 2.0 * boundaryFaces);
   this->Triangles.reserve(static_cast<std::size_t>(1.05 * atLargest));
   this->Faces.reserve(static_cast<std::size_t>(1.6 * atLargest));
   this->Tree.reserve(static_cast<std::size_t>(1.6 * atLargest));
@@ -716,6 +794,11 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     }
   }
 
+  if (this->InactiveHoles > 0)
+  {
+    result.Error = "internal error: the front closed without reaching every hole";
+    return result;
+  }
   // Every triangle is positive and the front closed, so the triangles cover the
   // domain a whole number of times; the area tells whether that number is one.
   double sum = 0.0;
@@ -749,10 +832,10 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
 
 FrontResult advanceFront(std::vector<Vec2> points, std::vector<double> sizes,
   const std::vector<std::array<std::int32_t, 2>>& faces, const SizeField& field, double domainArea,
-  const FrontOptions& options)
+  const FrontOptions& options, const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes)
 {
   Front front(std::move(points), std::move(sizes), field, options);
-  return front.run(faces, domainArea);
+  return front.run(faces, domainArea, holes);
 }
 
 } // namespace arm

@@ -62,9 +62,13 @@ struct FrontResult
 /// Meshes the region left of `faces`. `points` and `sizes` are the front nodes;
 /// new nodes are appended after them. `domainArea` is the exact area the faces
 /// enclose, used for progress and for the final check that the triangles tile
-/// the domain exactly once.
+/// the domain exactly once. `holes` are closed loops of faces (domain on their
+/// left, as `faces`) inside that region that join the front only when a range
+/// query first reaches their bounding box, so a domain with many holes keeps a
+/// short front (the range queries cost as much as the front faces in a slab).
 FrontResult advanceFront(std::vector<Vec2> points, std::vector<double> sizes,
   const std::vector<std::array<std::int32_t, 2>>& faces, const SizeField& field,
-  double domainArea, const FrontOptions& options);
+  double domainArea, const FrontOptions& options,
+  const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes = {});
 
 } // namespace arm

@@ -324,6 +324,17 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
 
   // Nesting decides which loops are holes: a loop inside an even number of
   // other loops bounds the domain from outside, one inside an odd number is a hole.
+  // A loop's bounding box rules most pairs out at once.
+  std::vector<std::array<double, 4>> loopBox(in.Loops.size(), { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL });
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    for (std::int32_t id : in.Loops[l])
+    {
+      auto& b = loopBox[l];
+      b = { std::min(b[0], pts[id].x), std::max(b[1], pts[id].x), std::min(b[2], pts[id].y),
+        std::max(b[3], pts[id].y) };
+    }
+  }
   std::vector<int> depth(in.Loops.size(), 0);
   std::vector<double> area(in.Loops.size());
   double domainArea = 0.0;
@@ -333,7 +344,9 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     const Vec2 probe = pts[in.Loops[l][0]];
     for (std::size_t m = 0; m < in.Loops.size(); ++m)
     {
-      if (m != l && insideLoop(pts, in.Loops[m], probe))
+      const auto& b = loopBox[m];
+      const bool inBox = probe.x >= b[0] && probe.x <= b[1] && probe.y >= b[2] && probe.y <= b[3];
+      if (m != l && inBox && insideLoop(pts, in.Loops[m], probe))
       {
         ++depth[l];
       }
@@ -534,7 +547,10 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
 
   // The initial front: outer loops counter-clockwise and holes clockwise, so
   // the domain lies on the left of every face; constraints in both directions.
+  // Holes join the front when it reaches them.
   std::vector<std::array<std::int32_t, 2>> faces;
+  std::vector<std::array<std::int32_t, 2>> frontFaces;
+  std::vector<std::vector<std::array<std::int32_t, 2>>> holeFaces(nLoops);
   for (std::size_t k = 0; k < segs.size(); ++k)
   {
     const auto& chain = chains[k];
@@ -552,15 +568,18 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     {
       backward = true;
     }
+    auto& to = s.Owner < nLoops && depth[s.Owner] % 2 == 1 ? holeFaces[s.Owner] : frontFaces;
     for (std::size_t i = 0; i + 1 < chain.size(); ++i)
     {
       if (forward)
       {
         faces.push_back({ chain[i], chain[i + 1] });
+        to.push_back(faces.back());
       }
       if (backward)
       {
         faces.push_back({ chain[i + 1], chain[i] });
+        to.push_back(faces.back());
       }
     }
   }
@@ -583,8 +602,8 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
       return options.Front.Progress(frontShare * fraction);
     };
   }
-  FrontResult front = advanceFront(
-    std::move(result.Points), std::move(result.Sizes), faces, field, domainArea, frontOptions);
+  FrontResult front = advanceFront(std::move(result.Points), std::move(result.Sizes), frontFaces,
+    field, domainArea, frontOptions, holeFaces);
   if (!front.Ok)
   {
     return fail(front.Error);
