@@ -67,6 +67,22 @@ TEST(Mesher, SquareWithHoles)
   expectGoodMesh(s, withSize(0.03));
 }
 
+// 400 holes join the front only as it reaches them; every one must be in the
+// mesh as a boundary, and the mesh must tile the square minus the holes.
+TEST(Mesher, ManyHolesJoinTheFrontAsItReachesThem)
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false) };
+  for (int i = 0; i < 20; ++i)
+  {
+    for (int j = 0; j < 20; ++j)
+    {
+      s.Loops.push_back(circleLoop((i + 0.5) / 20, (j + 0.5) / 20, 0.0125, 12, true));
+    }
+  }
+  expectGoodMesh(s, withSize(0.01));
+}
+
 TEST(Mesher, HolesAreFoundFromNestingNotOrientation)
 {
   // Every loop counter-clockwise and the hole listed first: the result must
