@@ -83,8 +83,10 @@ namespace
 {
 struct Shape
 {
-  std::vector<arm::Vec2> Points;
+  std::vector<arm::Vec2> Points; // the outer loop
   std::vector<double> Sizes;
+  std::vector<std::vector<arm::Vec2>> Holes; // clockwise loops inside, at HoleSize
+  double HoleSize = 0.0;
 };
 
 Shape unitSquare(double h)
@@ -100,6 +102,30 @@ Shape contraction(double scale)
   for (double& h : s.Sizes)
   {
     h *= scale;
+  }
+  return s;
+}
+
+// A perforated plate: the unit square with n x n holes (12-gons of radius
+// 0.3 / n), uniform size h. The benchmark's h is a little longer than the
+// holes' edges, so neither mesher splits them and both mesh about h (with
+// h below the edge length Gmsh halves them and meshes twice as fine).
+Shape perforated(int n, double h)
+{
+  Shape s = unitSquare(h);
+  s.HoleSize = h;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      std::vector<arm::Vec2> hole;
+      for (int k = 12; k > 0; --k)
+      {
+        const double a = 2.0 * M_PI * k / 12.0;
+        hole.push_back({ (i + 0.5) / n + 0.3 / n * std::cos(a), (j + 0.5) / n + 0.3 / n * std::sin(a) });
+      }
+      s.Holes.push_back(hole);
+    }
   }
   return s;
 }
@@ -176,6 +202,17 @@ arm::BoundaryInput boundaryOf(const Shape& shape)
     loop[i] = static_cast<std::int32_t>(i);
   }
   in.Loops = { loop };
+  for (const auto& hole : shape.Holes)
+  {
+    std::vector<std::int32_t> ids;
+    for (const arm::Vec2& p : hole)
+    {
+      ids.push_back(static_cast<std::int32_t>(in.Points.size()));
+      in.Points.push_back(p);
+      in.Sizes.push_back(shape.HoleSize);
+    }
+    in.Loops.push_back(ids);
+  }
   return in;
 }
 
@@ -251,8 +288,22 @@ Result runGmsh(const Shape& shape, int algorithm)
   {
     lines.push_back(gmsh::model::geo::addLine(points[i], points[(i + 1) % points.size()]));
   }
-  const int loop = gmsh::model::geo::addCurveLoop(lines);
-  gmsh::model::geo::addPlaneSurface({ loop });
+  std::vector<int> loops = { gmsh::model::geo::addCurveLoop(lines) };
+  for (const auto& hole : shape.Holes)
+  {
+    std::vector<int> holePoints;
+    for (const arm::Vec2& p : hole)
+    {
+      holePoints.push_back(gmsh::model::geo::addPoint(p.x, p.y, 0.0, shape.HoleSize));
+    }
+    std::vector<int> holeLines;
+    for (std::size_t i = 0; i < holePoints.size(); ++i)
+    {
+      holeLines.push_back(gmsh::model::geo::addLine(holePoints[i], holePoints[(i + 1) % holePoints.size()]));
+    }
+    loops.push_back(gmsh::model::geo::addCurveLoop(holeLines));
+  }
+  gmsh::model::geo::addPlaneSurface(loops);
   gmsh::model::geo::synchronize();
   gmsh::option::setNumber("Mesh.Algorithm", algorithm);
   // Gmsh meshes the same size field as the advancing front (frontField), on
@@ -387,6 +438,33 @@ void BM_Contraction_GmshFrontal(benchmark::State& state)
 BENCHMARK(BM_Square_AdvancingFront) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Square_GmshDelaunay) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Square_GmshFrontal) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+void BM_Perforated_AdvancingFront(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    report(state, "perforated 20x20/front", runFront(perforated(20, 0.008)));
+  }
+}
+
+void BM_Perforated_GmshDelaunay(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    report(state, "perforated 20x20/delaunay", runGmsh(perforated(20, 0.008), 5));
+  }
+}
+
+void BM_Perforated_GmshFrontal(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    report(state, "perforated 20x20/frontal", runGmsh(perforated(20, 0.008), 6));
+  }
+}
+
+BENCHMARK(BM_Perforated_AdvancingFront)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Perforated_GmshDelaunay)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Perforated_GmshFrontal)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Contraction_AdvancingFront)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Contraction_GmshDelaunay)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Contraction_GmshFrontal)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
