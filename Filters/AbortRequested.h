@@ -7,6 +7,8 @@
 #include "vtkAlgorithm.h"
 #include "vtkVersionMacros.h"
 
+#include <functional>
+
 namespace arm_vtk
 {
 inline bool abortRequested(vtkAlgorithm* algorithm)
@@ -16,5 +18,15 @@ inline bool abortRequested(vtkAlgorithm* algorithm)
 #else
   return algorithm->GetAbortExecute() != 0;
 #endif
+}
+
+/// The Core's progress callback for an algorithm: reports the fraction done
+/// and says whether to go on.
+inline std::function<bool(double)> progressReporter(vtkAlgorithm* algorithm)
+{
+  return [algorithm](double fraction) {
+    algorithm->UpdateProgress(fraction);
+    return !abortRequested(algorithm);
+  };
 }
 } // namespace arm_vtk

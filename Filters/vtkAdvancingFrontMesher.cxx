@@ -185,10 +185,7 @@ int vtkAdvancingFrontMesher::RequestData(
   options.KeepBoundaryVertices = this->KeepBoundaryVertices;
   options.Front.SineTolerance = this->SineTolerance;
   options.OptimizePasses = this->OptimizationPasses;
-  options.Front.Progress = [this](double fraction) {
-    this->UpdateProgress(fraction);
-    return !arm_vtk::abortRequested(this);
-  };
+  options.Front.Progress = arm_vtk::progressReporter(this);
 
   const arm::MeshResult mesh = arm::generateMesh(boundary, options);
   if (!mesh.Ok)

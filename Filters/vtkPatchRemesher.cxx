@@ -145,10 +145,7 @@ int vtkPatchRemesher::RequestData(
   arm::MesherOptions options;
   options.Gradation = this->Gradation;
   options.OptimizePasses = this->OptimizationPasses;
-  options.Front.Progress = [this](double fraction) {
-    this->UpdateProgress(fraction);
-    return !arm_vtk::abortRequested(this);
-  };
+  options.Front.Progress = arm_vtk::progressReporter(this);
   const arm::PatchResult r = arm::remeshPatch(in, options);
   if (!r.Ok)
   {
