@@ -74,9 +74,10 @@ private:
     }
     for (std::size_t g = 0; g < this->Holes.size(); ++g)
     {
-      for (const auto& e : this->HoleActive[g] ? std::vector<std::array<std::int32_t, 2>>() : *this->Holes[g])
+      for (std::size_t k = 0; !this->HoleActive[g] && k < this->Holes[g]->size(); ++k)
       {
-        area += 0.5 * cross(this->Points[e[0]], this->Points[e[1]]);
+        const auto& e = (*this->Holes[g])[k];
+        area += 0.5 * cross(this->Points[e[0]], this->Points[e[1]]); // holes not yet reached
       }
     }
     // The newest triangle must not overlap any front face or contain a front point.

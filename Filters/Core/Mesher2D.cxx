@@ -595,13 +595,18 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   // With the post-pass the front reports the first 85% of the progress (the
   // post-pass takes about 15% of the time at 1e6 triangles).
   const double frontShare = options.OptimizePasses > 0 ? 0.85 : 1.0;
-  FrontOptions frontOptions = options.Front;
-  if (options.Front.Progress && frontShare < 1.0)
-  {
-    frontOptions.Progress = [&options, frontShare](double fraction) {
-      return options.Front.Progress(frontShare * fraction);
+  // The caller's progress callback for a part of the work spanning [from, to].
+  auto progressPart = [&options](double from, double to) -> std::function<bool(double)> {
+    if (!options.Front.Progress)
+    {
+      return {};
+    }
+    return [&options, from, to](double fraction) {
+      return options.Front.Progress(from + (to - from) * fraction);
     };
-  }
+  };
+  FrontOptions frontOptions = options.Front;
+  frontOptions.Progress = progressPart(0.0, frontShare);
   FrontResult front = advanceFront(std::move(result.Points), std::move(result.Sizes), frontFaces,
     field, domainArea, frontOptions, holeFaces);
   if (!front.Ok)
@@ -627,16 +632,9 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
         slide[chains[k][i]] = (1.0 / len) * d;
       }
     }
-    std::function<bool(double)> progress;
-    if (options.Front.Progress)
-    {
-      progress = [&options, frontShare](double fraction) {
-        return options.Front.Progress(frontShare + (1.0 - frontShare) * fraction);
-      };
-    }
     const OptimizeStats stats = optimizeMesh(result.Points, result.Triangles, result.Sizes,
       [&field](Vec2 x) { return field(x); }, fixedNodes, faces, options.OptimizePasses, slide,
-      progress);
+      progressPart(frontShare, 1.0));
     if (stats.Aborted)
     {
       return fail("meshing was aborted");
