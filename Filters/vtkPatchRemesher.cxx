@@ -128,20 +128,6 @@ int vtkPatchRemesher::RequestData(
     }
     in.Selected[c] = this->RemeshAll || patch->GetComponent(c, 0) != 0.0;
   }
-  for (vtkIdType c = 0; c < nCells; ++c)
-  {
-    for (int k = 0; in.Selected[c] && k < 3; ++k)
-    {
-      const double h = in.Sizes[in.Triangles[c][k]];
-      if (!(h > 0.0) || !std::isfinite(h))
-      {
-        vtkErrorMacro("The size at point " << in.Triangles[c][k] << " of the patch is " << h
-                                           << "; sizes must be positive and finite.");
-        return 1;
-      }
-    }
-  }
-
   arm::MesherOptions options;
   options.Gradation = this->Gradation;
   options.OptimizePasses = this->OptimizationPasses;

@@ -57,6 +57,13 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
       {
         return fail("triangle " + std::to_string(t) + " refers to a point that does not exist");
       }
+      if (!(in.Sizes[v] > 0.0) || !std::isfinite(in.Sizes[v]))
+      {
+        std::ostringstream msg;
+        msg << "the size at point " << v << " of the patch is " << in.Sizes[v]
+            << "; sizes must be positive and finite";
+        return fail(msg.str());
+      }
     }
     const int o = orient(in.Points[tri[0]], in.Points[tri[1]], in.Points[tri[2]]);
     if (o == 0)

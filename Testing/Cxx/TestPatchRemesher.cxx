@@ -195,6 +195,18 @@ TEST(PatchRemesher, BadSelectionsGiveClearErrors)
   r = arm::remeshPatch(in, arm::MesherOptions());
   EXPECT_FALSE(r.Ok);
   EXPECT_NE(r.Error.find("meets itself at the single vertex"), std::string::npos) << r.Error;
+
+  // A size that is not positive and finite at a point of the patch.
+  in.Selected.assign(in.Triangles.size(), 0);
+  in.Selected[0] = 1;
+  for (const double bad : { 0.0, -0.1, std::nan("") })
+  {
+    in.Sizes.assign(in.Points.size(), 0.05);
+    in.Sizes[in.Triangles[0][1]] = bad;
+    r = arm::remeshPatch(in, arm::MesherOptions());
+    EXPECT_FALSE(r.Ok) << "size " << bad;
+    EXPECT_NE(r.Error.find("sizes must be positive and finite"), std::string::npos) << r.Error;
+  }
 }
 
 TEST(PatchRemesher, RandomPatchesAreValidOrRefused)
