@@ -76,3 +76,13 @@ if (ADAPTIVE_REMESHING_PARAVIEW AND DEFINED VTK_DIR)
         "${PROJECT_SOURCE_DIR}/Data/square.vtp" "${CMAKE_BINARY_DIR}/plain-vtk/square.vtu")
   set_tests_properties(build.PlainVTK PROPERTIES TIMEOUT 900)
 endif ()
+
+# The VTK classes against VTK 9.1's API (compiled, not linked; see the script).
+find_program(BASH_EXECUTABLE bash)
+if (BASH_EXECUTABLE AND (CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPILER_ID MATCHES "Clang"))
+  add_test(NAME build.Vtk91Api
+    COMMAND "${BASH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/CheckVtk91Api.sh"
+      "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/Filters" "${CMAKE_BINARY_DIR}/vtk-9.1"
+      "${CMAKE_CXX_COMPILER}")
+  set_tests_properties(build.Vtk91Api PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif ()
