@@ -53,6 +53,7 @@ private:
   std::int32_t addFace(std::int32_t a, std::int32_t b);
   void removeFace(std::int32_t f);
   bool tryFace(std::int32_t f);
+  Vec2 spreadIdealPoint(const Face& face, Vec2 ideal, double side) const;
   void activateHoles(const double lo[2], const double hi[2]);
   bool closeSmallLoop(std::int32_t f, double h, double minimumAngle);
   bool triangleIsValid(std::int32_t ia, std::int32_t ib, std::int32_t ic, Vec2 c, double tol) const;
@@ -506,6 +507,45 @@ void Front::activateHoles(const double lo[2], const double hi[2])
   }
 }
 
+// A face much shorter than the size asked for its apex belongs to a row the
+// field wants wider. Each apex above such a row would sit one face length from
+// the last, so the rows above would keep the spacing of the finest one and the
+// field's growth would only stretch the triangles (on the graded contraction,
+// six rows of 48-degree apexes along each wall). Pushing the ideal point along
+// the face, away from the nearest front point on its side that is not yet a
+// candidate, until the two are `side` apart (at most half the face) spreads the
+// new row; where the pushes add up to a whole face, a neighbouring point comes
+// within the candidate radius and the row loses a point.
+Vec2 Front::spreadIdealPoint(const Face& face, Vec2 ideal, double side) const
+{
+  const Vec2 a = this->Points[face.A];
+  const Vec2 b = this->Points[face.B];
+  double nearest = HUGE_VAL;
+  Vec2 q{ 0.0, 0.0 };
+  for (std::int32_t iq : this->RangePoints)
+  {
+    const Vec2 p = this->Points[iq];
+    if (iq != face.A && iq != face.B && orient(a, b, p) > 0 && dist(p, ideal) < nearest)
+    {
+      nearest = dist(p, ideal);
+      q = p;
+    }
+  }
+  if (!(nearest > this->Options.MaxDeviation * side && nearest < side))
+  {
+    return ideal; // a candidate already, or far enough
+  }
+  const double len = dist(a, b);
+  const Vec2 along = (1.0 / len) * (b - a);
+  const double offset = dot(ideal - q, along);
+  if (std::fabs(offset) <= 0.5 * nearest)
+  {
+    return ideal; // q lies ahead of the face rather than beside the apex
+  }
+  const double shift = std::min(side - nearest, 0.5 * len);
+  return ideal + (offset > 0.0 ? shift : -shift) * along;
+}
+
 bool Front::tryFace(std::int32_t f)
 {
   const Face face = this->Faces[f];
@@ -530,7 +570,7 @@ bool Front::tryFace(std::int32_t f)
   const double heightScale = level >= 2 ? 0.5 : 1.0;
   const double height =
     heightScale * std::sqrt(std::max(side * side - 0.25 * len * len, 0.09 * len * len));
-  const Vec2 ideal = mid + height * normal;
+  Vec2 ideal = mid + height * normal;
   // The range must hold every face that could cross the new triangle, and a face
   // is found by its mid-point: so it reaches over half the longest face nearby.
   // Faces follow the size field, which changes by a bounded ratio, so the local
@@ -553,12 +593,24 @@ bool Front::tryFace(std::int32_t f)
   this->RangePoints.erase(
     std::unique(this->RangePoints.begin(), this->RangePoints.end()), this->RangePoints.end());
 
+  if (level == 0 && !this->Field.uniform() && len < this->Options.SpreadRatio * side)
+  {
+    ideal = this->spreadIdealPoint(face, ideal, side);
+  }
+
   static const double fallbackFloor[MaxLevel + 1] = { 20.0, 15.0, 10.0, 0.0, 0.0, 0.0 };
   if (this->closeSmallLoop(f, h, level == 0 ? this->Options.AcceptAngle : fallbackFloor[level]))
   {
     return true;
   }
 
+  // After a failure any point in the range may be the apex, but no farther from
+  // the ideal point than the range's half-width over RangeFactor: a third of
+  // the half-width stays between the triangle and the range's edge. A triangle
+  // to a point at the edge could cross a face whose mid-point lies just outside
+  // the range, which the checks below do not see (found by a random polygon
+  // with a spike 0.003 wide: the front leaked out through its wall).
+  const double candidateReach = halfWidth / this->Options.RangeFactor;
   this->Candidates.clear();
   double nearest = HUGE_VAL;
   for (std::int32_t iq : this->RangePoints)
@@ -570,7 +622,7 @@ bool Front::tryFace(std::int32_t f)
     const Vec2 q = this->Points[iq];
     const double d = dist(q, ideal);
     nearest = std::min(nearest, d);
-    if (orient(a, b, q) > 0 && (level > 0 || d <= this->Options.MaxDeviation * side))
+    if (orient(a, b, q) > 0 && d <= (level > 0 ? candidateReach : this->Options.MaxDeviation * side))
     {
       this->Candidates.emplace_back(d, iq);
     }

@@ -38,6 +38,13 @@ struct FrontOptions
   /// The ideal triangle's sides are at most this many times its base, so a
   /// front of short faces grows toward a larger size over a few layers.
   double MaxStretch = 2.0;
+  /// Where the field grows, a face shorter than this fraction of its ideal
+  /// triangle's side has its ideal point pushed along it, away from the
+  /// nearest front point, so rows widen as the sizes grow (see
+  /// spreadIdealPoint). On the graded contraction at 37,000 triangles: mean
+  /// quality 0.979 -> 0.985, front alone 0.958 -> 0.973; 0.8 and 0.9 gain less.
+  /// 0 turns it off.
+  double SpreadRatio = 0.85;
   /// Half-width of the search range around the ideal point, relative to the local size.
   double RangeFactor = 1.5;
   /// The next face is taken from the last range (the paper's spiral) while it

@@ -26,6 +26,18 @@ armtest::Shape randomShape(std::mt19937& rng)
   }
   std::sort(angles.begin(), angles.end());
   angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
+  // With an angular gap wider than pi the polygon sorted by angle may cross
+  // itself; a vertex in the middle of each such gap (without drawing from rng,
+  // so the other cases stay as they were) keeps it simple.
+  for (std::size_t i = 0; i < angles.size(); ++i)
+  {
+    const double next = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * M_PI;
+    if (next - angles[i] > 0.9 * M_PI)
+    {
+      angles.insert(angles.begin() + static_cast<std::ptrdiff_t>(i) + 1, 0.5 * (angles[i] + next));
+    }
+  }
+  std::sort(angles.begin(), angles.end());
   std::vector<arm::Vec2> outer;
   std::vector<double> sizes;
   const double hBase = 0.03 + 0.1 * u(rng);
@@ -101,4 +113,20 @@ TEST(MesherRandom, RandomPolygonsWithHolesAreValid)
     }
   }
   EXPECT_EQ(failures, 0);
+}
+
+// Seeds that once broke the front, from longer runs of the test above with other
+// bases: 779590 is a star with a spike 0.003 wide, through whose wall a
+// triangle to a far candidate leaked before candidates were kept within the range.
+TEST(MesherRandom, SeedsThatOnceFailedAreValid)
+{
+  for (const unsigned seed : { 779590u })
+  {
+    std::mt19937 rng(seed);
+    const armtest::Shape shape = randomShape(rng);
+    arm::MesherOptions o;
+    o.TargetSize = 0.1;
+    const armtest::Report r = armtest::meshAndCheck(shape, o);
+    EXPECT_TRUE(r.Validity.empty()) << "seed " << seed << ": " << r.Validity;
+  }
 }
