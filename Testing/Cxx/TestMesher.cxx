@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <set>
 
 using armtest::circleLoop;
 using armtest::rectLoop;
@@ -171,6 +173,51 @@ TEST(Mesher, ContractionGradedBySizesAndControlPoints)
   s.ControlPoints = { { 12, 0.5 }, { 5, 2 } };
   s.ControlSizes = { 0.08, 0.2 };
   expectGoodMesh(s, withSize(0.5));
+}
+
+// A strip whose bottom wall asks 0.02 and whose field grows 2.5 times within
+// 0.12 of it. Without SpreadRatio every row keeps the wall's spacing and the
+// growth only stretches the triangles (measured on the raw front: mean quality
+// 0.957, mean |ln(length / size)| 0.058); with it the rows widen (0.969 and
+// 0.039).
+TEST(Mesher, RowsWidenWhereTheSizesGrow)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 4, 0 }, { 4, 1 }, { 0, 1 } } };
+  s.Sizes = { { 0.02, 0.02, 0.05, 0.05 } };
+  auto run = [&](double spread, double& deviation) {
+    arm::MesherOptions o = withSize(0.1);
+    o.OptimizePasses = 0;
+    o.Front.SpreadRatio = spread;
+    arm::MeshResult m;
+    const armtest::Report r = armtest::meshAndCheck(s, o, &m);
+    EXPECT_EQ(r.Validity, "") << "SpreadRatio " << spread;
+    // Mean |ln(length / size)| over the edges, the size the mean of the ends'.
+    std::set<std::pair<std::int32_t, std::int32_t>> edges;
+    for (const auto& t : m.Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
+      }
+    }
+    double sum = 0.0;
+    for (const auto& e : edges)
+    {
+      const double size = 0.5 * (m.Sizes[e.first] + m.Sizes[e.second]);
+      sum += std::fabs(std::log(arm::dist(m.Points[e.first], m.Points[e.second]) / size));
+    }
+    deviation = sum / static_cast<double>(edges.size());
+    std::printf("  SpreadRatio %.2f: %zu triangles, mean quality %.4f, size deviation %.4f\n", spread,
+      r.Triangles, r.Quality.MeanQuality, deviation);
+    return r.Quality.MeanQuality;
+  };
+  double rowsKept = 0.0;
+  double rowsWiden = 0.0;
+  const double keptQuality = run(0.0, rowsKept);
+  const double widenQuality = run(0.85, rowsWiden);
+  EXPECT_GE(widenQuality, keptQuality + 0.008);
+  EXPECT_LE(rowsWiden, 0.8 * rowsKept);
 }
 
 TEST(Mesher, NacaAirfoilInFarField)
