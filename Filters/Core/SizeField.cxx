@@ -23,94 +23,152 @@ SizeField::SizeField(
   {
     return;
   }
-  Vec2 lo = this->Points[0];
-  Vec2 hi = this->Points[0];
-  for (const Vec2& p : this->Points)
+  this->buildTree();
+  // Drop the sources whose cone lies above another's everywhere (h_i >= h_j +
+  // (g - 1) |x_i - x_j|): they never give the minimum. A boundary graded by the
+  // field itself is made of such sources (each node's size is on its finer
+  // neighbour's cone), thousands near its finest point, and with them every box
+  // there bounds below the best cone, so the tree prunes nothing (230 boxes a
+  // query on a square graded 1000 times toward a corner at gradation 1.005).
+  // A source tied with another within 1e-9 goes only when that one comes first
+  // in tree order, so two tied sources never remove each other; each removal
+  // moves the field by at most 1e-9 of the size there.
+  std::vector<Vec2> keptPoints;
+  std::vector<double> keptSizes;
+  for (std::size_t k = 0; k < this->Points.size(); ++k)
   {
-    lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
-    hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
+    std::int32_t by = -1;
+    const double others = this->coneMin(this->Points[k], static_cast<std::int32_t>(k), &by);
+    const double h = this->Sizes[k];
+    const bool dominated = others < h * (1.0 - 1e-12) ||
+      (others <= h * (1.0 + 1e-9) && by >= 0 && by < static_cast<std::int32_t>(k));
+    if (!dominated)
+    {
+      keptPoints.push_back(this->Points[k]);
+      keptSizes.push_back(h);
+    }
   }
-  const double w = std::max(hi.x - lo.x, 1e-300);
-  const double hgt = std::max(hi.y - lo.y, 1e-300);
-  // About one source per cell, at most 4096 cells a side.
-  const double n = static_cast<double>(this->Points.size());
-  this->Cell = std::max(std::sqrt(w * hgt / n), std::max(w, hgt) / 4096.0);
-  this->NX = std::max(1, std::min(4096, static_cast<int>(w / this->Cell) + 1));
-  this->NY = std::max(1, std::min(4096, static_cast<int>(hgt / this->Cell) + 1));
-  this->Origin = lo;
-  std::vector<std::int32_t> counts(static_cast<std::size_t>(this->NX) * this->NY + 1, 0);
-  std::vector<std::int32_t> cellOf(this->Points.size());
-  for (std::size_t i = 0; i < this->Points.size(); ++i)
+  if (keptPoints.size() < this->Points.size())
   {
-    const int ix = std::min(this->NX - 1, static_cast<int>((this->Points[i].x - lo.x) / this->Cell));
-    const int iy = std::min(this->NY - 1, static_cast<int>((this->Points[i].y - lo.y) / this->Cell));
-    cellOf[i] = iy * this->NX + ix;
-    ++counts[cellOf[i] + 1];
+    this->Points = std::move(keptPoints);
+    this->Sizes = std::move(keptSizes);
+    this->buildTree();
   }
-  for (std::size_t c = 1; c < counts.size(); ++c)
+}
+
+void SizeField::buildTree()
+{
+  // Sources in tree order: each subtree owns a contiguous range.
+  this->Order.resize(this->Points.size());
+  for (std::size_t k = 0; k < this->Order.size(); ++k)
   {
-    counts[c] += counts[c - 1];
+    this->Order[k] = static_cast<std::int32_t>(k);
   }
-  this->CellStart = counts;
-  this->CellItems.resize(this->Points.size());
-  for (std::size_t i = 0; i < this->Points.size(); ++i)
+  this->Nodes.clear();
+  this->Nodes.reserve(2 * this->Points.size() / LeafSize + 2);
+  this->build(0, static_cast<std::int32_t>(this->Points.size()), 0);
+  std::vector<Vec2> sortedPoints(this->Points.size());
+  std::vector<double> sortedSizes(this->Sizes.size());
+  for (std::size_t k = 0; k < this->Order.size(); ++k)
   {
-    this->CellItems[counts[cellOf[i]]++] = static_cast<std::int32_t>(i);
+    sortedPoints[k] = this->Points[this->Order[k]];
+    sortedSizes[k] = this->Sizes[this->Order[k]];
   }
+  this->Points = std::move(sortedPoints);
+  this->Sizes = std::move(sortedSizes);
+  std::vector<std::int32_t>().swap(this->Order);
+}
+
+// Node over the sources Order[begin, end): split at the median of the box's
+// longer side, so the depth is at most log2 of the count over LeafSize.
+std::int32_t SizeField::build(std::int32_t begin, std::int32_t end, int depth)
+{
+  const auto index = static_cast<std::int32_t>(this->Nodes.size());
+  Node node{ { HUGE_VAL, HUGE_VAL }, { -HUGE_VAL, -HUGE_VAL }, HUGE_VAL, begin, end, 0 };
+  for (std::int32_t k = begin; k < end; ++k)
+  {
+    const Vec2 p = this->Points[this->Order[k]];
+    node.Lo[0] = std::min(node.Lo[0], p.x);
+    node.Lo[1] = std::min(node.Lo[1], p.y);
+    node.Hi[0] = std::max(node.Hi[0], p.x);
+    node.Hi[1] = std::max(node.Hi[1], p.y);
+    node.MinSize = std::min(node.MinSize, this->Sizes[this->Order[k]]);
+  }
+  this->Nodes.push_back(node);
+  if (end - begin <= LeafSize || depth >= MaxDepth)
+  {
+    return index;
+  }
+  const int axis = node.Hi[0] - node.Lo[0] >= node.Hi[1] - node.Lo[1] ? 0 : 1;
+  const std::int32_t mid = begin + (end - begin) / 2;
+  std::nth_element(this->Order.begin() + begin, this->Order.begin() + mid, this->Order.begin() + end,
+    [&](std::int32_t a, std::int32_t b) {
+      const Vec2 pa = this->Points[a];
+      const Vec2 pb = this->Points[b];
+      return axis == 0 ? pa.x < pb.x : pa.y < pb.y;
+    });
+  this->build(begin, mid, depth + 1);
+  const std::int32_t right = this->build(mid, end, depth + 1);
+  this->Nodes[index].Right = right;
+  return index;
 }
 
 double SizeField::operator()(Vec2 x) const
 {
-  double best = this->HMax;
-  if (this->Points.empty() || this->HMin >= this->HMax)
+  if (this->Nodes.empty() || this->HMin >= this->HMax)
   {
-    return best; // no source, or none below the cap: one size everywhere
+    return this->HMax; // no source, or none below the cap: one size everywhere
   }
-  const int cx = static_cast<int>(std::floor((x.x - this->Origin.x) / this->Cell));
-  const int cy = static_cast<int>(std::floor((x.y - this->Origin.y) / this->Cell));
-  const int maxRing = std::max({ std::abs(cx), std::abs(cx - this->NX + 1), std::abs(cy),
-                        std::abs(cy - this->NY + 1) }) + 1;
-  auto visit = [&](int ix, int iy) {
-    const int cell = iy * this->NX + ix;
-    for (std::int32_t k = this->CellStart[cell]; k < this->CellStart[cell + 1]; ++k)
-    {
-      const std::int32_t i = this->CellItems[k];
-      best = std::min(best, this->Sizes[i] + this->Growth * dist(x, this->Points[i]));
-    }
+  return this->coneMin(x, -1, nullptr);
+}
+
+double SizeField::coneMin(Vec2 x, std::int32_t skip, std::int32_t* argmin) const
+{
+  double best = this->HMax;
+  // The smallest cone any source below the node can give at x.
+  auto bound = [&](const Node& n) {
+    const double dx = std::max({ n.Lo[0] - x.x, 0.0, x.x - n.Hi[0] });
+    const double dy = std::max({ n.Lo[1] - x.y, 0.0, x.y - n.Hi[1] });
+    return n.MinSize + this->Growth * std::sqrt(dx * dx + dy * dy);
   };
-  for (int ring = 0; ring <= maxRing; ++ring)
+  // Depth-first, the nearer child first; MaxDepth bounds the stack.
+  std::int32_t stack[2 * MaxDepth + 2];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
   {
-    // Every source in ring r is at least (r - 1) cells away from x.
-    const double reach = this->HMin + this->Growth * std::max(0, ring - 1) * this->Cell;
-    if (reach >= best)
+    const std::int32_t index = stack[--top];
+    const Node& n = this->Nodes[index];
+    if (bound(n) >= best)
     {
-      break;
+      continue;
     }
-    const int x0 = std::max(0, cx - ring);
-    const int x1 = std::min(this->NX - 1, cx + ring);
-    const int y0 = std::max(0, cy - ring);
-    const int y1 = std::min(this->NY - 1, cy + ring);
-    // Visit only the cells at Chebyshev distance exactly `ring` from (cx, cy).
-    for (int iy = y0; iy <= y1; ++iy)
+    if (n.Right == 0)
     {
-      if (iy == cy - ring || iy == cy + ring)
+      for (std::int32_t k = n.Begin; k < n.End; ++k)
       {
-        for (int ix = x0; ix <= x1; ++ix)
+        const double cone = this->Sizes[k] + this->Growth * dist(x, this->Points[k]);
+        if (k != skip && cone < best)
         {
-          visit(ix, iy);
+          best = cone;
+          if (argmin)
+          {
+            *argmin = k;
+          }
         }
       }
-      else
-      {
-        if (cx - ring >= 0 && cx - ring < this->NX)
-        {
-          visit(cx - ring, iy);
-        }
-        if (ring > 0 && cx + ring >= 0 && cx + ring < this->NX)
-        {
-          visit(cx + ring, iy);
-        }
-      }
+      continue;
+    }
+    const std::int32_t left = index + 1;
+    if (bound(this->Nodes[left]) <= bound(this->Nodes[n.Right]))
+    {
+      stack[top++] = n.Right;
+      stack[top++] = left;
+    }
+    else
+    {
+      stack[top++] = left;
+      stack[top++] = n.Right;
     }
   }
   return best;

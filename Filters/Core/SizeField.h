@@ -33,13 +33,32 @@ private:
   double Growth;
   double HMax;
   double HMin;
-  // Uniform bucket grid over the sources for the nearest-cone search.
-  Vec2 Origin;
-  double Cell = 1.0;
-  int NX = 0;
-  int NY = 0;
-  std::vector<std::int32_t> CellStart;
-  std::vector<std::int32_t> CellItems;
+  // A static k-d tree over the sources, each node with its box and the
+  // smallest size below it, so a query prunes every subtree whose lower bound
+  // min size + (g - 1) * distance to the box cannot beat the best cone found.
+  // A bucket grid did this before; with sources only on the boundary and a
+  // gradation near 1 (the cones reach far) a query visited hundreds of empty
+  // cells: 57,000 triangles a second on a square graded 1000 times toward a
+  // corner at gradation 1.005.
+  struct Node
+  {
+    double Lo[2];
+    double Hi[2];
+    double MinSize;
+    std::int32_t Begin; // sources [Begin, End) of Points and Sizes, in tree order
+    std::int32_t End;
+    std::int32_t Right; // right child; the left one follows its parent; 0 for a leaf
+  };
+  static constexpr std::int32_t LeafSize = 8;
+  static constexpr int MaxDepth = 40; // 2^40 leaves: beyond any source count
+  void buildTree();
+  std::int32_t build(std::int32_t begin, std::int32_t end, int depth);
+  // The smallest cone at x over the sources but `skip` (an index in tree
+  // order), capped at HMax; `argmin`, when given, gets the source that gave it
+  // (left as it was when none is below the cap).
+  double coneMin(Vec2 x, std::int32_t skip, std::int32_t* argmin) const;
+  std::vector<Node> Nodes;
+  std::vector<std::int32_t> Order; // build scratch: source indices in tree order
 };
 
 } // namespace arm

@@ -38,3 +38,44 @@ TEST(SizeField, NoSourcesGivesTheCap)
   const arm::SizeField field({}, {}, 1.2, 0.3);
   EXPECT_EQ(field({ 5.0, -2.0 }), 0.3);
 }
+
+// A boundary graded by the field itself: each node's size lies on its finer
+// neighbour's cone (the sources the field drops), plus coincident sources of
+// one size (which must not remove each other) and a corner of two such edges.
+TEST(SizeField, GradedChainsAndCoincidentSourcesMatchBruteForce)
+{
+  const double g = 1.005;
+  const double hMax = 0.01;
+  std::vector<arm::Vec2> points;
+  std::vector<double> sizes;
+  for (const arm::Vec2 direction : { arm::Vec2{ 1.0, 0.0 }, arm::Vec2{ 0.0, 1.0 } })
+  {
+    double s = 4e-6;
+    for (double d = 0.0; d < 1.0; d += s, s = std::min(s * g, hMax))
+    {
+      points.push_back(d * direction);
+      sizes.push_back(s);
+    }
+  }
+  // The corner is in both chains already; two more copies at another point.
+  points.push_back({ 0.7, 0.7 });
+  sizes.push_back(1e-4);
+  points.push_back({ 0.7, 0.7 });
+  sizes.push_back(1e-4);
+  const arm::SizeField field(points, sizes, g, hMax);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int q = 0; q < 2000; ++q)
+  {
+    // Half the points near the corner, where the chains are finest.
+    const double scale = q % 2 ? 0.01 : 1.0;
+    const arm::Vec2 x{ scale * u(rng), scale * u(rng) };
+    double expected = hMax;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      expected = std::min(expected, sizes[i] + (g - 1.0) * arm::dist(x, points[i]));
+    }
+    ASSERT_NEAR(field(x), expected, 1e-6 * expected) << "at (" << x.x << ", " << x.y << ")";
+  }
+  EXPECT_NEAR(field({ 0.7, 0.7 }), 1e-4, 1e-12);
+}
