@@ -53,7 +53,7 @@ private:
   std::int32_t addFace(std::int32_t a, std::int32_t b);
   void removeFace(std::int32_t f);
   bool tryFace(std::int32_t f);
-  Vec2 spreadIdealPoint(const Face& face, Vec2 ideal, double side) const;
+  Vec2 spreadIdealPoint(const Face& face, double len, Vec2 ideal, double side) const;
   void activateHoles(const double lo[2], const double hi[2]);
   bool closeSmallLoop(std::int32_t f, double h, double minimumAngle);
   bool triangleIsValid(std::int32_t ia, std::int32_t ib, std::int32_t ic, Vec2 c, double tol) const;
@@ -516,7 +516,7 @@ void Front::activateHoles(const double lo[2], const double hi[2])
 // candidate, until the two are `side` apart (at most half the face) spreads the
 // new row; where the pushes add up to a whole face, a neighbouring point comes
 // within the candidate radius and the row loses a point.
-Vec2 Front::spreadIdealPoint(const Face& face, Vec2 ideal, double side) const
+Vec2 Front::spreadIdealPoint(const Face& face, double len, Vec2 ideal, double side) const
 {
   const Vec2 a = this->Points[face.A];
   const Vec2 b = this->Points[face.B];
@@ -525,9 +525,10 @@ Vec2 Front::spreadIdealPoint(const Face& face, Vec2 ideal, double side) const
   for (std::int32_t iq : this->RangePoints)
   {
     const Vec2 p = this->Points[iq];
-    if (iq != face.A && iq != face.B && orient(a, b, p) > 0 && dist(p, ideal) < nearest)
+    const double d = dist(p, ideal);
+    if (d < nearest && iq != face.A && iq != face.B && orient(a, b, p) > 0)
     {
-      nearest = dist(p, ideal);
+      nearest = d;
       q = p;
     }
   }
@@ -535,7 +536,6 @@ Vec2 Front::spreadIdealPoint(const Face& face, Vec2 ideal, double side) const
   {
     return ideal; // a candidate already, or far enough
   }
-  const double len = dist(a, b);
   const Vec2 along = (1.0 / len) * (b - a);
   const double offset = dot(ideal - q, along);
   if (std::fabs(offset) <= 0.5 * nearest)
@@ -595,7 +595,7 @@ bool Front::tryFace(std::int32_t f)
 
   if (level == 0 && !this->Field.uniform() && len < this->Options.SpreadRatio * side)
   {
-    ideal = this->spreadIdealPoint(face, ideal, side);
+    ideal = this->spreadIdealPoint(face, len, ideal, side);
   }
 
   static const double fallbackFloor[MaxLevel + 1] = { 20.0, 15.0, 10.0, 0.0, 0.0, 0.0 };

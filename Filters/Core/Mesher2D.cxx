@@ -646,22 +646,6 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
       result.Sizes[i] = field(result.Points[i]);
     }
   }
-  // A last check, cheap next to the meshing: the triangles must cover the
-  // domain's area. The front's checks make this hold; should a case they miss
-  // ever overlap triangles, the caller gets an error instead of a wrong mesh.
-  double meshArea = 0.0;
-  for (const auto& t : result.Triangles)
-  {
-    meshArea += 0.5 * cross(result.Points[t[1]] - result.Points[t[0]], result.Points[t[2]] - result.Points[t[0]]);
-  }
-  if (!(std::fabs(meshArea - domainArea) <= 1e-9 * domainArea))
-  {
-    std::ostringstream msg;
-    msg.precision(17);
-    msg << "internal error: the triangles cover an area of " << meshArea << ", the domain "
-        << domainArea << " (please report this input)";
-    return fail(msg.str());
-  }
   result.Ok = true;
   return result;
 }

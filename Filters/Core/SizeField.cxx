@@ -59,40 +59,39 @@ SizeField::SizeField(
 void SizeField::buildTree()
 {
   // Sources in tree order: each subtree owns a contiguous range.
-  this->Order.resize(this->Points.size());
-  for (std::size_t k = 0; k < this->Order.size(); ++k)
+  std::vector<std::int32_t> order(this->Points.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
   {
-    this->Order[k] = static_cast<std::int32_t>(k);
+    order[k] = static_cast<std::int32_t>(k);
   }
   this->Nodes.clear();
   this->Nodes.reserve(2 * this->Points.size() / LeafSize + 2);
-  this->build(0, static_cast<std::int32_t>(this->Points.size()), 0);
+  this->build(order, 0, static_cast<std::int32_t>(this->Points.size()), 0);
   std::vector<Vec2> sortedPoints(this->Points.size());
   std::vector<double> sortedSizes(this->Sizes.size());
-  for (std::size_t k = 0; k < this->Order.size(); ++k)
+  for (std::size_t k = 0; k < order.size(); ++k)
   {
-    sortedPoints[k] = this->Points[this->Order[k]];
-    sortedSizes[k] = this->Sizes[this->Order[k]];
+    sortedPoints[k] = this->Points[order[k]];
+    sortedSizes[k] = this->Sizes[order[k]];
   }
   this->Points = std::move(sortedPoints);
   this->Sizes = std::move(sortedSizes);
-  std::vector<std::int32_t>().swap(this->Order);
 }
 
-// Node over the sources Order[begin, end): split at the median of the box's
-// longer side, so the depth is at most log2 of the count over LeafSize.
-std::int32_t SizeField::build(std::int32_t begin, std::int32_t end, int depth)
+// Split at the median of the box's longer side, so the depth is at most log2
+// of the count over LeafSize.
+std::int32_t SizeField::build(std::vector<std::int32_t>& order, std::int32_t begin, std::int32_t end, int depth)
 {
   const auto index = static_cast<std::int32_t>(this->Nodes.size());
   Node node{ { HUGE_VAL, HUGE_VAL }, { -HUGE_VAL, -HUGE_VAL }, HUGE_VAL, begin, end, 0 };
   for (std::int32_t k = begin; k < end; ++k)
   {
-    const Vec2 p = this->Points[this->Order[k]];
+    const Vec2 p = this->Points[order[k]];
     node.Lo[0] = std::min(node.Lo[0], p.x);
     node.Lo[1] = std::min(node.Lo[1], p.y);
     node.Hi[0] = std::max(node.Hi[0], p.x);
     node.Hi[1] = std::max(node.Hi[1], p.y);
-    node.MinSize = std::min(node.MinSize, this->Sizes[this->Order[k]]);
+    node.MinSize = std::min(node.MinSize, this->Sizes[order[k]]);
   }
   this->Nodes.push_back(node);
   if (end - begin <= LeafSize || depth >= MaxDepth)
@@ -101,14 +100,14 @@ std::int32_t SizeField::build(std::int32_t begin, std::int32_t end, int depth)
   }
   const int axis = node.Hi[0] - node.Lo[0] >= node.Hi[1] - node.Lo[1] ? 0 : 1;
   const std::int32_t mid = begin + (end - begin) / 2;
-  std::nth_element(this->Order.begin() + begin, this->Order.begin() + mid, this->Order.begin() + end,
+  std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
     [&](std::int32_t a, std::int32_t b) {
       const Vec2 pa = this->Points[a];
       const Vec2 pb = this->Points[b];
       return axis == 0 ? pa.x < pb.x : pa.y < pb.y;
     });
-  this->build(begin, mid, depth + 1);
-  const std::int32_t right = this->build(mid, end, depth + 1);
+  this->build(order, begin, mid, depth + 1);
+  const std::int32_t right = this->build(order, mid, end, depth + 1);
   this->Nodes[index].Right = right;
   return index;
 }

@@ -52,13 +52,13 @@ private:
   static constexpr std::int32_t LeafSize = 8;
   static constexpr int MaxDepth = 40; // 2^40 leaves: beyond any source count
   void buildTree();
-  std::int32_t build(std::int32_t begin, std::int32_t end, int depth);
+  // Node over the sources order[begin, end); `order` is permuted into tree order.
+  std::int32_t build(std::vector<std::int32_t>& order, std::int32_t begin, std::int32_t end, int depth);
   // The smallest cone at x over the sources but `skip` (an index in tree
   // order), capped at HMax; `argmin`, when given, gets the source that gave it
   // (left as it was when none is below the cap).
   double coneMin(Vec2 x, std::int32_t skip, std::int32_t* argmin) const;
   std::vector<Node> Nodes;
-  std::vector<std::int32_t> Order; // build scratch: source indices in tree order
 };
 
 } // namespace arm

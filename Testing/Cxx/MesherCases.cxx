@@ -153,13 +153,16 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
     }
   }
   std::size_t inRange = 0;
+  double deviation = 0.0;
   for (const auto& e : edges)
   {
     const double target = 0.5 * (mesh.Sizes[e.first] + mesh.Sizes[e.second]);
     const double ratio = arm::dist(mesh.Points[e.first], mesh.Points[e.second]) / target;
     inRange += (ratio >= 1.0 / std::sqrt(2.0) && ratio <= std::sqrt(2.0)) ? 1 : 0;
+    deviation += std::fabs(std::log(ratio));
   }
   report.EdgeFractionInRange = edges.empty() ? 0.0 : static_cast<double>(inRange) / edges.size();
+  report.SizeDeviation = edges.empty() ? 0.0 : deviation / static_cast<double>(edges.size());
   if (out)
   {
     *out = mesh;

@@ -42,6 +42,7 @@ struct Report
   QualityStats Quality;
   double AngleShortfall = 0.0; // worst (required - actual) min angle, <= 0 when all pass
   double EdgeFractionInRange = 0.0;
+  double SizeDeviation = 0.0; // mean |ln(length / target)| over the edges
   std::size_t Triangles = 0;
 };
 

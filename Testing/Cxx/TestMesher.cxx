@@ -4,9 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <set>
 
 using armtest::circleLoop;
 using armtest::rectLoop;
@@ -189,25 +187,9 @@ TEST(Mesher, RowsWidenWhereTheSizesGrow)
     arm::MesherOptions o = withSize(0.1);
     o.OptimizePasses = 0;
     o.Front.SpreadRatio = spread;
-    arm::MeshResult m;
-    const armtest::Report r = armtest::meshAndCheck(s, o, &m);
+    const armtest::Report r = armtest::meshAndCheck(s, o);
     EXPECT_EQ(r.Validity, "") << "SpreadRatio " << spread;
-    // Mean |ln(length / size)| over the edges, the size the mean of the ends'.
-    std::set<std::pair<std::int32_t, std::int32_t>> edges;
-    for (const auto& t : m.Triangles)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
-      }
-    }
-    double sum = 0.0;
-    for (const auto& e : edges)
-    {
-      const double size = 0.5 * (m.Sizes[e.first] + m.Sizes[e.second]);
-      sum += std::fabs(std::log(arm::dist(m.Points[e.first], m.Points[e.second]) / size));
-    }
-    deviation = sum / static_cast<double>(edges.size());
+    deviation = r.SizeDeviation;
     std::printf("  SpreadRatio %.2f: %zu triangles, mean quality %.4f, size deviation %.4f\n", spread,
       r.Triangles, r.Quality.MeanQuality, deviation);
     return r.Quality.MeanQuality;

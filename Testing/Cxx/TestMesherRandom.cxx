@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <random>
+#include <string>
 
 namespace
 {
@@ -84,6 +85,16 @@ armtest::Shape randomShape(std::mt19937& rng)
   }
   return s;
 }
+
+// The checker's verdict on the mesh of the random shape drawn from `seed`.
+std::string validityOfSeed(unsigned seed)
+{
+  std::mt19937 rng(seed);
+  const armtest::Shape shape = randomShape(rng);
+  arm::MesherOptions o;
+  o.TargetSize = 0.1;
+  return armtest::meshAndCheck(shape, o).Validity;
+}
 } // namespace
 
 TEST(MesherRandom, RandomPolygonsWithHolesAreValid)
@@ -101,15 +112,11 @@ TEST(MesherRandom, RandomPolygonsWithHolesAreValid)
     {
       break;
     }
-    std::mt19937 rng(seed);
-    const armtest::Shape shape = randomShape(rng);
-    arm::MesherOptions o;
-    o.TargetSize = 0.1;
-    const armtest::Report r = armtest::meshAndCheck(shape, o);
-    if (!r.Validity.empty())
+    const std::string validity = validityOfSeed(seed);
+    if (!validity.empty())
     {
       ++failures;
-      ADD_FAILURE() << "seed " << seed << ": " << r.Validity;
+      ADD_FAILURE() << "seed " << seed << ": " << validity;
     }
   }
   EXPECT_EQ(failures, 0);
@@ -122,11 +129,6 @@ TEST(MesherRandom, SeedsThatOnceFailedAreValid)
 {
   for (const unsigned seed : { 779590u })
   {
-    std::mt19937 rng(seed);
-    const armtest::Shape shape = randomShape(rng);
-    arm::MesherOptions o;
-    o.TargetSize = 0.1;
-    const armtest::Report r = armtest::meshAndCheck(shape, o);
-    EXPECT_TRUE(r.Validity.empty()) << "seed " << seed << ": " << r.Validity;
+    EXPECT_EQ(validityOfSeed(seed), "") << "seed " << seed;
   }
 }
