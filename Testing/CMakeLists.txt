@@ -8,7 +8,6 @@ target_include_directories(MeshChecker PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
 add_executable(CoreTests
   Cxx/TestGeometry.cxx
   Cxx/TestFrontTree.cxx
-  Cxx/TestFaceQueue.cxx
   Cxx/TestSizeField.cxx
   Cxx/TestMesher.cxx
   Cxx/TestPatchRemesher.cxx

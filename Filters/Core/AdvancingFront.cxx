@@ -1,10 +1,10 @@
 #include "AdvancingFront.h"
 
-#include "FaceQueue.h"
 #include "SegmentTree.h"
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 #ifdef ARM_FRONT_CHECKS
 #include <cstdio>
 #include <cstdlib>
@@ -125,7 +125,8 @@ private:
   std::vector<std::int32_t> Reached;
   std::unordered_map<std::uint64_t, std::int32_t> Edges; // active directed face -> id
   // Work list: shortest face first, failed faces pushed back with a larger key.
-  FaceQueue Queue;
+  using Work = std::pair<double, std::int32_t>;
+  std::priority_queue<Work, std::vector<Work>, std::greater<Work>> Queue;
   void schedule(std::int32_t f);
   double keyOf(std::int32_t f) const;
   std::vector<std::array<std::int32_t, 3>> Triangles;
@@ -151,7 +152,7 @@ std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
 
 void Front::schedule(std::int32_t f)
 {
-  this->Queue.push(this->keyOf(f), f);
+  this->Queue.emplace(this->keyOf(f), f);
 }
 
 double Front::keyOf(std::int32_t f) const
@@ -725,35 +726,6 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   {
     boundaryFaces += hole.size();
   }
-  // Sizes within a factor 2 count as uniform here: boundary nodes that split an
-  // edge into equal parts are a little below the target size.
-  if (this->Field.maxSize() <= 2.0 * this->Field.minSize())
-  {
-    // Keys run from the shortest boundary face (or a share of the size) to the
-    // longest face a run can make, after every failure.
-    double shortestFace = this->Field.minSize();
-    double longestFace = this->Field.maxSize();
-    auto measure = [&](const std::vector<std::array<std::int32_t, 2>>& faces) {
-      for (const auto& e : faces)
-      {
-        const double len = dist(this->Points[e[0]], this->Points[e[1]]);
-        shortestFace = std::min(shortestFace, len);
-        longestFace = std::max(longestFace, len);
-      }
-    };
-    measure(initial);
-    for (const auto& hole : holes)
-    {
-      measure(hole);
-    }
-    const double lo = 0.25 * shortestFace;
-    const double hi = 4.0 * this->Options.MaxStretch * longestFace * (1 << (2 * MaxLevel));
-    this->Queue.reset(lo > 0.0 && hi > lo, lo, hi);
-  }
-  else
-  {
-    this->Queue.reset(false);
-  }
   for (const auto& e : initial)
   {
     if (this->Edges.count(edgeKey(e[0], e[1])) != 0)
@@ -807,7 +779,8 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       f = -1;
       while (!this->Queue.empty() && f < 0)
       {
-        const FaceQueue::Work top = this->Queue.pop();
+        const Work top = this->Queue.top();
+        this->Queue.pop();
         // Entries of removed faces, or from before a failure, are stale.
         if (this->Faces[top.second].Active && top.first == this->keyOf(top.second))
         {
@@ -832,7 +805,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       // only while that face is about as short as the shortest of the front:
       // on graded meshes shortest-first keeps fine and coarse fronts from
       // meeting at very different sizes.
-      const double shortest = this->Queue.shortest();
+      const double shortest = this->Queue.empty() ? HUGE_VAL : this->Queue.top().first;
       for (std::int32_t g : this->Range)
       {
         if (this->Faces[g].Active && this->Faces[g].Level == 0)
