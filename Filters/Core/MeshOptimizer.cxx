@@ -36,6 +36,10 @@ inline double minAngleSine(Vec2 a, Vec2 b, Vec2 c)
 // on uniform meshes (measured at 1e6 triangles; 45 and 55 were tried too).
 const double GoodStarSine = std::sin(50.0 * M_PI / 180.0);
 
+// Stars whose every angle is within 5 degrees of 60 are left to themselves by
+// the passes for shape alone (odtPass, meanPass).
+const double NearEquilateralSine = std::sin(55.0 * M_PI / 180.0);
+
 // Moves for shape alone (meanPass, odtPass) would stretch edges where sizes
 // change fast: they may not leave an edge of the moved node farther from its
 // target than this factor either way (or than it already was).
@@ -543,6 +547,18 @@ std::int64_t Optimizer::meanPass()
     {
       continue;
     }
+    // Every angle of the star at 55 degrees or more: each triangle's radius
+    // ratio is at least 0.978 (angles 55, 55, 70), above the limit, so the
+    // cached smallest angles spare most stars the radius ratios.
+    double cached = 1.0;
+    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    {
+      cached = std::min(cached, this->Q[this->Incident[j]]);
+    }
+    if (cached >= NearEquilateralSine)
+    {
+      continue;
+    }
     double floor = 0.0;
     double spread = 0.0;
     const double best = this->starRatio(v, this->P[v], floor, spread);
@@ -570,7 +586,6 @@ std::int64_t Optimizer::meanPass()
 // shapes for about 1% of the time at 1e6 triangles; more passes gain little.
 std::int64_t Optimizer::odtPass()
 {
-  const double skipSine = std::sin(55.0 * M_PI / 180.0);
   std::int64_t moves = 0;
   const auto n = static_cast<std::int32_t>(this->P.size());
   for (std::int32_t v = 0; v < n; ++v)
@@ -585,7 +600,7 @@ std::int64_t Optimizer::odtPass()
     {
       cached = std::min(cached, this->Q[this->Incident[j]]);
     }
-    if (cached >= skipSine)
+    if (cached >= NearEquilateralSine)
     {
       continue; // every angle around v within 5 degrees of 60
     }
