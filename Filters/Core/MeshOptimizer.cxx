@@ -107,6 +107,16 @@ private:
   {
     return minAngleSine(this->P[this->T[t][0]], this->P[this->T[t][1]], this->P[this->T[t][2]]);
   }
+  /// The smallest cached quality (smallest-angle sine) of the triangles around v.
+  double cachedStarWorst(std::int32_t v) const
+  {
+    double worst = 1.0;
+    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+    {
+      worst = std::min(worst, this->Q[this->Incident[j]]);
+    }
+    return worst;
+  }
   /// Recomputes the cached quality of the triangles around v after v moved.
   void refreshStar(std::int32_t v)
   {
@@ -550,12 +560,7 @@ std::int64_t Optimizer::meanPass()
     // Every angle of the star at 55 degrees or more: each triangle's radius
     // ratio is at least 0.978 (angles 55, 55, 70), above the limit, so the
     // cached smallest angles spare most stars the radius ratios.
-    double cached = 1.0;
-    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
-    {
-      cached = std::min(cached, this->Q[this->Incident[j]]);
-    }
-    if (cached >= NearEquilateralSine)
+    if (this->cachedStarWorst(v) >= NearEquilateralSine)
     {
       continue;
     }
@@ -595,12 +600,7 @@ std::int64_t Optimizer::odtPass()
     {
       continue;
     }
-    double cached = 1.0;
-    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
-    {
-      cached = std::min(cached, this->Q[this->Incident[j]]);
-    }
-    if (cached >= NearEquilateralSine)
+    if (this->cachedStarWorst(v) >= NearEquilateralSine)
     {
       continue; // every angle around v within 5 degrees of 60
     }
