@@ -486,17 +486,12 @@ void Front::activateHoles(const double lo[2], const double hi[2])
     return;
   }
   this->Reached.clear();
-  this->HoleBoxes.queryBox(lo, hi, [this](std::int32_t g) {
-    if (!this->HoleActive[g])
-    {
-      this->Reached.push_back(g);
-    }
-  });
+  this->HoleBoxes.queryBox(lo, hi, [this](std::int32_t g) { this->Reached.push_back(g); });
   for (std::int32_t g : this->Reached)
   {
     if (this->HoleActive[g])
     {
-      continue; // reported twice
+      continue; // in the front already, or reported twice
     }
     this->HoleActive[g] = 1;
     --this->InactiveHoles;
@@ -700,8 +695,10 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
 {
   FrontResult result;
   std::vector<double> boxes;
+  std::size_t boundaryFaces = initial.size();
   for (const auto& hole : holes)
   {
+    boundaryFaces += hole.size();
     if (hole.empty())
     {
       continue;
@@ -721,11 +718,6 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   this->HoleActive.assign(this->Holes.size(), 0);
   this->InactiveHoles = this->Holes.size();
   this->HoleBoxes.build(boxes.data(), static_cast<std::int32_t>(this->Holes.size()), 0.0);
-  std::size_t boundaryFaces = initial.size();
-  for (const auto& hole : holes)
-  {
-    boundaryFaces += hole.size();
-  }
   for (const auto& e : initial)
   {
     if (this->Edges.count(edgeKey(e[0], e[1])) != 0)
