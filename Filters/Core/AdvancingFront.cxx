@@ -26,6 +26,7 @@ struct Face
   double MidY;
   std::uint8_t Level; // failed attempts so far
   bool Active;
+  bool Long; // in LongFaces (see there)
 };
 
 inline std::uint64_t edgeKey(std::int32_t a, std::int32_t b)
@@ -124,6 +125,18 @@ private:
   std::size_t InactiveHoles = 0;
   std::vector<std::int32_t> Reached;
   std::unordered_map<std::uint64_t, std::int32_t> Edges; // active directed face -> id
+  // A range query finds a face by its mid-point, which is enough for faces
+  // about as long as the size field asks near them, the range reaching a half
+  // size beyond the new triangle. (With a ratio of 1.5 the Data shapes' meshes
+  // changed, so the front makes faces that long; with 2 they are the same.) A face much longer than that (an input edge
+  // kept whole where the sizes are far smaller, and the first rows built on
+  // it) can cross the new triangle with its mid-point far outside the range:
+  // such faces are listed here and added to every range whose box meets
+  // theirs. Without this, the front left a unit square through a kept edge of
+  // length 1 whose end sizes were 1e-4 and 5e-3, and never closed.
+  static constexpr double LongRatio = 2.0;
+  std::vector<std::int32_t> LongFaces;
+  void addLongFaces(const double lo[2], const double hi[2]);
   // Work list: shortest face first, failed faces pushed back with a larger key.
   using Work = std::pair<double, std::int32_t>;
   std::priority_queue<Work, std::vector<Work>, std::greater<Work>> Queue;
@@ -142,7 +155,16 @@ std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
   const Vec2 pa = this->Points[a];
   const Vec2 pb = this->Points[b];
   const auto id = static_cast<std::int32_t>(this->Faces.size());
-  this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true });
+  this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true, false });
+  // The field only where the end sizes leave the face in doubt (they are
+  // about the field at the ends, so this is rare where the front follows it).
+  const double len = dist(pa, pb);
+  if (len > LongRatio * std::min(this->Sizes[a], this->Sizes[b]) &&
+    len > LongRatio * this->Field({ this->Faces.back().MidX, this->Faces.back().MidY }))
+  {
+    this->Faces.back().Long = true;
+    this->LongFaces.push_back(id);
+  }
   this->Tree.insert(id, this->Faces.back().MidX, this->Faces.back().MidY);
   this->Edges.emplace(edgeKey(a, b), id);
   this->schedule(id);
@@ -169,6 +191,36 @@ void Front::removeFace(std::int32_t f)
   this->Tree.erase(f);
   this->Edges.erase(edgeKey(face.A, face.B));
   --this->ActiveCount;
+}
+
+// Adds to Range the long faces whose bounding box meets [lo, hi] that it does
+// not hold yet, keeping it in increasing face order; drops the removed ones.
+void Front::addLongFaces(const double lo[2], const double hi[2])
+{
+  std::size_t kept = 0;
+  const std::size_t found = this->Range.size();
+  for (std::int32_t g : this->LongFaces)
+  {
+    const Face& face = this->Faces[g];
+    if (!face.Active)
+    {
+      continue;
+    }
+    this->LongFaces[kept++] = g;
+    const Vec2 a = this->Points[face.A];
+    const Vec2 b = this->Points[face.B];
+    if (std::max(a.x, b.x) >= lo[0] && std::min(a.x, b.x) <= hi[0] &&
+      std::max(a.y, b.y) >= lo[1] && std::min(a.y, b.y) <= hi[1] &&
+      !std::binary_search(this->Range.begin(), this->Range.begin() + static_cast<std::ptrdiff_t>(found), g))
+    {
+      this->Range.push_back(g);
+    }
+  }
+  this->LongFaces.resize(kept);
+  if (this->Range.size() > found)
+  {
+    std::inplace_merge(this->Range.begin(), this->Range.begin() + static_cast<std::ptrdiff_t>(found), this->Range.end());
+  }
 }
 
 void Front::closeOrAdd(std::int32_t from, std::int32_t to)
@@ -577,6 +629,10 @@ bool Front::tryFace(std::int32_t f)
   const double rangeHi[2] = { ideal.x + halfWidth, ideal.y + halfWidth };
   this->activateHoles(rangeLo, rangeHi);
   this->Tree.rangeQuery(rangeLo[0], rangeHi[0], rangeLo[1], rangeHi[1], this->Range);
+  if (!this->LongFaces.empty())
+  {
+    this->addLongFaces(rangeLo, rangeHi);
+  }
 
   this->RangePoints.clear();
   for (std::int32_t g : this->Range)
@@ -759,8 +815,15 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     if (static_cast<std::int64_t>(this->Triangles.size()) >= maxTriangles)
     {
       std::ostringstream msg;
-      msg << "the front did not close within " << maxTriangles
-          << " triangles; the size field may be too fine for the domain";
+      msg << "the front did not close within " << maxTriangles << " triangles";
+      if (!this->Triangles.empty())
+      {
+        const auto& t = this->Triangles.back();
+        const Vec2 c = (1.0 / 3.0) * (this->Points[t[0]] + this->Points[t[1]] + this->Points[t[2]]);
+        msg << " (the last one at (" << c.x << ", " << c.y << "))";
+      }
+      msg << "; the size field may be too fine for the domain, or two boundaries may lie "
+             "closer together than the sizes there";
       result.Error = msg.str();
       return result;
     }
@@ -821,7 +884,9 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
         msg.precision(17);
         msg << "the front cannot close at the face (" << a.x << ", " << a.y << ") - (" << b.x
             << ", " << b.y << "): no valid triangle was found after " << MaxLevel + 1
-            << " attempts; " << this->ActiveCount << " front faces remain";
+            << " attempts; " << this->ActiveCount
+            << " front faces remain (is a gap between boundaries there narrower than the "
+               "size, or a kept boundary edge much longer than the sizes at its ends?)";
         result.Error = msg.str();
         return result;
       }
