@@ -136,6 +136,10 @@ private:
   // length 1 whose end sizes were 1e-4 and 5e-3, and never closed.
   static constexpr double LongRatio = 2.0;
   std::vector<std::int32_t> LongFaces;
+  // The field at each input point (a boundary node's own size can exceed it,
+  // where another boundary is closer than that size); new points have theirs
+  // in Sizes.
+  std::vector<double> InputField;
   void addLongFaces(const double lo[2], const double hi[2]);
   // Work list: shortest face first, failed faces pushed back with a larger key.
   using Work = std::pair<double, std::int32_t>;
@@ -156,10 +160,16 @@ std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
   const Vec2 pb = this->Points[b];
   const auto id = static_cast<std::int32_t>(this->Faces.size());
   this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true, false });
-  // The field only where the end sizes leave the face in doubt (they are
-  // about the field at the ends, so this is rare where the front follows it).
+  // The field at the mid-point only where the field at the ends leaves the
+  // face in doubt: it changes by at most (g - 1) |x - y|, so a face with
+  // len <= LongRatio h_end / (1 + LongRatio (g - 1) / 2) is not long.
   const double len = dist(pa, pb);
-  if (len > LongRatio * std::min(this->Sizes[a], this->Sizes[b]) &&
+  auto fieldAt = [this](std::int32_t v) {
+    return static_cast<std::size_t>(v) < this->InputField.size() ? this->InputField[v] : this->Sizes[v];
+  };
+  const double surelyShort = LongRatio * std::max(fieldAt(a), fieldAt(b)) /
+    (1.0 + 0.5 * LongRatio * this->Field.growth());
+  if (len > surelyShort &&
     len > LongRatio * this->Field({ this->Faces.back().MidX, this->Faces.back().MidY }))
   {
     this->Faces.back().Long = true;
@@ -773,6 +783,11 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   }
   this->HoleActive.assign(this->Holes.size(), 0);
   this->InactiveHoles = this->Holes.size();
+  this->InputField.resize(this->Points.size());
+  for (std::size_t v = 0; v < this->Points.size(); ++v)
+  {
+    this->InputField[v] = this->Field(this->Points[v]);
+  }
   this->HoleBoxes.build(boxes.data(), static_cast<std::int32_t>(this->Holes.size()), 0.0);
   for (const auto& e : initial)
   {

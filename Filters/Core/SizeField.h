@@ -23,6 +23,8 @@ public:
   double operator()(Vec2 x) const;
 
   double maxSize() const { return this->HMax; }
+  /// g - 1: the field changes by at most this much per unit of distance.
+  double growth() const { return this->Growth; }
   double minSize() const { return this->HMin; }
   /// Whether the field is one size everywhere.
   bool uniform() const { return this->HMin >= this->HMax; }
