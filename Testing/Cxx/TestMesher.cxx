@@ -67,6 +67,24 @@ TEST(Mesher, SquareWithHoles)
   expectGoodMesh(s, withSize(0.03));
 }
 
+// Two holes 1.7e-9 apart, with sizes 3000 times the gap: the field near the
+// second hole's edge comes from the first hole's nodes, so its faces are many
+// times longer than the field there. The front found them by their mid-points
+// only, crossed one, left the square and ran to its bound of 5e5 triangles.
+// Now the mesh is valid (the sliver between the holes is thin by force, so no
+// quality is asked).
+TEST(Mesher, HolesAlmostTouchingGiveAValidMesh)
+{
+  const double gap = 1.7e-9;
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false), rectLoop(0.2, 0.2, 0.5, 0.8, true),
+    rectLoop(0.5 + gap, 0.3, 0.8, 0.7, true) };
+  s.Sizes = { { 0.0525, 0.0113, 0.017, 0.0139 }, { 0.0292, 0.0076, 0.0057, 0.0093 },
+    { 0.036, 0.006, 0.0071, 0.0108 } };
+  const armtest::Report r = armtest::meshAndCheck(s, withSize(0.056));
+  EXPECT_EQ(r.Validity, "");
+}
+
 // 400 holes join the front only as it reaches them; every one must be in the
 // mesh as a boundary, and the mesh must tile the square minus the holes.
 TEST(Mesher, ManyHolesJoinTheFrontAsItReachesThem)
