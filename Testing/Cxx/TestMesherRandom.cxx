@@ -132,3 +132,93 @@ TEST(MesherRandom, SeedsThatOnceFailedAreValid)
     EXPECT_EQ(validityOfSeed(seed), "") << "seed " << seed;
   }
 }
+
+namespace
+{
+// Near-degenerate input, as a fuzzer found it: walls, holes and constraints
+// 1e-2 to 1e-12 apart, near-collinear vertices, thin slots, and boundaries kept
+// whole whose end sizes are far smaller than their edges. Each case must end
+// with a valid mesh or with the front's error naming a face; never with an
+// invalid mesh, nor by running to the triangle bound (a front that left the
+// domain or crossed a face did that, for tens of seconds).
+armtest::Shape degenerateShape(std::mt19937& rng, arm::MesherOptions& o)
+{
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double gap = std::pow(10.0, -(2.0 + 10.0 * u(rng)));
+  armtest::Shape s;
+  std::vector<arm::Vec2> outer{ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  switch (rng() % 5)
+  {
+    case 0: // near-collinear vertices along the bottom
+    {
+      outer = { { 0, 0 } };
+      const int n = 3 + static_cast<int>(rng() % 20);
+      for (int i = 1; i < n; ++i)
+      {
+        outer.push_back({ static_cast<double>(i) / n, (u(rng) - 0.5) * gap });
+      }
+      outer.insert(outer.end(), { { 1, 0 }, { 1, 1 }, { 0, 1 } });
+      break;
+    }
+    case 1: // a hole next to a wall
+      s.Loops.push_back(armtest::rectLoop(gap, 0.3, 0.4, 0.6, true));
+      break;
+    case 2: // two holes next to each other
+      s.Loops.push_back(armtest::rectLoop(0.2, 0.2, 0.5, 0.8, true));
+      s.Loops.push_back(armtest::rectLoop(0.5 + gap, 0.3, 0.8, 0.7, true));
+      break;
+    case 3: // constraints next to a wall and to each other
+      s.Constraints = { { { 0.1, gap }, { 0.9, gap } },
+        { { 0.2, 0.5 }, { 0.8, 0.5 + gap * u(rng) } }, { { 0.5, 0.5 + 2 * gap }, { 0.5, 0.9 } } };
+      break;
+    default: // a thin slot
+    {
+      const double w = std::pow(10.0, -(1.0 + 3.0 * u(rng)));
+      outer = { { 0, 0 }, { 1, 0 }, { 1, 0.5 - w }, { 0.3, 0.5 - w }, { 0.3, 0.5 + w },
+        { 1, 0.5 + w }, { 1, 1 }, { 0, 1 } };
+    }
+  }
+  s.Loops.insert(s.Loops.begin(), outer);
+  o.TargetSize = 0.02 + 0.08 * u(rng);
+  o.Gradation = u(rng) < 0.3 ? 1.05 + 0.45 * u(rng) : 1.25;
+  o.KeepBoundaryVertices = u(rng) < 0.25;
+  if (u(rng) < 0.4)
+  {
+    for (const auto& loop : s.Loops)
+    {
+      std::vector<double> sizes;
+      for (std::size_t i = 0; i < loop.size(); ++i)
+      {
+        sizes.push_back(o.TargetSize * std::pow(10.0, -u(rng)));
+      }
+      s.Sizes.push_back(sizes);
+    }
+  }
+  o.Front.MaxTriangles = 400000;
+  return s;
+}
+} // namespace
+
+TEST(MesherRandom, NearDegenerateInputMeshesOrStopsAtAFace)
+{
+  int meshed = 0;
+  int stopped = 0;
+  for (unsigned seed = 1; seed <= 150; ++seed)
+  {
+    std::mt19937 rng(seed);
+    arm::MesherOptions o;
+    const armtest::Shape s = degenerateShape(rng, o);
+    const armtest::Report r = armtest::meshAndCheck(s, o);
+    if (r.Validity.empty())
+    {
+      ++meshed;
+      continue;
+    }
+    ++stopped;
+    EXPECT_NE(r.Validity.find("the mesher failed: the front cannot close at the face ("),
+      std::string::npos)
+      << "seed " << seed << ": " << r.Validity;
+  }
+  std::printf("  %d meshed, %d stopped at a face\n", meshed, stopped);
+  EXPECT_GT(meshed, 100);
+}
