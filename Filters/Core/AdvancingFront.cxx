@@ -26,7 +26,6 @@ struct Face
   double MidY;
   std::uint8_t Level; // failed attempts so far
   bool Active;
-  bool Long; // in LongFaces (see there)
 };
 
 inline std::uint64_t edgeKey(std::int32_t a, std::int32_t b)
@@ -127,15 +126,24 @@ private:
   std::unordered_map<std::uint64_t, std::int32_t> Edges; // active directed face -> id
   // A range query finds a face by its mid-point, which is enough for faces
   // about as long as the size field asks near them, the range reaching a half
-  // size beyond the new triangle. (With a ratio of 1.5 the Data shapes' meshes
-  // changed, so the front makes faces that long; with 2 they are the same.) A face much longer than that (an input edge
+  // size beyond the new triangle. A face much longer than that (an input edge
   // kept whole where the sizes are far smaller, and the first rows built on
   // it) can cross the new triangle with its mid-point far outside the range:
-  // such faces are listed here and added to every range whose box meets
-  // theirs. Without this, the front left a unit square through a kept edge of
-  // length 1 whose end sizes were 1e-4 and 5e-3, and never closed.
+  // such "long" faces are also filed by the cells of a square grid that their
+  // boxes meet, and added to every range whose box meets theirs. Without
+  // this, the front left a unit square through a kept edge of length 1 whose
+  // end sizes were 1e-4 and 5e-3, and never closed. (With a ratio of 1.5 the
+  // Data shapes' meshes changed, so the front makes faces that long; with 2
+  // they are the same.)
   static constexpr double LongRatio = 2.0;
-  std::vector<std::int32_t> LongFaces;
+  static constexpr std::int64_t MaxLongCells = 64; // more: the face is scanned always
+  double LongCell = 0.0; // the grid's side: the first long face's length
+  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> LongGrid;
+  std::vector<std::int32_t> LongFaces; // long faces that meet too many cells
+  std::size_t LongCount = 0;           // long faces filed, active or not
+  std::vector<std::uint32_t> LongSeen; // per face: the last query that met it
+  std::uint32_t LongQuery = 0;
+  void fileLongFace(std::int32_t f);
   // The field at each input point (a boundary node's own size can exceed it,
   // where another boundary is closer than that size); new points have theirs
   // in Sizes.
@@ -159,21 +167,21 @@ std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
   const Vec2 pa = this->Points[a];
   const Vec2 pb = this->Points[b];
   const auto id = static_cast<std::int32_t>(this->Faces.size());
-  this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true, false });
+  this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true });
   // The field at the mid-point only where the field at the ends leaves the
   // face in doubt: it changes by at most (g - 1) |x - y|, so a face with
   // len <= LongRatio h_end / (1 + LongRatio (g - 1) / 2) is not long.
   const double len = dist(pa, pb);
   auto fieldAt = [this](std::int32_t v) {
-    return static_cast<std::size_t>(v) < this->InputField.size() ? this->InputField[v] : this->Sizes[v];
+    const bool input = static_cast<std::size_t>(v) < this->InputField.size();
+    return input ? this->InputField[v] : this->Sizes[v];
   };
   const double surelyShort = LongRatio * std::max(fieldAt(a), fieldAt(b)) /
     (1.0 + 0.5 * LongRatio * this->Field.growth());
   if (len > surelyShort &&
     len > LongRatio * this->Field({ this->Faces.back().MidX, this->Faces.back().MidY }))
   {
-    this->Faces.back().Long = true;
-    this->LongFaces.push_back(id);
+    this->fileLongFace(id);
   }
   this->Tree.insert(id, this->Faces.back().MidX, this->Faces.back().MidY);
   this->Edges.emplace(edgeKey(a, b), id);
@@ -203,33 +211,120 @@ void Front::removeFace(std::int32_t f)
   --this->ActiveCount;
 }
 
+namespace
+{
+std::uint64_t cellKey(std::int64_t ix, std::int64_t iy)
+{
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
+    static_cast<std::uint32_t>(iy);
+}
+} // namespace
+
+void Front::fileLongFace(std::int32_t f)
+{
+  const Vec2 a = this->Points[this->Faces[f].A];
+  const Vec2 b = this->Points[this->Faces[f].B];
+  if (this->LongCell == 0.0)
+  {
+    this->LongCell = std::max(dist(a, b), 1e-300);
+  }
+  ++this->LongCount;
+  const double x0 = std::floor(std::min(a.x, b.x) / this->LongCell);
+  const double x1 = std::floor(std::max(a.x, b.x) / this->LongCell);
+  const double y0 = std::floor(std::min(a.y, b.y) / this->LongCell);
+  const double y1 = std::floor(std::max(a.y, b.y) / this->LongCell);
+  constexpr double limit = 2.0e9; // cell indices stay within 32 bits
+  if (!(std::fabs(x0) < limit && std::fabs(x1) < limit && std::fabs(y0) < limit &&
+        std::fabs(y1) < limit) ||
+    (x1 - x0 + 1.0) * (y1 - y0 + 1.0) > static_cast<double>(MaxLongCells))
+  {
+    this->LongFaces.push_back(f);
+    return;
+  }
+  for (auto ix = static_cast<std::int64_t>(x0); ix <= static_cast<std::int64_t>(x1); ++ix)
+  {
+    for (auto iy = static_cast<std::int64_t>(y0); iy <= static_cast<std::int64_t>(y1); ++iy)
+    {
+      this->LongGrid[cellKey(ix, iy)].push_back(f);
+    }
+  }
+}
+
 // Adds to Range the long faces whose bounding box meets [lo, hi] that it does
-// not hold yet, keeping it in increasing face order; drops the removed ones.
+// not hold yet, keeping it in increasing face order; forgets removed ones.
 void Front::addLongFaces(const double lo[2], const double hi[2])
 {
-  std::size_t kept = 0;
-  const std::size_t found = this->Range.size();
-  for (std::int32_t g : this->LongFaces)
+  if (++this->LongQuery == 0)
   {
-    const Face& face = this->Faces[g];
-    if (!face.Active)
+    std::fill(this->LongSeen.begin(), this->LongSeen.end(), 0u);
+    this->LongQuery = 1;
+  }
+  if (this->LongSeen.size() < this->Faces.size())
+  {
+    this->LongSeen.resize(this->Faces.capacity(), 0u);
+  }
+  const std::size_t found = this->Range.size();
+  auto consider = [&](std::int32_t g) {
+    if (this->LongSeen[g] == this->LongQuery)
     {
-      continue;
+      return;
     }
-    this->LongFaces[kept++] = g;
+    this->LongSeen[g] = this->LongQuery;
+    const Face& face = this->Faces[g];
     const Vec2 a = this->Points[face.A];
     const Vec2 b = this->Points[face.B];
+    const auto first = this->Range.begin();
     if (std::max(a.x, b.x) >= lo[0] && std::min(a.x, b.x) <= hi[0] &&
       std::max(a.y, b.y) >= lo[1] && std::min(a.y, b.y) <= hi[1] &&
-      !std::binary_search(this->Range.begin(), this->Range.begin() + static_cast<std::ptrdiff_t>(found), g))
+      !std::binary_search(first, first + static_cast<std::ptrdiff_t>(found), g))
     {
       this->Range.push_back(g);
     }
+  };
+  // Drops the removed faces from a list, then considers the rest.
+  auto visit = [&](std::vector<std::int32_t>& list) {
+    std::size_t kept = 0;
+    for (std::int32_t g : list)
+    {
+      if (this->Faces[g].Active)
+      {
+        list[kept++] = g;
+        consider(g);
+      }
+    }
+    list.resize(kept);
+  };
+  visit(this->LongFaces);
+  const double x0 = std::floor(lo[0] / this->LongCell);
+  const double x1 = std::floor(hi[0] / this->LongCell);
+  const double y0 = std::floor(lo[1] / this->LongCell);
+  const double y1 = std::floor(hi[1] / this->LongCell);
+  if ((x1 - x0 + 1.0) * (y1 - y0 + 1.0) <= static_cast<double>(this->LongGrid.size()))
+  {
+    for (auto ix = static_cast<std::int64_t>(x0); ix <= static_cast<std::int64_t>(x1); ++ix)
+    {
+      for (auto iy = static_cast<std::int64_t>(y0); iy <= static_cast<std::int64_t>(y1); ++iy)
+      {
+        const auto it = this->LongGrid.find(cellKey(ix, iy));
+        if (it != this->LongGrid.end())
+        {
+          visit(it->second);
+        }
+      }
+    }
   }
-  this->LongFaces.resize(kept);
+  else
+  {
+    for (auto& cell : this->LongGrid) // a range wider than the grid's filled cells
+    {
+      visit(cell.second);
+    }
+  }
   if (this->Range.size() > found)
   {
-    std::inplace_merge(this->Range.begin(), this->Range.begin() + static_cast<std::ptrdiff_t>(found), this->Range.end());
+    const auto middle = this->Range.begin() + static_cast<std::ptrdiff_t>(found);
+    std::sort(middle, this->Range.end());
+    std::inplace_merge(this->Range.begin(), middle, this->Range.end());
   }
 }
 
@@ -639,7 +734,7 @@ bool Front::tryFace(std::int32_t f)
   const double rangeHi[2] = { ideal.x + halfWidth, ideal.y + halfWidth };
   this->activateHoles(rangeLo, rangeHi);
   this->Tree.rangeQuery(rangeLo[0], rangeHi[0], rangeLo[1], rangeHi[1], this->Range);
-  if (!this->LongFaces.empty())
+  if (this->LongCount > 0)
   {
     this->addLongFaces(rangeLo, rangeHi);
   }
