@@ -391,10 +391,16 @@ bool Front::triangleIsValid(
   {
     return false;
   }
-  if (ic >= 0 &&
-    (this->Edges.count(edgeKey(ia, ic)) != 0 || this->Edges.count(edgeKey(ic, ib)) != 0))
+  // A new side is added as a face unless its reverse is in the front (then
+  // the triangle closes that face), so it duplicates a face only when the same
+  // direction is there without the reverse. Both directions are there along a
+  // constraint meshed on neither side yet: a triangle on either side closes it.
+  auto duplicates = [this](std::int32_t from, std::int32_t to) {
+    return this->Edges.count(edgeKey(from, to)) != 0 && this->Edges.count(edgeKey(to, from)) == 0;
+  };
+  if (ic >= 0 && (duplicates(ia, ic) || duplicates(ic, ib)))
   {
-    return false; // the new face would duplicate an existing one
+    return false;
   }
   const Vec2 corners[3] = { a, b, c };
   double lengths[3];

@@ -85,6 +85,24 @@ TEST(Mesher, HolesAlmostTouchingGiveAValidMesh)
   EXPECT_EQ(r.Validity, "");
 }
 
+// A constraint 1.1e-8 above a wall (and two 2e-8 apart, from the fuzzer): the
+// last triangle under the first has the
+// constraint as a side while its upper side is still open, so both directions
+// of that edge are in the front. The front took a new side whose direction
+// was already there as a duplicate face and could not close; the triangle
+// closes the reverse face instead.
+TEST(Mesher, ConstraintAlmostOnAWallGivesAValidMesh)
+{
+  Shape s = square();
+  s.Constraints = { { { 0.1, 1.1009330486032272e-08 }, { 0.9, 1.1009330486032272e-08 } },
+    { { 0.2, 0.5 }, { 0.8, 0.5000000017807481 } },
+    { { 0.5, 0.50000002201866101 }, { 0.5, 0.9 } } };
+  arm::MesherOptions o = withSize(0.052126296969060765);
+  o.Gradation = 1.150661146637703;
+  const armtest::Report r = armtest::meshAndCheck(s, o);
+  EXPECT_EQ(r.Validity, "");
+}
+
 // 400 holes join the front only as it reaches them; every one must be in the
 // mesh as a boundary, and the mesh must tile the square minus the holes.
 TEST(Mesher, ManyHolesJoinTheFrontAsItReachesThem)
