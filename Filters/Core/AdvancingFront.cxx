@@ -137,10 +137,9 @@ private:
   // they are the same.)
   static constexpr double LongRatio = 2.0;
   static constexpr std::int64_t MaxLongCells = 64; // more: the face is scanned always
-  double LongCell = 0.0; // the grid's side: the first long face's length
+  double LongCell = 0.0; // the grid's side: the first long face's length (0: none yet)
   std::unordered_map<std::uint64_t, std::vector<std::int32_t>> LongGrid;
   std::vector<std::int32_t> LongFaces; // long faces that meet too many cells
-  std::size_t LongCount = 0;           // long faces filed, active or not
   std::vector<std::uint32_t> LongSeen; // per face: the last query that met it
   std::uint32_t LongQuery = 0;
   void fileLongFace(std::int32_t f);
@@ -228,7 +227,6 @@ void Front::fileLongFace(std::int32_t f)
   {
     this->LongCell = std::max(dist(a, b), 1e-300);
   }
-  ++this->LongCount;
   const double x0 = std::floor(std::min(a.x, b.x) / this->LongCell);
   const double x1 = std::floor(std::max(a.x, b.x) / this->LongCell);
   const double y0 = std::floor(std::min(a.y, b.y) / this->LongCell);
@@ -740,7 +738,7 @@ bool Front::tryFace(std::int32_t f)
   const double rangeHi[2] = { ideal.x + halfWidth, ideal.y + halfWidth };
   this->activateHoles(rangeLo, rangeHi);
   this->Tree.rangeQuery(rangeLo[0], rangeHi[0], rangeLo[1], rangeHi[1], this->Range);
-  if (this->LongCount > 0)
+  if (this->LongCell > 0.0)
   {
     this->addLongFaces(rangeLo, rangeHi);
   }

@@ -86,11 +86,10 @@ TEST(Mesher, HolesAlmostTouchingGiveAValidMesh)
 }
 
 // A constraint 1.1e-8 above a wall (and two 2e-8 apart, from the fuzzer): the
-// last triangle under the first has the
-// constraint as a side while its upper side is still open, so both directions
-// of that edge are in the front. The front took a new side whose direction
-// was already there as a duplicate face and could not close; the triangle
-// closes the reverse face instead.
+// last triangle under the first has the constraint as a side while its upper
+// side is still open, so both directions of that edge are in the front. The
+// front took a new side whose direction was already there for a duplicate
+// face and could not close; the triangle closes the reverse face instead.
 TEST(Mesher, ConstraintAlmostOnAWallGivesAValidMesh)
 {
   Shape s = square();
