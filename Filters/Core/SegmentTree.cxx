@@ -9,9 +9,48 @@ namespace arm
 {
 namespace
 {
-// Sorts floats (no NaN) by an LSD radix sort on their bits, mapped so that
-// unsigned order is float order: several times faster than std::sort on the
-// thousands of end points of a level. Small runs use std::sort.
+// Maps a float (no NaN) to an unsigned integer of the same order.
+std::uint32_t orderedBits(float f)
+{
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+}
+
+// Sorts keys[0, n) by a stable LSD radix sort, 8 bits a pass, carrying
+// payload[0, n) along when it is given. keys2 and payload2 are scratch of n
+// each; after the four passes the result is back in keys and payload.
+void radixSort(std::uint32_t* keys, std::uint32_t* keys2, std::uint32_t* payload,
+  std::uint32_t* payload2, std::size_t n)
+{
+  for (int shift = 0; shift < 32; shift += 8)
+  {
+    std::size_t count[257] = { 0 };
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      ++count[((keys[i] >> shift) & 0xFFu) + 1];
+    }
+    for (int d = 0; d < 256; ++d)
+    {
+      count[d + 1] += count[d];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t to = count[(keys[i] >> shift) & 0xFFu]++;
+      keys2[to] = keys[i];
+      if (payload)
+      {
+        payload2[to] = payload[i];
+      }
+    }
+    std::swap(keys, keys2);
+    std::swap(payload, payload2);
+  }
+}
+
+// Sorts floats (no NaN) by a radix sort on their bits: several times faster
+// than std::sort on the thousands of end points of a level. Small runs use
+// std::sort.
 void sortFloats(float* data, std::size_t n, LargeArray<std::uint32_t>& scratch)
 {
   if (n < 256)
@@ -21,30 +60,11 @@ void sortFloats(float* data, std::size_t n, LargeArray<std::uint32_t>& scratch)
   }
   scratch.resize(2 * n);
   std::uint32_t* a = scratch.data();
-  std::uint32_t* b = a + n;
   for (std::size_t i = 0; i < n; ++i)
   {
-    std::uint32_t u;
-    std::memcpy(&u, &data[i], sizeof u);
-    a[i] = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+    a[i] = orderedBits(data[i]);
   }
-  for (int shift = 0; shift < 32; shift += 8)
-  {
-    std::size_t count[257] = { 0 };
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      ++count[((a[i] >> shift) & 0xFFu) + 1];
-    }
-    for (int d = 0; d < 256; ++d)
-    {
-      count[d + 1] += count[d];
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      b[count[(a[i] >> shift) & 0xFFu]++] = a[i];
-    }
-    std::swap(a, b);
-  }
+  radixSort(a, a + n, nullptr, nullptr, n);
   for (std::size_t i = 0; i < n; ++i)
   {
     const std::uint32_t u = (a[i] & 0x80000000u) ? (a[i] & 0x7FFFFFFFu) : ~a[i];
@@ -115,6 +135,10 @@ void SegmentTree<Dim>::build(const double* boxes, std::int32_t count, double pad
         this->Boxes[2 * Dim * static_cast<std::size_t>(c) + 1] });
     }
   }
+  if (Dim > 1)
+  {
+    this->orderByLowEnd(items, 1);
+  }
   // Measured on graded meshes: 1.55 nodes and 10.3 list entries per cell.
   this->Nodes.reserve(2 * static_cast<std::size_t>(count) + 16);
   this->ItemList.reserve(12 * static_cast<std::size_t>(count) + 16);
@@ -126,10 +150,38 @@ void SegmentTree<Dim>::build(const double* boxes, std::int32_t count, double pad
   release(this->Work);
   release(this->RankWork);
   release(this->SortScratch);
+  release(this->MergeScratch);
   // Trimmed: the reserve above is for graded meshes, a uniform grid needs less.
   this->Nodes.shrink_to_fit();
   this->ItemList.shrink_to_fit();
   this->Levels.shrink_to_fit();
+}
+
+// Sorts the items by the low end of their boxes on `axis` (a stable LSD radix
+// sort on the ends' bits), so that the levels on that axis get their low ends
+// in order.
+template <int Dim>
+void SegmentTree<Dim>::orderByLowEnd(LargeArray<WorkItem>& items, int axis)
+{
+  const std::size_t n = items.size();
+  this->SortScratch.resize(4 * n);
+  std::uint32_t* keys = this->SortScratch.data();
+  std::uint32_t* order = keys + n;
+  std::uint32_t* keys2 = order + n;
+  std::uint32_t* order2 = keys2 + n;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    keys[i] = orderedBits(this->Boxes[2 * Dim * static_cast<std::size_t>(items[i].Cell) + 2 * axis]);
+    order[i] = static_cast<std::uint32_t>(i);
+  }
+  radixSort(keys, keys2, order, order2, n);
+  LargeArray<WorkItem> sorted(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    sorted[i] = items[order[i]];
+  }
+  sorted.reserve(items.capacity());
+  items.swap(sorted);
 }
 
 // Builds the segment tree of the items Work[begin, end) on `axis`; returns the
@@ -148,15 +200,40 @@ std::int32_t SegmentTree<Dim>::buildLevel(int axis, std::size_t begin, std::size
     }
   }
   // Ranks: the sorted distinct end points on this axis, on top of RankWork.
+  // The partitions keep the items' order, and build() orders them by their low
+  // end on axis 1, so on that axis the low ends come sorted: then only the
+  // high ends are sorted and merged with them, half the sorting.
+  const std::size_t n = end - begin;
   const std::size_t rankBase = this->RankWork.size();
-  this->RankWork.resize(rankBase + 2 * (end - begin));
-  float* ranks = this->RankWork.data() + rankBase;
-  for (std::size_t k = begin; k < end; ++k)
+  this->RankWork.resize(rankBase + 2 * n);
+  bool lowSorted = axis > 0;
+  for (std::size_t k = begin + 1; k < end && lowSorted; ++k)
   {
-    *ranks++ = this->Work[k].Lo;
-    *ranks++ = this->Work[k].Hi;
+    lowSorted = this->Work[k - 1].Lo <= this->Work[k].Lo;
   }
-  sortFloats(this->RankWork.data() + rankBase, this->RankWork.size() - rankBase, this->SortScratch);
+  if (lowSorted)
+  {
+    this->MergeScratch.resize(2 * n);
+    float* lows = this->MergeScratch.data();
+    float* highs = lows + n;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      lows[k] = this->Work[begin + k].Lo;
+      highs[k] = this->Work[begin + k].Hi;
+    }
+    sortFloats(highs, n, this->SortScratch);
+    std::merge(lows, highs, highs, highs + n, this->RankWork.data() + rankBase);
+  }
+  else
+  {
+    float* ranks = this->RankWork.data() + rankBase;
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      *ranks++ = this->Work[k].Lo;
+      *ranks++ = this->Work[k].Hi;
+    }
+    sortFloats(this->RankWork.data() + rankBase, 2 * n, this->SortScratch);
+  }
   const auto last = std::unique(this->RankWork.begin() + static_cast<std::ptrdiff_t>(rankBase), this->RankWork.end());
   this->RankWork.erase(last, this->RankWork.end());
   const auto rankCount = static_cast<std::int32_t>(this->RankWork.size() - rankBase);
@@ -196,40 +273,49 @@ std::int32_t SegmentTree<Dim>::buildNode(int axis, std::int32_t rankCount, std::
   const std::int32_t mid = lo + (hi - lo) / 2; // halves of equal rank count
   const float split = rank(mid);
   this->Nodes[index].Split = split;
-  // Partition: boxes covering the whole node stay in place at the front of the
-  // range; the left and right lists go on top of the stack.
-  std::size_t keep = begin;
+  // Partition: boxes covering the whole node move to the front of the range;
+  // the left and right lists go on top of the stack. One pass counts, a second
+  // writes; both keep the items' order, so a level's items stay sorted by
+  // their low end on the next axis (see buildLevel).
+  auto covers = [from, to](const WorkItem& item) { return item.Lo <= from && item.Hi >= to; };
+  std::size_t leftCount = 0;
+  std::size_t rightCount = 0;
   for (std::size_t k = begin; k < end; ++k)
   {
     const WorkItem item = this->Work[k];
-    if (item.Lo <= from && item.Hi >= to)
-    {
-      this->Work[k] = this->Work[keep];
-      this->Work[keep++] = item; // covers the whole node: stored here, not below
-    }
+    const bool passed = !covers(item);
+    leftCount += passed && item.Lo <= split;
+    rightCount += passed && item.Hi >= split;
   }
+  // The lists are written without a branch: every passed item goes to the
+  // next slot of both, and a slot counts only if the item belongs there, so
+  // each list is followed by one spare slot that the last items may overwrite.
   const std::size_t leftBegin = this->Work.size();
-  for (std::size_t k = keep; k < end; ++k)
+  const std::size_t rightBegin = leftBegin + leftCount + 1;
+  const std::size_t rightEnd = rightBegin + rightCount;
+  this->Work.resize(rightEnd + 1);
+  std::size_t keep = begin;
   {
-    const WorkItem item = this->Work[k]; // a copy: push_back may reallocate
-    if (item.Lo <= split)
+    WorkItem* w = this->Work.data();
+    WorkItem* left = w + leftBegin;
+    WorkItem* right = w + rightBegin;
+    for (std::size_t k = begin; k < end; ++k)
     {
-      this->Work.push_back(item);
+      const WorkItem item = w[k];
+      if (covers(item))
+      {
+        w[keep++] = item; // stored here, not below; keep <= k
+        continue;
+      }
+      *left = item;
+      left += item.Lo <= split;
+      *right = item;
+      right += item.Hi >= split;
     }
   }
-  const std::size_t rightBegin = this->Work.size();
-  for (std::size_t k = keep; k < end; ++k)
-  {
-    const WorkItem item = this->Work[k];
-    if (item.Hi >= split)
-    {
-      this->Work.push_back(item);
-    }
-  }
-  const std::size_t rightEnd = this->Work.size();
   // Depth-first: the left child comes right after its parent; this node's own
   // subtree on the next axis goes after both children.
-  this->buildNode(axis, rankCount, lo, mid, leftBegin, rightBegin, partial);
+  this->buildNode(axis, rankCount, lo, mid, leftBegin, leftBegin + leftCount, partial);
   const std::int32_t r = this->buildNode(axis, rankCount, mid, hi, rightBegin, rightEnd, partial);
   this->Nodes[index].Right = r;
   this->Work.resize(leftBegin);

@@ -94,6 +94,8 @@ private:
   // build makes no allocation per node.
   // `partial`: the level is built from a leaf's boxes (see queryLevel).
   std::int32_t buildLevel(int axis, std::size_t begin, std::size_t end, bool partial);
+  struct WorkItem;
+  void orderByLowEnd(LargeArray<WorkItem>& items, int axis);
   std::int32_t buildNode(int axis, std::int32_t rankCount, std::int32_t lo, std::int32_t hi,
     std::size_t begin, std::size_t end, bool partial);
   void storeItems(
@@ -209,6 +211,15 @@ private:
   // item's box from Boxes at every depth.
   struct WorkItem
   {
+    // Left uninitialised by default: the stack grows by a list at every node,
+    // and the partition writes every slot it uses.
+    WorkItem() {} // NOLINT: not = default, which would zero the slots
+    WorkItem(std::int32_t cell, float lo, float hi)
+      : Cell(cell)
+      , Lo(lo)
+      , Hi(hi)
+    {
+    }
     std::int32_t Cell;
     float Lo;
     float Hi;
@@ -216,6 +227,7 @@ private:
   LargeArray<WorkItem> Work;
   LargeArray<float> RankWork;     // build scratch: ranks of the levels being built
   LargeArray<std::uint32_t> SortScratch;
+  LargeArray<float> MergeScratch; // build scratch: low and high ends to merge
 };
 
 extern template class SegmentTree<2>;
