@@ -193,6 +193,10 @@ int vtkAdvancingFrontMesher::RequestData(
     vtkErrorMacro("Meshing failed: " << mesh.Error);
     return 1;
   }
+  if (!mesh.Warning.empty())
+  {
+    vtkWarningMacro("" << mesh.Warning);
+  }
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

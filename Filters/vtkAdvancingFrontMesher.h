@@ -62,6 +62,9 @@ public:
 
   ///@{
   /// Keep the input boundary vertices as the only boundary nodes. Default off.
+  /// A kept edge longer than 1.5 times the smaller size at its ends sets the
+  /// size next to it (its triangles are as long as the edge; the field grades
+  /// down to the sizes asked away from it), and the filter warns.
   vtkSetMacro(KeepBoundaryVertices, bool);
   vtkGetMacro(KeepBoundaryVertices, bool);
   vtkBooleanMacro(KeepBoundaryVertices, bool);

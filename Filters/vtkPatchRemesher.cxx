@@ -138,6 +138,10 @@ int vtkPatchRemesher::RequestData(
     vtkErrorMacro("Remeshing the patch failed: " << r.Error);
     return 1;
   }
+  if (!r.Warning.empty())
+  {
+    vtkWarningMacro("" << r.Warning);
+  }
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

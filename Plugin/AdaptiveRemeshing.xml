@@ -94,7 +94,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           When on, the input boundary vertices are the only boundary nodes;
-          when off, boundary edges are split to follow the size field.
+          when off, boundary edges are split to follow the size field. A kept
+          edge much longer than the sizes at its ends sets the size next to
+          it: the mesh there is as coarse as the edge and grades down to the
+          sizes asked away from it (with a warning).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SineTolerance" label="Sine Tolerance"

@@ -13,6 +13,10 @@ namespace arm
 namespace
 {
 
+// A kept input edge longer than this many times the smaller size at its ends
+// puts a floor under the field next to it (see generateMesh).
+constexpr double KeptEdgeFloorRatio = 1.5;
+
 struct Segment
 {
   std::int32_t U;
@@ -589,7 +593,54 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   std::vector<double> nodeSizes = result.Sizes;
   nodePoints.insert(nodePoints.end(), in.ControlPoints.begin(), in.ControlPoints.end());
   nodeSizes.insert(nodeSizes.end(), in.ControlSizes.begin(), in.ControlSizes.end());
-  const SizeField field(std::move(nodePoints), std::move(nodeSizes), options.Gradation, hMax);
+  SizeField field(std::move(nodePoints), std::move(nodeSizes), options.Gradation, hMax);
+
+  // An input edge that stays whole (kept boundary vertices, or a loop kept as
+  // it is) although it is much longer than the sizes at its ends carries
+  // triangles as long as itself, so next to it the field may not go below its
+  // length: a floor source of that size at its mid-point (see SizeField.h).
+  // The field then grades down to the sizes asked away from the edge. Without
+  // it the front builds slivers on such an edge, or cannot close next to it.
+  {
+    std::vector<Vec2> floorPoints;
+    std::vector<double> floorSizes;
+    std::size_t longest = 0;
+    for (std::size_t k = 0; k < segs.size(); ++k)
+    {
+      if (chains[k].size() != 2 || !(options.KeepBoundaryVertices || segs[k].Keep))
+      {
+        continue;
+      }
+      const Vec2 a = result.Points[chains[k][0]];
+      const Vec2 b = result.Points[chains[k][1]];
+      const double len = dist(a, b);
+      if (len > KeptEdgeFloorRatio * std::min(result.Sizes[chains[k][0]], result.Sizes[chains[k][1]]))
+      {
+        if (floorSizes.empty() || len > floorSizes[longest])
+        {
+          longest = floorSizes.size();
+        }
+        floorPoints.push_back(0.5 * (a + b));
+        floorSizes.push_back(len);
+      }
+    }
+    if (!floorPoints.empty())
+    {
+      std::ostringstream msg;
+      msg << floorPoints.size() << " kept input edge" << (floorPoints.size() == 1 ? " is" : "s are")
+          << " longer than " << KeptEdgeFloorRatio
+          << " times the sizes asked at their ends (the longest, " << floorSizes[longest]
+          << " long, has its mid-point at " << where(floorPoints[longest])
+          << "): the mesh next to them is as coarse as those edges and grades down to the sizes "
+             "asked away from them";
+      result.Warning = msg.str();
+      field.setFloor(std::move(floorPoints), std::move(floorSizes));
+      for (std::size_t v = 0; v < result.Points.size(); ++v)
+      {
+        result.Sizes[v] = std::max(result.Sizes[v], field.floorAt(result.Points[v]));
+      }
+    }
+  }
 
   const std::size_t boundaryNodes = result.Points.size();
   // With the post-pass the front reports the first 85% of the progress (the

@@ -54,6 +54,9 @@ struct MeshResult
 {
   bool Ok = false;
   std::string Error;
+  /// Set when the mesh is valid but differs from what was asked (kept edges
+  /// much longer than the sizes at their ends made it coarser next to them).
+  std::string Warning;
   std::vector<Vec2> Points;
   std::vector<double> Sizes;
   /// Loop index (or loop count + constraint index) of each boundary node, -1 inside.

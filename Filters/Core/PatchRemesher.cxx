@@ -283,6 +283,7 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
   {
     return fail("meshing the patch failed: " + mesh.Error);
   }
+  result.Warning = mesh.Warning;
 
   // Kept points: every input point but the patch's inner ones, in order.
   std::vector<std::int32_t> outIndex(in.Points.size(), -1);

@@ -34,6 +34,7 @@ struct PatchResult
 {
   bool Ok = false;
   std::string Error;
+  std::string Warning; // the patch mesher's (see MeshResult::Warning)
   std::vector<Vec2> Points;
   /// Sizes of the kept points as given; of the new points, the field's.
   std::vector<double> Sizes;

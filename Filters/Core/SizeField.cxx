@@ -40,8 +40,8 @@ SizeField::SizeField(
     std::int32_t by = -1;
     const double others = this->coneMin(this->Points[k], static_cast<std::int32_t>(k), &by);
     const double h = this->Sizes[k];
-    const bool dominated = others < h * (1.0 - 1e-12) ||
-      (others <= h * (1.0 + 1e-9) && by >= 0 && by < static_cast<std::int32_t>(k));
+    const bool dominated = others < h - 1e-12 * std::abs(h) ||
+      (others <= h + 1e-9 * std::abs(h) && by >= 0 && by < static_cast<std::int32_t>(k));
     if (!dominated)
     {
       keptPoints.push_back(this->Points[k]);
@@ -112,13 +112,35 @@ std::int32_t SizeField::build(std::vector<std::int32_t>& order, std::int32_t beg
   return index;
 }
 
+void SizeField::setFloor(std::vector<Vec2> points, std::vector<double> sizes)
+{
+  this->Floor.reset();
+  this->FloorMax = 0.0;
+  if (points.empty())
+  {
+    return;
+  }
+  for (double& f : sizes)
+  {
+    this->FloorMax = std::max(this->FloorMax, f);
+    f = -f;
+  }
+  this->Floor = std::make_unique<SizeField>(std::move(points), std::move(sizes), this->Growth + 1.0, 0.0);
+}
+
+double SizeField::floorAt(Vec2 x) const
+{
+  return this->Floor ? -this->Floor->coneMin(x, -1, nullptr) : 0.0;
+}
+
 double SizeField::operator()(Vec2 x) const
 {
-  if (this->Nodes.empty() || this->HMin >= this->HMax)
+  double h = this->HMax; // no source, or none below the cap: one size everywhere
+  if (!this->Nodes.empty() && this->HMin < this->HMax)
   {
-    return this->HMax; // no source, or none below the cap: one size everywhere
+    h = this->coneMin(x, -1, nullptr);
   }
-  return this->coneMin(x, -1, nullptr);
+  return this->Floor ? std::max(h, this->floorAt(x)) : h;
 }
 
 double SizeField::coneMin(Vec2 x, std::int32_t skip, std::int32_t* argmin) const

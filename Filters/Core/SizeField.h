@@ -4,11 +4,19 @@
 //   h(x) = min( hMax, min_i ( h_i + (g - 1) |x - x_i| ) )
 // A source of size h_i thus allows a neighbour one edge away (distance h_i) to be
 // at most g h_i. hMax caps the field where no source is near.
+//
+// A field may also get a floor: sources of size F_j below which the field does
+// not go near them,
+//   h'(x) = max( h(x), max_j ( F_j - (g - 1) |x - y_j| ) ),
+// for input edges that stay whole although they are longer than the sizes asked
+// there: the mesh next to such an edge can be no finer than the edge. Both
+// terms change by at most g - 1 per unit of distance, so h' keeps the gradation.
 #pragma once
 
 #include "Geometry.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace arm
@@ -17,17 +25,24 @@ namespace arm
 class SizeField
 {
 public:
-  /// gradation > 1; hMax > 0. Sources must have finite positive sizes.
+  /// gradation > 1; hMax > 0. Sources must have finite positive sizes (the
+  /// floor's own field, built by setFloor, is the one with negative sizes).
   SizeField(std::vector<Vec2> points, std::vector<double> sizes, double gradation, double hMax);
+
+  /// Adds the floor sources (finite positive sizes), replacing any before.
+  void setFloor(std::vector<Vec2> points, std::vector<double> sizes);
+
+  /// The floor alone at x (0 without floor sources).
+  double floorAt(Vec2 x) const;
 
   double operator()(Vec2 x) const;
 
-  double maxSize() const { return this->HMax; }
+  double maxSize() const { return std::max(this->HMax, this->FloorMax); }
   /// g - 1: the field changes by at most this much per unit of distance.
   double growth() const { return this->Growth; }
   double minSize() const { return this->HMin; }
   /// Whether the field is one size everywhere.
-  bool uniform() const { return this->HMin >= this->HMax; }
+  bool uniform() const { return this->HMin >= this->HMax && !this->Floor; }
 
 private:
   std::vector<Vec2> Points;
@@ -61,6 +76,11 @@ private:
   // (left as it was when none is below the cap).
   double coneMin(Vec2 x, std::int32_t skip, std::int32_t* argmin) const;
   std::vector<Node> Nodes;
+  // The floor as a field of its own over the negated sizes, capped at 0:
+  // max_j (F_j - (g - 1) d_j) = -min_j (-F_j + (g - 1) d_j), so the same
+  // pruned cone search answers it.
+  std::unique_ptr<SizeField> Floor;
+  double FloorMax = 0.0;
 };
 
 } // namespace arm

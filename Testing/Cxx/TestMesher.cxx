@@ -85,6 +85,67 @@ TEST(Mesher, HolesAlmostTouchingGiveAValidMesh)
   EXPECT_EQ(r.Validity, "");
 }
 
+// Kept boundary edges 1 long whose ends ask for sizes near 1e-4 (from the
+// fuzzer). The triangles on a kept edge are as long as the edge, so the field
+// next to it may not go below the edge's length, and at gradation 1.158 it
+// cannot come down to 1e-4 within the square: two triangles, and a warning
+// that says why the sizes asked were not met. Before that floor, the first
+// rows were far longer than the field: the front left the square and ran
+// toward its bound of 1.4e9 triangles, and once long faces were added to the
+// ranges, it stopped with an error at a face near the corner of size 1e-4.
+TEST(Mesher, KeptEdgesFarLongerThanTheirSizesGiveAValidMeshAndAWarning)
+{
+  Shape s = square();
+  s.Sizes = { { 1.34e-4, 0.0307, 3.76e-4, 4.95e-3 } };
+  arm::MesherOptions o = withSize(0.0557);
+  o.Gradation = 1.158;
+  o.KeepBoundaryVertices = true;
+  o.Front.MaxTriangles = 200000;
+  arm::MeshResult m;
+  const armtest::Report r = armtest::meshAndCheck(s, o, &m);
+  ASSERT_EQ(r.Validity, "");
+  EXPECT_EQ(r.Triangles, 2u);
+  EXPECT_NE(m.Warning.find("4 kept input edges are longer than"), std::string::npos)
+    << "the warning was: " << m.Warning;
+}
+
+// A circle of 100 kept vertices (edges 0.063) meshed at 0.02: the mesh grades
+// from the edges' length at the circle down to the size asked inside, with good
+// angles. Before the floor the triangles on the kept edges were as long as the
+// edges but their apexes followed the field: a minimum angle of 24.5 degrees
+// at 0.02, 13.3 at 0.01 (and at 0.001 the front could not close).
+TEST(Mesher, KeptCircleGradesDownToTheSizeAsked)
+{
+  Shape s;
+  s.Loops = { circleLoop(0, 0, 1, 100, false) };
+  arm::MesherOptions o = withSize(0.02);
+  o.KeepBoundaryVertices = true;
+  arm::MeshResult m;
+  const armtest::Report r = armtest::meshAndCheck(s, o, &m);
+  ASSERT_EQ(r.Validity, "");
+  EXPECT_NE(m.Warning.find("100 kept input edges"), std::string::npos) << m.Warning;
+  EXPECT_GE(r.Quality.MinAngle, 30.0);
+  EXPECT_GE(r.Quality.MeanQuality, 0.90);
+  // Away from the circle (radius below 0.5) the edges have the size asked.
+  double lengthSum = 0.0;
+  int edges = 0;
+  for (const auto& t : m.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const arm::Vec2 a = m.Points[t[k]];
+      const arm::Vec2 b = m.Points[t[(k + 1) % 3]];
+      if (arm::norm(0.5 * (a + b)) < 0.5)
+      {
+        lengthSum += arm::dist(a, b);
+        ++edges;
+      }
+    }
+  }
+  ASSERT_GT(edges, 0);
+  EXPECT_NEAR(lengthSum / edges, 0.02, 0.002);
+}
+
 // A constraint 1.1e-8 above a wall (and two 2e-8 apart, from the fuzzer): the
 // last triangle under the first has the constraint as a side while its upper
 // side is still open, so both directions of that edge are in the front. The

@@ -135,24 +135,3 @@ TEST(MesherErrors, DegenerateLoop)
   expectError(in, "cross or overlap");
 }
 
-// Kept boundary edges 1 long whose ends ask for sizes near 1e-4: the first rows
-// the front builds on them are far longer than the field there. A range query
-// found faces by their mid-points only, so the front crossed a kept edge, left
-// the square and ran on toward its bound of 1.4e9 triangles. Long faces are now
-// added to the ranges they reach: the front stops at once (at a face near the
-// corner of size 1e-4), naming the face.
-TEST(MesherErrors, KeptEdgesFarLongerThanTheirSizesStopWithAnError)
-{
-  arm::BoundaryInput in = square();
-  in.Sizes = { 1.34e-4, 0.0307, 3.76e-4, 4.95e-3 };
-  arm::MesherOptions o;
-  o.TargetSize = 0.0557;
-  o.Gradation = 1.158;
-  o.KeepBoundaryVertices = true;
-  o.Front.MaxTriangles = 200000;
-  const arm::MeshResult r = arm::generateMesh(in, o);
-  EXPECT_FALSE(r.Ok);
-  EXPECT_TRUE(r.Triangles.empty());
-  EXPECT_NE(r.Error.find("cannot close at the face"), std::string::npos)
-    << "the error was: " << r.Error;
-}
