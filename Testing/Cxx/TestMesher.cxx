@@ -146,6 +146,70 @@ TEST(Mesher, KeptCircleGradesDownToTheSizeAsked)
   EXPECT_NEAR(lengthSum / edges, 0.02, 0.002);
 }
 
+// Two blocks joined by a channel 0.6 long and w wide, meshed at 0.1: no input
+// edge is short, so only the distance across the channel tells the size.
+Shape channel(double w)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 0.2, 0 }, { 0.2, 0.5 - w / 2 }, { 0.8, 0.5 - w / 2 }, { 0.8, 0 },
+    { 1, 0 }, { 1, 1 }, { 0.8, 1 }, { 0.8, 0.5 + w / 2 }, { 0.2, 0.5 + w / 2 }, { 0.2, 1 },
+    { 0, 1 } } };
+  return s;
+}
+
+// The walls of a channel 20 times narrower than the size are split to the
+// channel's width. Before gaps were measured, the channel held one row of
+// triangles 0.1 long and 0.005 high: a minimum angle of 4.2 degrees.
+TEST(Mesher, NarrowChannelIsMeshedAcrossItsWidth)
+{
+  expectGoodMesh(channel(0.005), withSize(0.1));
+}
+
+// A channel 200 times narrower than the size is left to the front (resolving
+// it would take 200 times as many boundary nodes as asked there): the mesh is
+// valid, and the warning names the gap.
+TEST(Mesher, GapTooNarrowToResolveGivesAValidMeshAndAWarning)
+{
+  arm::MeshResult m;
+  const armtest::Report r = armtest::meshAndCheck(channel(0.0005), withSize(0.1), &m);
+  EXPECT_EQ(r.Validity, "");
+  EXPECT_NE(m.Warning.find("two boundaries 0.0005 apart near"), std::string::npos)
+    << "the warning was: " << m.Warning;
+}
+
+// A notch 0.005 wide cut into a square from its top: its two sides face each
+// other across the outside of the domain, which is no gap, so the walls keep
+// the size asked (edges of about 0.1 along the notch's sides).
+TEST(Mesher, NotchOutsideTheDomainIsNoGap)
+{
+  const double w = 0.005;
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0.5 + w / 2, 1 }, { 0.5 + w / 2, 0.4 },
+    { 0.5 - w / 2, 0.4 }, { 0.5 - w / 2, 1 }, { 0, 1 } } };
+  arm::MeshResult m;
+  const armtest::Report r = armtest::meshAndCheck(s, withSize(0.1), &m);
+  ASSERT_EQ(r.Validity, "");
+  EXPECT_EQ(m.Warning, "");
+  // Boundary edges along the notch's sides, above 0.8: far enough from the
+  // notch's short bottom (0.005) for the sizes to have grown back to 0.1.
+  double shortest = HUGE_VAL;
+  for (const auto& t : m.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const arm::Vec2 a = m.Points[t[k]];
+      const arm::Vec2 b = m.Points[t[(k + 1) % 3]];
+      const bool alongSide = std::fabs(a.x - b.x) < 1e-12 && std::fabs(a.x - 0.5) < w &&
+        std::min(a.y, b.y) > 0.8;
+      if (alongSide)
+      {
+        shortest = std::min(shortest, arm::dist(a, b));
+      }
+    }
+  }
+  EXPECT_GT(shortest, 0.05);
+}
+
 // A constraint 1.1e-8 above a wall (and two 2e-8 apart, from the fuzzer): the
 // last triangle under the first has the constraint as a side while its upper
 // side is still open, so both directions of that edge are in the front. The
