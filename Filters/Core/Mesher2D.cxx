@@ -205,6 +205,254 @@ bool splitParameters(double len, const std::function<double(double)>& sizeAt,
   return true;
 }
 
+// Narrow gaps: where two boundaries, or two parts of one far apart along it,
+// face each other closer than the sizes there, the gap's width caps the size,
+// so that a thin channel gets triangles as wide as itself instead of slivers.
+// The boundary is split with the field of `sourcePoints` and `sourceSizes`,
+// each node's nearest facing edge is found (a segment tree over the split
+// edges' boxes), and a source of the gap's width is appended where that is
+// below the node's size. The new sources split the walls finer, so this
+// repeats, at most GapRounds times. `unresolvedGap` and `unresolvedAt` get the
+// narrowest gap left to the front. Returns an error, or an empty string.
+std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segment>& segs,
+  std::int32_t nLoops, std::size_t nConstraints, const std::vector<double>& area,
+  const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize,
+  double gradation, double hMax, std::vector<Vec2>& sourcePoints, std::vector<double>& sourceSizes,
+  double& unresolvedGap, Vec2& unresolvedAt)
+{
+  const std::size_t nSegs = segs.size();
+  std::vector<double> segLength(nSegs);
+  std::vector<double> arcStart(nSegs);
+  std::vector<double> ownerLength(nLoops + nConstraints, 0.0);
+  std::vector<std::int32_t> prevSeg(nSegs, -1);
+  std::vector<char> domainLeft(nSegs, 1); // loops: the domain lies left of U -> V
+  for (std::size_t k = 0; k < nSegs; ++k)
+  {
+    const Segment& sg = segs[k];
+    segLength[k] = dist(pts[sg.U], pts[sg.V]);
+    arcStart[k] = ownerLength[sg.Owner];
+    ownerLength[sg.Owner] += segLength[k];
+    if (sg.Owner < nLoops)
+    {
+      domainLeft[k] = (area[sg.Owner] > 0.0) == (depth[sg.Owner] % 2 == 0);
+    }
+    if (k > 0 && segs[k - 1].Owner == sg.Owner)
+    {
+      prevSeg[k] = static_cast<std::int32_t>(k - 1);
+    }
+  }
+  for (std::size_t k = 0; k < nSegs; ++k)
+  {
+    if (segs[k].Owner < nLoops && prevSeg[k] < 0) // a loop's first segment
+    {
+      std::size_t last = k;
+      while (last + 1 < nSegs && segs[last + 1].Owner == segs[k].Owner)
+      {
+        ++last;
+      }
+      prevSeg[k] = static_cast<std::int32_t>(last);
+    }
+  }
+  // The segment's ends ordered so that the domain lies on their left.
+  auto leftOrdered = [&](std::size_t k) {
+    const Segment& sg = segs[k];
+    return domainLeft[k] ? std::array<Vec2, 2>{ pts[sg.U], pts[sg.V] }
+                         : std::array<Vec2, 2>{ pts[sg.V], pts[sg.U] };
+  };
+  // Whether q lies on the domain's side at a node of segment k at t: across
+  // the segment inside it, within the domain's angle at its first vertex.
+  auto facesDomainFrom = [&](std::size_t k, double t, Vec2 q) {
+    if (segs[k].Owner >= nLoops)
+    {
+      return true; // a constraint has the domain on both sides
+    }
+    const auto e = leftOrdered(k);
+    if (t > 0.0)
+    {
+      return orient(e[0], e[1], q) > 0;
+    }
+    const auto before = leftOrdered(static_cast<std::size_t>(prevSeg[k]));
+    // The vertex U with its two edges in the domain-left order a -> c -> b.
+    const Vec2 c = pts[segs[k].U];
+    const Vec2 a = domainLeft[k] ? before[0] : e[0];
+    const Vec2 b = domainLeft[k] ? e[1] : before[1];
+    const bool leftOfIn = orient(a, c, q) > 0;
+    const bool leftOfOut = orient(c, b, q) > 0;
+    return orient(a, c, b) > 0 ? (leftOfIn && leftOfOut) : (leftOfIn || leftOfOut);
+  };
+  auto shareVertex = [&](std::size_t k, std::size_t m) {
+    return segs[k].U == segs[m].U || segs[k].U == segs[m].V || segs[k].V == segs[m].U ||
+      segs[k].V == segs[m].V;
+  };
+  struct Node
+  {
+    Vec2 P;
+    double H;
+    std::int32_t Seg;
+    double T;
+  };
+  std::vector<Node> nodes;
+  std::vector<std::array<std::int32_t, 2>> edges; // node pairs along one segment
+  std::vector<double> boxes;
+  std::vector<double> cumulative;
+  std::vector<double> params;
+  std::vector<double> splits;
+  // The field without gap sources: gaps narrower than MinGapFraction of it
+  // are left to the front, whatever the rounds before made of the sizes. A
+  // node facing such a gap gets no source from a farther edge either.
+  const SizeField askedField(sourcePoints, sourceSizes, gradation, hMax);
+  std::vector<double> gaps;
+  for (int round = 0; round < GapRounds; ++round)
+  {
+    const SizeField roundField(sourcePoints, sourceSizes, gradation, hMax);
+    nodes.clear();
+    edges.clear();
+    for (std::size_t k = 0; k < nSegs; ++k)
+    {
+      const Segment& sg = segs[k];
+      const Vec2 a = pts[sg.U];
+      const Vec2 b = pts[sg.V];
+      const double ha = std::min(inputSize(sg.U), roundField(a));
+      const double hb = std::min(inputSize(sg.V), roundField(b));
+      auto sizeAt = [&](double t) {
+        return std::min(ha + (hb - ha) * t, roundField(a + t * (b - a)));
+      };
+      splits.clear();
+      if (!sg.Keep && !splitParameters(segLength[k], sizeAt, cumulative, params, splits))
+      {
+        return "the boundary would need more than ten million nodes; check the sizes";
+      }
+      const auto first = static_cast<std::int32_t>(nodes.size());
+      nodes.push_back({ a, ha, static_cast<std::int32_t>(k), 0.0 });
+      for (double t : splits)
+      {
+        nodes.push_back({ a + t * (b - a), sizeAt(t), static_cast<std::int32_t>(k), t });
+      }
+      nodes.push_back({ b, hb, static_cast<std::int32_t>(k), 1.0 });
+      for (auto i = first; i + 1 < static_cast<std::int32_t>(nodes.size()); ++i)
+      {
+        edges.push_back({ i, i + 1 });
+      }
+    }
+    boxes.resize(4 * edges.size());
+    for (std::size_t e = 0; e < edges.size(); ++e)
+    {
+      const Vec2 a = nodes[edges[e][0]].P;
+      const Vec2 b = nodes[edges[e][1]].P;
+      boxes[4 * e] = std::min(a.x, b.x);
+      boxes[4 * e + 1] = std::max(a.x, b.x);
+      boxes[4 * e + 2] = std::min(a.y, b.y);
+      boxes[4 * e + 3] = std::max(a.y, b.y);
+    }
+    SegmentTree<2> tree;
+    tree.build(boxes.data(), static_cast<std::int32_t>(edges.size()), 0.0);
+    // Each node's nearest facing edge, then the sources: a gap that narrows
+    // to one too narrow to resolve (a hole almost touching a wall) is left
+    // to the front within the size asked of it, or the walls next to it
+    // would be split ever finer toward a slit the front must then close
+    // with faces far shorter than ever before.
+    gaps.assign(nodes.size(), HUGE_VAL);
+    std::vector<double> unresolvedBoxes;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const Node& n = nodes[i];
+      const auto k = static_cast<std::size_t>(n.Seg);
+      if (segs[k].Keep)
+      {
+        continue; // a kept edge cannot follow a gap
+      }
+      double& gap = gaps[i]; // the nearest facing edge's distance
+      const double lo[2] = { n.P.x - n.H, n.P.y - n.H };
+      const double hi[2] = { n.P.x + n.H, n.P.y + n.H };
+      tree.queryBox(lo, hi, [&](std::int32_t e) {
+        const auto m = static_cast<std::size_t>(nodes[edges[e][0]].Seg);
+        if (m == k || shareVertex(k, m))
+        {
+          return; // the same input edge, or one meeting it at a corner
+        }
+        const Vec2 a = nodes[edges[e][0]].P;
+        const Vec2 b = nodes[edges[e][1]].P;
+        const double along = std::clamp(dot(n.P - a, b - a) / dot(b - a, b - a), 0.0, 1.0);
+        const Vec2 q = a + along * (b - a);
+        const double d = dist(n.P, q);
+        if (!(d < gap))
+        {
+          return;
+        }
+        if (segs[m].Owner == segs[k].Owner)
+        {
+          // Along the boundary, a point this near is part of the same
+          // feature (a bend, a wedge), not across a gap.
+          const Vec2 um = pts[segs[m].U];
+          const double tq = dot(q - um, pts[segs[m].V] - um) / (segLength[m] * segLength[m]);
+          double apart = std::fabs(arcStart[k] + n.T * segLength[k] - arcStart[m] - tq * segLength[m]);
+          if (segs[k].Owner < nLoops)
+          {
+            apart = std::min(apart, ownerLength[segs[k].Owner] - apart);
+          }
+          if (apart <= SameFeatureArc * d)
+          {
+            return;
+          }
+        }
+        if (segs[m].Owner < nLoops)
+        {
+          const auto em = leftOrdered(m);
+          if (orient(em[0], em[1], n.P) <= 0)
+          {
+            return; // the node is behind that edge
+          }
+        }
+        if (!facesDomainFrom(k, n.T, q))
+        {
+          return; // across the outside of the domain
+        }
+        gap = d;
+      });
+      const double asked = askedField(n.P);
+      if (gap < MinGapFraction * asked)
+      {
+        // Too narrow to resolve: left to the front, and reported.
+        if (gap < unresolvedGap)
+        {
+          unresolvedGap = gap;
+          unresolvedAt = n.P;
+        }
+        unresolvedBoxes.insert(
+          unresolvedBoxes.end(), { n.P.x - asked, n.P.x + asked, n.P.y - asked, n.P.y + asked });
+      }
+    }
+    SegmentTree<2> unresolved;
+    unresolved.build(unresolvedBoxes.data(), static_cast<std::int32_t>(unresolvedBoxes.size() / 4), 0.0);
+    std::size_t added = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const Node& n = nodes[i];
+      if (!(gaps[i] < GapShrink * n.H) || gaps[i] < MinGapFraction * askedField(n.P))
+      {
+        continue;
+      }
+      bool nearUnresolved = false;
+      const double at[2] = { n.P.x, n.P.y };
+      unresolved.query(at, [&](std::int32_t) {
+        nearUnresolved = true;
+        return true;
+      });
+      if (!nearUnresolved)
+      {
+        sourcePoints.push_back(n.P);
+        sourceSizes.push_back(gaps[i]);
+        ++added;
+      }
+    }
+    if (added == 0)
+    {
+      break;
+    }
+  }
+  return {};
+}
+
 MeshResult fail(const std::string& message)
 {
   MeshResult r;
@@ -485,246 +733,17 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
         << extent;
     return fail(msg.str());
   }
-  // Narrow gaps: where two boundaries, or two parts of one far apart along it,
-  // face each other closer than the sizes there, the gap's width caps the
-  // size, so that a thin channel gets triangles as wide as itself instead of
-  // slivers. The boundary is split with the field, each node's nearest facing
-  // edge is found (a segment tree over the split edges' boxes), and a source of
-  // the gap's width goes where that is below the node's size. The new sources
-  // split the walls finer, so this repeats, at most GapRounds times.
+  // Narrow gaps cap the sizes (see addGapSources); not with kept vertices,
+  // where no edge can follow a gap.
   double unresolvedGap = HUGE_VAL;
   Vec2 unresolvedAt{ 0.0, 0.0 };
   if (!options.KeepBoundaryVertices)
   {
-    const std::size_t nSegs = segs.size();
-    std::vector<double> segLength(nSegs);
-    std::vector<double> arcStart(nSegs);
-    std::vector<double> ownerLength(nLoops + in.Constraints.size(), 0.0);
-    std::vector<std::int32_t> prevSeg(nSegs, -1);
-    std::vector<char> domainLeft(nSegs, 1); // loops: the domain lies left of U -> V
-    for (std::size_t k = 0; k < nSegs; ++k)
+    const std::string error = addGapSources(pts, segs, nLoops, in.Constraints.size(), area, depth,
+      inputSize, options.Gradation, hMax, sourcePoints, sourceSizes, unresolvedGap, unresolvedAt);
+    if (!error.empty())
     {
-      const Segment& sg = segs[k];
-      segLength[k] = dist(pts[sg.U], pts[sg.V]);
-      arcStart[k] = ownerLength[sg.Owner];
-      ownerLength[sg.Owner] += segLength[k];
-      if (sg.Owner < nLoops)
-      {
-        domainLeft[k] = (area[sg.Owner] > 0.0) == (depth[sg.Owner] % 2 == 0);
-      }
-      if (k > 0 && segs[k - 1].Owner == sg.Owner)
-      {
-        prevSeg[k] = static_cast<std::int32_t>(k - 1);
-      }
-    }
-    for (std::size_t k = 0; k < nSegs; ++k)
-    {
-      if (segs[k].Owner < nLoops && prevSeg[k] < 0) // a loop's first segment
-      {
-        std::size_t last = k;
-        while (last + 1 < nSegs && segs[last + 1].Owner == segs[k].Owner)
-        {
-          ++last;
-        }
-        prevSeg[k] = static_cast<std::int32_t>(last);
-      }
-    }
-    // The segment's ends ordered so that the domain lies on their left.
-    auto leftOrdered = [&](std::size_t k) {
-      const Segment& sg = segs[k];
-      return domainLeft[k] ? std::array<Vec2, 2>{ pts[sg.U], pts[sg.V] }
-                           : std::array<Vec2, 2>{ pts[sg.V], pts[sg.U] };
-    };
-    // Whether q lies on the domain's side at a node of segment k at t: across
-    // the segment inside it, within the domain's angle at its first vertex.
-    auto facesDomainFrom = [&](std::size_t k, double t, Vec2 q) {
-      if (segs[k].Owner >= nLoops)
-      {
-        return true; // a constraint has the domain on both sides
-      }
-      const auto e = leftOrdered(k);
-      if (t > 0.0)
-      {
-        return orient(e[0], e[1], q) > 0;
-      }
-      const auto before = leftOrdered(static_cast<std::size_t>(prevSeg[k]));
-      // The vertex U with its two edges in the domain-left order a -> c -> b.
-      const Vec2 c = pts[segs[k].U];
-      const Vec2 a = domainLeft[k] ? before[0] : e[0];
-      const Vec2 b = domainLeft[k] ? e[1] : before[1];
-      const bool leftOfIn = orient(a, c, q) > 0;
-      const bool leftOfOut = orient(c, b, q) > 0;
-      return orient(a, c, b) > 0 ? (leftOfIn && leftOfOut) : (leftOfIn || leftOfOut);
-    };
-    auto shareVertex = [&](std::size_t k, std::size_t m) {
-      return segs[k].U == segs[m].U || segs[k].U == segs[m].V || segs[k].V == segs[m].U ||
-        segs[k].V == segs[m].V;
-    };
-    struct Node
-    {
-      Vec2 P;
-      double H;
-      std::int32_t Seg;
-      double T;
-    };
-    std::vector<Node> nodes;
-    std::vector<std::array<std::int32_t, 2>> edges; // node pairs along one segment
-    std::vector<double> boxes;
-    std::vector<double> cumulative;
-    std::vector<double> params;
-    std::vector<double> splits;
-    // The field without gap sources: gaps narrower than MinGapFraction of it
-    // are left to the front, whatever the rounds before made of the sizes. A
-    // node facing such a gap gets no source from a farther edge either.
-    const SizeField askedField(sourcePoints, sourceSizes, options.Gradation, hMax);
-    std::vector<double> gaps;
-    for (int round = 0; round < GapRounds; ++round)
-    {
-      const SizeField roundField(sourcePoints, sourceSizes, options.Gradation, hMax);
-      nodes.clear();
-      edges.clear();
-      for (std::size_t k = 0; k < nSegs; ++k)
-      {
-        const Segment& sg = segs[k];
-        const Vec2 a = pts[sg.U];
-        const Vec2 b = pts[sg.V];
-        const double ha = std::min(inputSize(sg.U), roundField(a));
-        const double hb = std::min(inputSize(sg.V), roundField(b));
-        auto sizeAt = [&](double t) {
-          return std::min(ha + (hb - ha) * t, roundField(a + t * (b - a)));
-        };
-        splits.clear();
-        if (!sg.Keep && !splitParameters(segLength[k], sizeAt, cumulative, params, splits))
-        {
-          return fail("the boundary would need more than ten million nodes; check the sizes");
-        }
-        const auto first = static_cast<std::int32_t>(nodes.size());
-        nodes.push_back({ a, ha, static_cast<std::int32_t>(k), 0.0 });
-        for (double t : splits)
-        {
-          nodes.push_back({ a + t * (b - a), sizeAt(t), static_cast<std::int32_t>(k), t });
-        }
-        nodes.push_back({ b, hb, static_cast<std::int32_t>(k), 1.0 });
-        for (auto i = first; i + 1 < static_cast<std::int32_t>(nodes.size()); ++i)
-        {
-          edges.push_back({ i, i + 1 });
-        }
-      }
-      boxes.resize(4 * edges.size());
-      for (std::size_t e = 0; e < edges.size(); ++e)
-      {
-        const Vec2 a = nodes[edges[e][0]].P;
-        const Vec2 b = nodes[edges[e][1]].P;
-        boxes[4 * e] = std::min(a.x, b.x);
-        boxes[4 * e + 1] = std::max(a.x, b.x);
-        boxes[4 * e + 2] = std::min(a.y, b.y);
-        boxes[4 * e + 3] = std::max(a.y, b.y);
-      }
-      SegmentTree<2> tree;
-      tree.build(boxes.data(), static_cast<std::int32_t>(edges.size()), 0.0);
-      // Each node's nearest facing edge, then the sources: a gap that narrows
-      // to one too narrow to resolve (a hole almost touching a wall) is left
-      // to the front within the size asked of it, or the walls next to it
-      // would be split ever finer toward a slit the front must then close
-      // with faces far shorter than ever before.
-      gaps.assign(nodes.size(), HUGE_VAL);
-      std::vector<double> unresolvedBoxes;
-      for (std::size_t i = 0; i < nodes.size(); ++i)
-      {
-        const Node& n = nodes[i];
-        const auto k = static_cast<std::size_t>(n.Seg);
-        if (segs[k].Keep)
-        {
-          continue; // a kept edge cannot follow a gap
-        }
-        double& gap = gaps[i]; // the nearest facing edge's distance
-        const double lo[2] = { n.P.x - n.H, n.P.y - n.H };
-        const double hi[2] = { n.P.x + n.H, n.P.y + n.H };
-        tree.queryBox(lo, hi, [&](std::int32_t e) {
-          const auto m = static_cast<std::size_t>(nodes[edges[e][0]].Seg);
-          if (m == k || shareVertex(k, m))
-          {
-            return; // the same input edge, or one meeting it at a corner
-          }
-          const Vec2 a = nodes[edges[e][0]].P;
-          const Vec2 b = nodes[edges[e][1]].P;
-          const double along = std::clamp(dot(n.P - a, b - a) / dot(b - a, b - a), 0.0, 1.0);
-          const Vec2 q = a + along * (b - a);
-          const double d = dist(n.P, q);
-          if (!(d < gap))
-          {
-            return;
-          }
-          if (segs[m].Owner == segs[k].Owner)
-          {
-            // Along the boundary, a point this near is part of the same
-            // feature (a bend, a wedge), not across a gap.
-            const Vec2 um = pts[segs[m].U];
-            const double tq = dot(q - um, pts[segs[m].V] - um) / (segLength[m] * segLength[m]);
-            double apart = std::fabs(arcStart[k] + n.T * segLength[k] - arcStart[m] - tq * segLength[m]);
-            if (segs[k].Owner < nLoops)
-            {
-              apart = std::min(apart, ownerLength[segs[k].Owner] - apart);
-            }
-            if (apart <= SameFeatureArc * d)
-            {
-              return;
-            }
-          }
-          if (segs[m].Owner < nLoops)
-          {
-            const auto em = leftOrdered(m);
-            if (orient(em[0], em[1], n.P) <= 0)
-            {
-              return; // the node is behind that edge
-            }
-          }
-          if (!facesDomainFrom(k, n.T, q))
-          {
-            return; // across the outside of the domain
-          }
-          gap = d;
-        });
-        const double asked = askedField(n.P);
-        if (gap < MinGapFraction * asked)
-        {
-          // Too narrow to resolve: left to the front, and reported.
-          if (gap < unresolvedGap)
-          {
-            unresolvedGap = gap;
-            unresolvedAt = n.P;
-          }
-          unresolvedBoxes.insert(
-            unresolvedBoxes.end(), { n.P.x - asked, n.P.x + asked, n.P.y - asked, n.P.y + asked });
-        }
-      }
-      SegmentTree<2> unresolved;
-      unresolved.build(unresolvedBoxes.data(), static_cast<std::int32_t>(unresolvedBoxes.size() / 4), 0.0);
-      std::size_t added = 0;
-      for (std::size_t i = 0; i < nodes.size(); ++i)
-      {
-        const Node& n = nodes[i];
-        if (!(gaps[i] < GapShrink * n.H) || gaps[i] < MinGapFraction * askedField(n.P))
-        {
-          continue;
-        }
-        bool nearUnresolved = false;
-        const double at[2] = { n.P.x, n.P.y };
-        unresolved.query(at, [&](std::int32_t) {
-          nearUnresolved = true;
-          return true;
-        });
-        if (!nearUnresolved)
-        {
-          sourcePoints.push_back(n.P);
-          sourceSizes.push_back(gaps[i]);
-          ++added;
-        }
-      }
-      if (added == 0)
-      {
-        break;
-      }
+      return fail(error);
     }
   }
   const SizeField boundaryField(sourcePoints, sourceSizes, options.Gradation, hMax);
