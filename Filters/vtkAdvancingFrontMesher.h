@@ -14,7 +14,10 @@
  * The target edge length at boundary vertices comes from the point array chosen
  * with SetInputArrayToProcess(0, ...) (default "MeshSize"); where that array is
  * absent, TargetSize applies. Boundary edges are split into segments graded
- * between their end sizes unless KeepBoundaryVertices is on.
+ * between their end sizes unless KeepBoundaryVertices is on. Where two
+ * boundaries face each other closer than the sizes there (a thin channel), the
+ * gap's width becomes the size; a gap below 1/100 of the size asked is meshed
+ * with thin triangles and reported with a warning.
  *
  * Input 1 (optional) holds size control points: any vtkPointSet with a point
  * array (ControlSizeArrayName, default "MeshSize") that refines the
