@@ -1,5 +1,6 @@
 // Collects the error messages a VTK object reports (vtkErrorMacro fires an
-// ErrorEvent with the message as call data), so tests can assert on them.
+// ErrorEvent with the message as call data, vtkWarningMacro a WarningEvent),
+// so tests can assert on them.
 #pragma once
 
 #include "vtkCommand.h"
@@ -17,6 +18,7 @@ public:
     this->Messages += "\n";
   }
   void watch(vtkObject* object) { object->AddObserver(vtkCommand::ErrorEvent, this); }
+  void watchWarnings(vtkObject* object) { object->AddObserver(vtkCommand::WarningEvent, this); }
   bool saw(const std::string& words) const { return this->Messages.find(words) != std::string::npos; }
   void clear() { this->Messages.clear(); }
   std::string Messages;

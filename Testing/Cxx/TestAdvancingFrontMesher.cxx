@@ -192,6 +192,45 @@ TEST(AdvancingFrontMesher, PointOffThePlaneIsRejected)
   EXPECT_TRUE(errors->saw("off the plane")) << errors->Messages;
 }
 
+// A 12-gon of kept vertices (edges 0.52) meshed at 0.05: the mesh next to the
+// edges is as coarse as they are, and the filter says so in a warning, with a
+// mesh that keeps exactly the 12 vertices on the boundary.
+TEST(AdvancingFrontMesher, KeptEdgesLongerThanTheSizeWarn)
+{
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  std::vector<vtkIdType> ids;
+  for (int i = 0; i < 12; ++i)
+  {
+    const double a = 2.0 * M_PI * i / 12;
+    ids.push_back(pts->InsertNextPoint(std::cos(a), std::sin(a), 0.0));
+  }
+  ids.push_back(0);
+  lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  vtkNew<vtkAdvancingFrontMesher> mesher;
+  vtkNew<ErrorCatcher> messages;
+  messages->watch(mesher);
+  messages->watchWarnings(mesher);
+  mesher->SetInputData(pd);
+  mesher->SetTargetSize(0.05);
+  mesher->KeepBoundaryVerticesOn();
+  mesher->Update();
+  EXPECT_TRUE(messages->saw("12 kept input edges are longer than")) << messages->Messages;
+  vtkUnstructuredGrid* out = mesher->GetOutput();
+  ASSERT_GT(out->GetNumberOfCells(), 0);
+  vtkDataArray* marker = out->GetPointData()->GetArray("BoundaryMarker");
+  ASSERT_NE(marker, nullptr);
+  int onBoundary = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    onBoundary += marker->GetTuple1(i) >= 0 ? 1 : 0;
+  }
+  EXPECT_EQ(onBoundary, 12);
+}
+
 TEST(AdvancingFrontMesher, SizeArrayAndControlPointsRefine)
 {
   auto boundary = readData("square.vtp");

@@ -33,6 +33,52 @@ TEST(SizeField, MatchesBruteForceConeField)
   }
 }
 
+// With floor sources the field is max(the cone field, max_j F_j - (g - 1) d_j).
+TEST(SizeField, FloorMatchesBruteForce)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<arm::Vec2> points;
+  std::vector<double> sizes;
+  for (int i = 0; i < 300; ++i)
+  {
+    points.push_back({ u(rng), u(rng) });
+    sizes.push_back(std::pow(10.0, -3.0 * u(rng)));
+  }
+  std::vector<arm::Vec2> floorPoints;
+  std::vector<double> floorSizes;
+  for (int i = 0; i < 100; ++i)
+  {
+    floorPoints.push_back({ u(rng), 0.2 * u(rng) }); // along one side
+    floorSizes.push_back(0.3 * u(rng));
+  }
+  const double g = 1.25;
+  const double hMax = 0.2;
+  arm::SizeField field(points, sizes, g, hMax);
+  field.setFloor(floorPoints, floorSizes);
+  EXPECT_FALSE(field.uniform());
+  EXPECT_DOUBLE_EQ(field.maxSize(), *std::max_element(floorSizes.begin(), floorSizes.end()));
+  int raised = 0;
+  for (int q = 0; q < 2000; ++q)
+  {
+    const arm::Vec2 x{ 1.4 * u(rng) - 0.2, 1.4 * u(rng) - 0.2 };
+    double cone = hMax;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      cone = std::min(cone, sizes[i] + (g - 1.0) * arm::dist(x, points[i]));
+    }
+    double floor = 0.0;
+    for (std::size_t j = 0; j < floorPoints.size(); ++j)
+    {
+      floor = std::max(floor, floorSizes[j] - (g - 1.0) * arm::dist(x, floorPoints[j]));
+    }
+    raised += floor > cone ? 1 : 0;
+    ASSERT_DOUBLE_EQ(field.floorAt(x), floor) << "at (" << x.x << ", " << x.y << ")";
+    ASSERT_DOUBLE_EQ(field(x), std::max(cone, floor)) << "at (" << x.x << ", " << x.y << ")";
+  }
+  EXPECT_GT(raised, 100); // the floor matters at many of the points
+}
+
 TEST(SizeField, NoSourcesGivesTheCap)
 {
   const arm::SizeField field({}, {}, 1.2, 0.3);
