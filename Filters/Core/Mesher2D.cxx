@@ -357,9 +357,12 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
     {
       const Node& n = nodes[i];
       const auto k = static_cast<std::size_t>(n.Seg);
-      if (segs[k].Keep)
+      // A kept edge cannot follow a gap; a loop's vertex is also the first
+      // node of its next segment, which knows the domain's angle there.
+      const bool repeated = n.T == 1.0 && segs[k].Owner < nLoops;
+      if (segs[k].Keep || repeated)
       {
-        continue; // a kept edge cannot follow a gap
+        continue;
       }
       double& gap = gaps[i]; // the nearest facing edge's distance
       const double lo[2] = { n.P.x - n.H, n.P.y - n.H };
