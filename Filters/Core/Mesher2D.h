@@ -39,7 +39,9 @@ struct MesherOptions
   double TargetSize = 0.1;
   /// Largest ratio between the sizes of neighbouring elements (> 1).
   double Gradation = 1.25;
-  /// Keep the input boundary vertices as the only boundary nodes.
+  /// Keep the input boundary vertices as the only boundary nodes. A kept edge
+  /// longer than 1.5 times the sizes at its ends then sets the size next to
+  /// it; without it, the boundary's own narrow gaps cap the sizes.
   bool KeepBoundaryVertices = false;
   /// Rounds of collapses, flips, guarded smoothing and compass search after the
   /// front closes (0: none). On by default: the front alone leaves triangles
@@ -54,8 +56,9 @@ struct MeshResult
 {
   bool Ok = false;
   std::string Error;
-  /// Set when the mesh is valid but differs from what was asked (kept edges
-  /// much longer than the sizes at their ends made it coarser next to them).
+  /// Set when the mesh is valid but differs from what was asked: kept edges
+  /// much longer than the sizes at their ends made it coarser next to them, or
+  /// a gap between boundaries too narrow to resolve holds thin triangles.
   std::string Warning;
   std::vector<Vec2> Points;
   std::vector<double> Sizes;
