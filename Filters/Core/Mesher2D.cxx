@@ -18,7 +18,7 @@ namespace
 // puts a floor under the field next to it (see generateMesh).
 constexpr double KeptEdgeFloorRatio = 1.5;
 
-// Narrow gaps (see generateMesh): a node's size becomes the width of the gap
+// Narrow gaps (see addGapSources): a node's size becomes the width of the gap
 // it faces when that is below GapShrink times its size, and not below
 // MinGapFraction of it (narrower gaps are left to the front); a point nearer
 // along the boundary than SameFeatureArc times its distance is not across a
