@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <sstream>
 
@@ -302,9 +303,14 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
   // node facing such a gap gets no source from a farther edge either.
   const SizeField askedField(sourcePoints, sourceSizes, gradation, hMax);
   std::vector<double> gaps;
+  std::unique_ptr<SizeField> grown; // the field with the sources added so far
   for (int round = 0; round < GapRounds; ++round)
   {
-    const SizeField roundField(sourcePoints, sourceSizes, gradation, hMax);
+    if (round > 0)
+    {
+      grown = std::make_unique<SizeField>(sourcePoints, sourceSizes, gradation, hMax);
+    }
+    const SizeField& roundField = round == 0 ? askedField : *grown;
     nodes.clear();
     edges.clear();
     for (std::size_t k = 0; k < nSegs; ++k)
