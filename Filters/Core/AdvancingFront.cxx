@@ -43,6 +43,7 @@ public:
     , Sizes(std::move(sizes))
     , Field(field)
     , Options(options)
+    , SurelyShortScale(LongRatio / (1.0 + 0.5 * LongRatio * field.growth()))
   {
   }
 
@@ -126,9 +127,10 @@ private:
   std::unordered_map<std::uint64_t, std::int32_t> Edges; // active directed face -> id
   // A range query finds a face by its mid-point, which is enough for faces
   // about as long as the size field asks near them, the range reaching a half
-  // size beyond the new triangle. A face much longer than that (an input edge
-  // kept whole where the sizes are far smaller, and the first rows built on
-  // it) can cross the new triangle with its mid-point far outside the range:
+  // size beyond the new triangle. A face much longer than that (a hole's edge
+  // next to a finer boundary, whose nodes set the field there; before kept
+  // input edges put a floor under the field, also a kept edge where the sizes
+  // are far smaller) can cross the new triangle with its mid-point far outside the range:
   // such "long" faces are also filed by the cells of a square grid that their
   // boxes meet, and added to every range whose box meets theirs. Without
   // this, the front left a unit square through a kept edge of length 1 whose
@@ -136,6 +138,9 @@ private:
   // Data shapes' meshes changed, so the front makes faces that long; with 2
   // they are the same.)
   static constexpr double LongRatio = 2.0;
+  // A face no longer than this times the field at its larger end is not long
+  // (see addFace).
+  const double SurelyShortScale;
   static constexpr std::int64_t MaxLongCells = 64; // more: the face is scanned always
   double LongCell = 0.0; // the grid's side: the first long face's length (0: none yet)
   std::unordered_map<std::uint64_t, std::vector<std::int32_t>> LongGrid;
@@ -175,8 +180,7 @@ std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
     const bool input = static_cast<std::size_t>(v) < this->InputField.size();
     return input ? this->InputField[v] : this->Sizes[v];
   };
-  const double surelyShort = LongRatio * std::max(fieldAt(a), fieldAt(b)) /
-    (1.0 + 0.5 * LongRatio * this->Field.growth());
+  const double surelyShort = this->SurelyShortScale * std::max(fieldAt(a), fieldAt(b));
   if (len > surelyShort &&
     len > LongRatio * this->Field({ this->Faces.back().MidX, this->Faces.back().MidY }))
   {
@@ -1000,7 +1004,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
             << ", " << b.y << "): no valid triangle was found after " << MaxLevel + 1
             << " attempts; " << this->ActiveCount
             << " front faces remain (is a gap between boundaries there narrower than the "
-               "size, or a kept boundary edge much longer than the sizes at its ends?)";
+               "size?)";
         result.Error = msg.str();
         return result;
       }

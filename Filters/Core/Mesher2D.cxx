@@ -167,58 +167,79 @@ std::string findCrossing(const std::vector<Vec2>& pts, const std::vector<Segment
   return {};
 }
 
-// The parameters in (0, 1) that split a segment of length `len` so that its
-// edge lengths follow sizeAt(t): n = round(integral of 1/h) edges of equal
-// share of that integral. False when that would take more than 10 million
-// nodes.
-bool splitParameters(double len, const std::function<double(double)>& sizeAt,
-  std::vector<double>& cumulative, std::vector<double>& params, std::vector<double>& out)
+const char* const TooManyBoundaryNodes =
+  "the boundary would need more than ten million nodes; check the sizes";
+
+// Splits segments so that their edge lengths follow the size: interpolated
+// between the end sizes and limited by the field, n = round(integral of 1/h)
+// edges of equal share of that integral.
+class SegmentSplitter
 {
-  out.clear();
-  cumulative.assign(1, 0.0);
-  params.assign(1, 0.0);
-  double t = 0.0;
-  while (t < 1.0)
+public:
+  /// Fills Params (in (0, 1)) and Sizes of the split points of a-b. False when
+  /// that would take more than 10 million nodes.
+  bool split(Vec2 a, Vec2 b, double ha, double hb, const SizeField& field)
   {
-    const double step = std::min(1.0 - t, 0.2 * sizeAt(t) / len);
-    const double tm = t + 0.5 * step;
-    t = (1.0 - t - step <= 1e-12) ? 1.0 : t + step;
-    cumulative.push_back(cumulative.back() + step * len / sizeAt(tm));
-    params.push_back(t);
-    if (cumulative.size() > 50000000)
+    this->Params.clear();
+    this->Sizes.clear();
+    const double len = dist(a, b);
+    auto sizeAt = [&](double t) { return std::min(ha + (hb - ha) * t, field(a + t * (b - a))); };
+    this->Cumulative.assign(1, 0.0);
+    this->Steps.assign(1, 0.0);
+    double t = 0.0;
+    while (t < 1.0)
     {
-      return false;
+      const double step = std::min(1.0 - t, 0.2 * sizeAt(t) / len);
+      const double tm = t + 0.5 * step;
+      t = (1.0 - t - step <= 1e-12) ? 1.0 : t + step;
+      this->Cumulative.push_back(this->Cumulative.back() + step * len / sizeAt(tm));
+      this->Steps.push_back(t);
+      if (this->Cumulative.size() > 50000000)
+      {
+        return false;
+      }
     }
-  }
-  const double total = cumulative.back();
-  const auto n = static_cast<std::size_t>(std::max(1.0, std::round(total)));
-  std::size_t j = 0;
-  for (std::size_t i = 1; i < n; ++i)
-  {
-    const double target = total * static_cast<double>(i) / static_cast<double>(n);
-    while (cumulative[j + 1] < target)
+    const double total = this->Cumulative.back();
+    const auto n = static_cast<std::size_t>(std::max(1.0, std::round(total)));
+    std::size_t j = 0;
+    for (std::size_t i = 1; i < n; ++i)
     {
-      ++j;
+      const double target = total * static_cast<double>(i) / static_cast<double>(n);
+      while (this->Cumulative[j + 1] < target)
+      {
+        ++j;
+      }
+      const double w = (target - this->Cumulative[j]) / (this->Cumulative[j + 1] - this->Cumulative[j]);
+      const double tt = this->Steps[j] + w * (this->Steps[j + 1] - this->Steps[j]);
+      this->Params.push_back(tt);
+      this->Sizes.push_back(sizeAt(tt));
     }
-    const double w = (target - cumulative[j]) / (cumulative[j + 1] - cumulative[j]);
-    out.push_back(params[j] + w * (params[j + 1] - params[j]));
+    return true;
   }
-  return true;
-}
+
+  std::vector<double> Params;
+  std::vector<double> Sizes;
+
+private:
+  std::vector<double> Cumulative; // integral of 1/h up to each step
+  std::vector<double> Steps;      // the steps' parameters
+};
 
 // Narrow gaps: where two boundaries, or two parts of one far apart along it,
 // face each other closer than the sizes there, the gap's width caps the size,
 // so that a thin channel gets triangles as wide as itself instead of slivers.
-// The boundary is split with the field of `sourcePoints` and `sourceSizes`,
-// each node's nearest facing edge is found (a segment tree over the split
-// edges' boxes), and a source of the gap's width is appended where that is
-// below the node's size. The new sources split the walls finer, so this
-// repeats, at most GapRounds times. `unresolvedGap` and `unresolvedAt` get the
+// The boundary is split with the field of `sourcePoints` and `sourceSizes`
+// (`askedField`, their field, at first), each node's nearest facing edge is
+// found (a segment tree over the split edges' boxes), and a source of the
+// gap's width is appended where that is below the node's size. The new sources
+// split the walls finer, so this repeats, at most GapRounds times. Gaps
+// narrower than MinGapFraction of askedField are left to the front, whatever
+// the rounds made of the sizes, and a node near one gets no source either. `unresolvedGap` and `unresolvedAt` get the
 // narrowest gap left to the front. Returns an error, or an empty string.
 std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segment>& segs,
   std::int32_t nLoops, std::size_t nConstraints, const std::vector<double>& area,
   const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize,
-  double gradation, double hMax, std::vector<Vec2>& sourcePoints, std::vector<double>& sourceSizes,
+  const SizeField& askedField, std::vector<Vec2>& sourcePoints, std::vector<double>& sourceSizes,
   double& unresolvedGap, Vec2& unresolvedAt)
 {
   const std::size_t nSegs = segs.size();
@@ -295,20 +316,15 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
   std::vector<Node> nodes;
   std::vector<std::array<std::int32_t, 2>> edges; // node pairs along one segment
   std::vector<double> boxes;
-  std::vector<double> cumulative;
-  std::vector<double> params;
-  std::vector<double> splits;
-  // The field without gap sources: gaps narrower than MinGapFraction of it
-  // are left to the front, whatever the rounds before made of the sizes. A
-  // node facing such a gap gets no source from a farther edge either.
-  const SizeField askedField(sourcePoints, sourceSizes, gradation, hMax);
+  SegmentSplitter splitter;
   std::vector<double> gaps;
   std::unique_ptr<SizeField> grown; // the field with the sources added so far
   for (int round = 0; round < GapRounds; ++round)
   {
     if (round > 0)
     {
-      grown = std::make_unique<SizeField>(sourcePoints, sourceSizes, gradation, hMax);
+      grown = std::make_unique<SizeField>(
+        sourcePoints, sourceSizes, askedField.growth() + 1.0, askedField.maxSize());
     }
     const SizeField& roundField = round == 0 ? askedField : *grown;
     nodes.clear();
@@ -320,19 +336,19 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
       const Vec2 b = pts[sg.V];
       const double ha = std::min(inputSize(sg.U), roundField(a));
       const double hb = std::min(inputSize(sg.V), roundField(b));
-      auto sizeAt = [&](double t) {
-        return std::min(ha + (hb - ha) * t, roundField(a + t * (b - a)));
-      };
-      splits.clear();
-      if (!sg.Keep && !splitParameters(segLength[k], sizeAt, cumulative, params, splits))
-      {
-        return "the boundary would need more than ten million nodes; check the sizes";
-      }
       const auto first = static_cast<std::int32_t>(nodes.size());
       nodes.push_back({ a, ha, static_cast<std::int32_t>(k), 0.0 });
-      for (double t : splits)
+      if (!sg.Keep)
       {
-        nodes.push_back({ a + t * (b - a), sizeAt(t), static_cast<std::int32_t>(k), t });
+        if (!splitter.split(a, b, ha, hb, roundField))
+        {
+          return TooManyBoundaryNodes;
+        }
+        for (std::size_t i = 0; i < splitter.Params.size(); ++i)
+        {
+          const double t = splitter.Params[i];
+          nodes.push_back({ a + t * (b - a), splitter.Sizes[i], static_cast<std::int32_t>(k), t });
+        }
       }
       nodes.push_back({ b, hb, static_cast<std::int32_t>(k), 1.0 });
       for (auto i = first; i + 1 < static_cast<std::int32_t>(nodes.size()); ++i)
@@ -742,20 +758,25 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
         << extent;
     return fail(msg.str());
   }
+  SizeField boundaryField(sourcePoints, sourceSizes, options.Gradation, hMax);
   // Narrow gaps cap the sizes (see addGapSources); not with kept vertices,
   // where no edge can follow a gap.
   double unresolvedGap = HUGE_VAL;
   Vec2 unresolvedAt{ 0.0, 0.0 };
   if (!options.KeepBoundaryVertices)
   {
+    const std::size_t asked = sourcePoints.size();
     const std::string error = addGapSources(pts, segs, nLoops, in.Constraints.size(), area, depth,
-      inputSize, options.Gradation, hMax, sourcePoints, sourceSizes, unresolvedGap, unresolvedAt);
+      inputSize, boundaryField, sourcePoints, sourceSizes, unresolvedGap, unresolvedAt);
     if (!error.empty())
     {
       return fail(error);
     }
+    if (sourcePoints.size() > asked)
+    {
+      boundaryField = SizeField(sourcePoints, sourceSizes, options.Gradation, hMax);
+    }
   }
-  const SizeField boundaryField(sourcePoints, sourceSizes, options.Gradation, hMax);
   if (!(boundaryField.minSize() > 1e-9 * extent))
   {
     return fail("the smallest size is below 1e-9 of the domain's extent");
@@ -787,9 +808,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   // Split each segment so that edge lengths follow the size, interpolated
   // between the end sizes and limited by the field: n = round(integral of 1/h).
   std::vector<std::vector<std::int32_t>> chains(segs.size());
-  std::vector<double> cumulative;
-  std::vector<double> params;
-  std::vector<double> splits;
+  SegmentSplitter splitter;
   for (std::size_t k = 0; k < segs.size(); ++k)
   {
     const Segment& s = segs[k];
@@ -808,22 +827,15 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     {
       const Vec2 a = pts[s.U];
       const Vec2 b = pts[s.V];
-      const double len = dist(a, b);
-      const double ha = result.Sizes[mu];
-      const double hb = result.Sizes[mv];
-      auto sizeAt = [&](double t) {
-        return std::min(ha + (hb - ha) * t, boundaryField(a + t * (b - a)));
-      };
-      if (!splitParameters(len, sizeAt, cumulative, params, splits))
+      if (!splitter.split(a, b, result.Sizes[mu], result.Sizes[mv], boundaryField))
       {
-        return fail("the boundary would need more than ten million nodes; check the sizes");
+        return fail(TooManyBoundaryNodes);
       }
-      for (double tt : splits)
+      for (std::size_t i = 0; i < splitter.Params.size(); ++i)
       {
-        const Vec2 p = a + tt * (b - a);
         chains[k].push_back(static_cast<std::int32_t>(result.Points.size()));
-        result.Points.push_back(p);
-        result.Sizes.push_back(sizeAt(tt));
+        result.Points.push_back(a + splitter.Params[i] * (b - a));
+        result.Sizes.push_back(splitter.Sizes[i]);
         result.Markers.push_back(s.Owner);
       }
     }

@@ -5,6 +5,21 @@
 #include <algorithm>
 #include <random>
 
+namespace
+{
+// The field's definition, source by source: min(hMax, min_i h_i + (g - 1) d_i).
+double bruteForceCones(const std::vector<arm::Vec2>& points, const std::vector<double>& sizes,
+  double g, double hMax, arm::Vec2 x)
+{
+  double h = hMax;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    h = std::min(h, sizes[i] + (g - 1.0) * arm::dist(x, points[i]));
+  }
+  return h;
+}
+} // namespace
+
 TEST(SizeField, MatchesBruteForceConeField)
 {
   std::mt19937 rng(3);
@@ -24,12 +39,8 @@ TEST(SizeField, MatchesBruteForceConeField)
   for (int q = 0; q < 2000; ++q)
   {
     const arm::Vec2 x{ 1.4 * u(rng) - 0.2, 1.4 * u(rng) - 0.2 };
-    double expected = hMax;
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      expected = std::min(expected, sizes[i] + (g - 1.0) * arm::dist(x, points[i]));
-    }
-    ASSERT_DOUBLE_EQ(field(x), expected) << "at (" << x.x << ", " << x.y << ")";
+    ASSERT_DOUBLE_EQ(field(x), bruteForceCones(points, sizes, g, hMax, x))
+      << "at (" << x.x << ", " << x.y << ")";
   }
 }
 
@@ -62,11 +73,7 @@ TEST(SizeField, FloorMatchesBruteForce)
   for (int q = 0; q < 2000; ++q)
   {
     const arm::Vec2 x{ 1.4 * u(rng) - 0.2, 1.4 * u(rng) - 0.2 };
-    double cone = hMax;
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      cone = std::min(cone, sizes[i] + (g - 1.0) * arm::dist(x, points[i]));
-    }
+    const double cone = bruteForceCones(points, sizes, g, hMax, x);
     double floor = 0.0;
     for (std::size_t j = 0; j < floorPoints.size(); ++j)
     {
@@ -116,11 +123,7 @@ TEST(SizeField, GradedChainsAndCoincidentSourcesMatchBruteForce)
     // Half the points near the corner, where the chains are finest.
     const double scale = q % 2 ? 0.01 : 1.0;
     const arm::Vec2 x{ scale * u(rng), scale * u(rng) };
-    double expected = hMax;
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      expected = std::min(expected, sizes[i] + (g - 1.0) * arm::dist(x, points[i]));
-    }
+    const double expected = bruteForceCones(points, sizes, g, hMax, x);
     ASSERT_NEAR(field(x), expected, 1e-6 * expected) << "at (" << x.x << ", " << x.y << ")";
   }
   EXPECT_NEAR(field({ 0.7, 0.7 }), 1e-4, 1e-12);
