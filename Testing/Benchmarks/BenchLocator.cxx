@@ -15,6 +15,7 @@
 #include "vtkAbstractCellLocator.h"
 #include "vtkCellArray.h"
 #include "vtkCellLocator.h"
+#include "vtkCellType.h"
 #include "vtkCellTreeLocator.h"
 #include "vtkDoubleArray.h"
 #include "vtkGenericCell.h"
@@ -32,6 +33,7 @@
 
 #include <malloc.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -265,6 +267,144 @@ double queryRate(vtkAbstractCellLocator* locator, const Points& p, int threads, 
   return p.size() / s;
 }
 
+// The straightforward search, as a peer in every row: each cell in turn
+// until one holds the point, with the tightest test there is for linear
+// simplices (the exact orientation test for triangles, barycentric
+// coordinates for tetrahedra, as the segment tree's own final test) on
+// corners copied into one array, its "build". It answers an O(N) query, so
+// it is timed on queryCount() points of each set, spread evenly over the set
+// (the first ones of a probe set would all lie in the first cells it scans).
+class BruteForceSearch
+{
+public:
+  void build(vtkDataSet* ds)
+  {
+    this->Cells = ds->GetNumberOfCells();
+    this->Tets = this->Cells > 0 && ds->GetCellType(0) == VTK_TETRA;
+    const int n = this->Tets ? 4 : 3;
+    const int dim = this->Tets ? 3 : 2;
+    this->Corners.resize(static_cast<std::size_t>(this->Cells) * n * dim);
+    this->Sign.resize(this->Cells);
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < this->Cells; ++c)
+    {
+      ds->GetCellPoints(c, ids);
+      for (int k = 0; k < n; ++k)
+      {
+        double x[3];
+        ds->GetPoint(ids->GetId(k), x);
+        for (int a = 0; a < dim; ++a)
+        {
+          this->Corners[(static_cast<std::size_t>(c) * n + k) * dim + a] = x[a];
+        }
+      }
+      if (!this->Tets)
+      {
+        const double* t = &this->Corners[6 * static_cast<std::size_t>(c)];
+        this->Sign[c] = static_cast<signed char>(
+          arm::orient({ t[0], t[1] }, { t[2], t[3] }, { t[4], t[5] }));
+      }
+    }
+  }
+
+  std::size_t bytes() const { return this->Corners.size() * sizeof(double) + this->Sign.size(); }
+
+  // A query costs N cell tests, so the rate is measured on at most about 2e8
+  // cell tests' worth of points (200 at 1e6 cells).
+  std::size_t queryCount(std::size_t available) const
+  {
+    const auto budget = static_cast<std::size_t>(2e8 / std::max<vtkIdType>(this->Cells, 1));
+    return std::min(available, std::max<std::size_t>(budget, 100));
+  }
+
+  vtkIdType find(const double x[3]) const
+  {
+    return this->Tets ? this->findTet(x) : this->findTriangle(x);
+  }
+
+private:
+  vtkIdType findTriangle(const double x[3]) const
+  {
+    const arm::Vec2 p{ x[0], x[1] };
+    for (vtkIdType c = 0; c < this->Cells; ++c)
+    {
+      const double* t = &this->Corners[6 * static_cast<std::size_t>(c)];
+      const int s = this->Sign[c];
+      const arm::Vec2 a{ t[0], t[1] }, b{ t[2], t[3] }, d{ t[4], t[5] };
+      if (s != 0 && arm::orient(a, b, p) * s >= 0 && arm::orient(b, d, p) * s >= 0 &&
+        arm::orient(d, a, p) * s >= 0)
+      {
+        return c;
+      }
+    }
+    return -1;
+  }
+
+  vtkIdType findTet(const double x[3]) const
+  {
+    auto det3 = [](const double* u, const double* v, const double* w) {
+      return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+        u[2] * (v[0] * w[1] - v[1] * w[0]);
+    };
+    for (vtkIdType c = 0; c < this->Cells; ++c)
+    {
+      const double* t = &this->Corners[12 * static_cast<std::size_t>(c)];
+      double e[3][3], q[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          e[k][i] = t[3 * (k + 1) + i] - t[i];
+        }
+        q[k] = x[k] - t[k];
+      }
+      const double volume = det3(e[0], e[1], e[2]);
+      if (volume == 0.0)
+      {
+        continue;
+      }
+      const double l1 = det3(q, e[1], e[2]) / volume;
+      const double l2 = det3(e[0], q, e[2]) / volume;
+      const double l3 = det3(e[0], e[1], q) / volume;
+      constexpr double slack = -1e-12;
+      if (l1 >= slack && l2 >= slack && l3 >= slack && 1.0 - l1 - l2 - l3 >= slack)
+      {
+        return c;
+      }
+    }
+    return -1;
+  }
+
+  vtkIdType Cells = 0;
+  bool Tets = false;
+  std::vector<double> Corners;
+  std::vector<signed char> Sign;
+};
+
+double bruteForceRate(const BruteForceSearch& search, const Points& p, int threads, vtkIdType* found)
+{
+  std::atomic<vtkIdType> hits{ 0 };
+  const auto count = static_cast<vtkIdType>(search.queryCount(p.size()));
+  const auto t0 = Clock::now();
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false }, [&]() {
+    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType local = 0;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(i) * p.size() / static_cast<std::size_t>(count);
+        local += search.find(p[k].data()) >= 0;
+      }
+      hits += local;
+    });
+  });
+  const double s = seconds(t0);
+  if (found)
+  {
+    *found = hits;
+  }
+  return count / s;
+}
+
 struct Row
 {
   std::string Mesh;
@@ -287,16 +427,55 @@ struct MeshCase
 std::map<std::string, vtkSmartPointer<vtkUnstructuredGrid>> g_meshCache;
 std::map<std::string, std::map<std::string, Points>> g_queryCache;
 
+vtkUnstructuredGrid* cachedMesh(const MeshCase& mc)
+{
+  auto& mesh = g_meshCache[mc.Name];
+  if (!mesh)
+  {
+    mesh = mc.Make();
+    g_queryCache[mc.Name] = mc.Queries(mesh);
+  }
+  return mesh;
+}
+
+void runBruteForce(benchmark::State& state, const MeshCase& mc)
+{
+  for (auto _ : state)
+  {
+    vtkUnstructuredGrid* mesh = cachedMesh(mc);
+    BruteForceSearch search;
+    const auto t0 = Clock::now();
+    search.build(mesh);
+    Row row;
+    row.Build = seconds(t0);
+    row.BytesPerCell = static_cast<double>(search.bytes()) / mesh->GetNumberOfCells();
+    row.Mesh = mc.Name;
+    row.Locator = "BruteForce";
+    row.Cells = mesh->GetNumberOfCells();
+    state.SetIterationTime(row.Build);
+    for (const auto& [set, points] : g_queryCache[mc.Name])
+    {
+      for (int threads : { 1, 2 })
+      {
+        vtkIdType found = 0;
+        const double rate = bruteForceRate(search, points, threads, &found);
+        const std::string key = set + (threads == 1 ? "/1t" : "/2t");
+        row.Rate[key] = rate;
+        state.counters[key] = rate;
+        state.counters[set + "_found"] = static_cast<double>(found);
+        state.counters[set + "_asked"] = static_cast<double>(search.queryCount(points.size()));
+      }
+    }
+    state.counters["cells"] = static_cast<double>(row.Cells);
+    g_rows.push_back(row);
+  }
+}
+
 void runLocator(benchmark::State& state, const MeshCase& mc, const std::string& name)
 {
   for (auto _ : state)
   {
-    auto& mesh = g_meshCache[mc.Name];
-    if (!mesh)
-    {
-      mesh = mc.Make();
-      g_queryCache[mc.Name] = mc.Queries(mesh);
-    }
+    vtkUnstructuredGrid* mesh = cachedMesh(mc);
     auto locator = makeLocator(name);
     locator->SetDataSet(mesh);
     const std::size_t before = heapInUse();
@@ -639,7 +818,7 @@ void printSummary()
       rate("like_mesh/2t").c_str(), rate("probe_order/1t").c_str(), rate("probe_order/2t").c_str());
   }
   // Ratios of the segment tree to each peer, per mesh and query set.
-  std::printf("\n| mesh | query set | vs Static | vs CellTree | vs CellLocator |\n|---|---|---|---|---|\n");
+  std::printf("\n| mesh | query set | vs Static | vs CellTree | vs CellLocator | vs brute force |\n|---|---|---|---|---|---|\n");
   std::map<std::string, std::map<std::string, const Row*>> byMesh;
   for (const Row& r : g_rows)
   {
@@ -655,7 +834,7 @@ void printSummary()
     for (const auto& [set, rate] : ours->second->Rate)
     {
       std::printf("| %s | %s |", mesh.c_str(), set.c_str());
-      for (const char* peer : { "Static", "CellTree", "Cell" })
+      for (const char* peer : { "Static", "CellTree", "Cell", "BruteForce" })
       {
         auto it = rows.find(peer);
         if (it != rows.end() && it->second->Rate.count(set))
@@ -686,6 +865,11 @@ int main(int argc, char** argv)
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
     }
+    benchmark::RegisterBenchmark(("Locator/" + mc.Name + "/BruteForce").c_str(),
+      [&mc](benchmark::State& s) { runBruteForce(s, mc); })
+      ->Iterations(1)
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
   }
   benchmark::RegisterBenchmark("PaperCase", BM_PaperCase)->Iterations(1)->UseManualTime();
   for (const char* how : { "SegmentTreeProbe", "SegmentTreeProbe/2t", "Static", "CellTree" })
