@@ -117,7 +117,7 @@ private:
   const SizeField& Field;
   const FrontOptions& Options;
   FrontTree Tree;
-  std::vector<Face> Faces;
+  LargeArray<Face> Faces;
   // Holes not yet in the front, found by their bounding boxes.
   std::vector<const std::vector<std::array<std::int32_t, 2>>*> Holes;
   std::vector<char> HoleActive;
@@ -145,7 +145,7 @@ private:
   double LongCell = 0.0; // the grid's side: the first long face's length (0: none yet)
   std::unordered_map<std::uint64_t, std::vector<std::int32_t>> LongGrid;
   std::vector<std::int32_t> LongFaces; // long faces that meet too many cells
-  std::vector<std::uint32_t> LongSeen; // per face: the last query that met it
+  LargeArray<std::uint32_t> LongSeen; // per face: the last query that met it
   std::uint32_t LongQuery = 0;
   void fileLongFace(std::int32_t f);
   // The field at each input point (a boundary node's own size can exceed it,
@@ -155,7 +155,7 @@ private:
   void addLongFaces(const double lo[2], const double hi[2]);
   // Work list: shortest face first, failed faces pushed back with a larger key.
   using Work = std::pair<double, std::int32_t>;
-  std::priority_queue<Work, std::vector<Work>, std::greater<Work>> Queue;
+  std::priority_queue<Work, LargeArray<Work>, std::greater<Work>> Queue;
   void schedule(std::int32_t f);
   double keyOf(std::int32_t f) const;
   std::vector<std::array<std::int32_t, 3>> Triangles;

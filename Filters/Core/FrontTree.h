@@ -11,6 +11,8 @@
 // faces while the y slab holds a handful.
 #pragma once
 
+#include "LargeArray.h"
+
 #include <cstdint>
 #include <memory_resource>
 #include <set>
@@ -55,11 +57,11 @@ private:
   std::pmr::unsynchronized_pool_resource Pool;
   std::pmr::set<Key> X;
   std::pmr::set<Key> Y;
-  std::vector<double> MidX; // by face number, for the filter of the shorter slab
-  std::vector<double> MidY;
+  LargeArray<double> MidX; // by face number, for the filter of the shorter slab
+  LargeArray<double> MidY;
   // Where each face sits in X and Y (end() once erased), so erasing needs no search.
-  std::vector<std::pmr::set<Key>::iterator> AtX;
-  std::vector<std::pmr::set<Key>::iterator> AtY;
+  LargeArray<std::pmr::set<Key>::iterator> AtX;
+  LargeArray<std::pmr::set<Key>::iterator> AtY;
   std::vector<std::int32_t> SlabX; // scratch: the slabs walked so far
   std::vector<std::int32_t> SlabY;
 };
