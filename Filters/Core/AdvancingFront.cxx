@@ -155,7 +155,11 @@ private:
   void addLongFaces(const double lo[2], const double hi[2]);
   // Work list: shortest face first, failed faces pushed back with a larger key.
   using Work = std::pair<double, std::int32_t>;
-  std::priority_queue<Work, LargeArray<Work>, std::greater<Work>> Queue;
+  struct WorkQueue : std::priority_queue<Work, LargeArray<Work>, std::greater<Work>>
+  {
+    void reserve(std::size_t n) { this->c.reserve(n); }
+  };
+  WorkQueue Queue;
   void schedule(std::int32_t f);
   double keyOf(std::int32_t f) const;
   std::vector<std::array<std::int32_t, 3>> Triangles;
@@ -892,17 +896,6 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     this->InputField[v] = this->Field(this->Points[v]);
   }
   this->HoleBoxes.build(boxes.data(), static_cast<std::int32_t>(this->Holes.size()), 0.0);
-  for (const auto& e : initial)
-  {
-    if (this->Edges.count(edgeKey(e[0], e[1])) != 0)
-    {
-      std::ostringstream msg;
-      msg << "the boundary holds the edge " << e[0] << "-" << e[1] << " twice";
-      result.Error = msg.str();
-      return result;
-    }
-    this->addFace(e[0], e[1]);
-  }
   std::int64_t maxTriangles = this->Options.MaxTriangles;
   if (maxTriangles <= 0)
   {
@@ -924,6 +917,20 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   this->Tree.reserve(static_cast<std::size_t>(1.6 * atLargest));
   this->Points.reserve(this->Points.size() + static_cast<std::size_t>(0.55 * atLargest));
   this->Sizes.reserve(this->Points.capacity());
+  // Every face enters the work queue once, and its stale entries stay there
+  // until they reach the top.
+  this->Queue.reserve(static_cast<std::size_t>(1.6 * atLargest));
+  for (const auto& e : initial)
+  {
+    if (this->Edges.count(edgeKey(e[0], e[1])) != 0)
+    {
+      std::ostringstream msg;
+      msg << "the boundary holds the edge " << e[0] << "-" << e[1] << " twice";
+      result.Error = msg.str();
+      return result;
+    }
+    this->addFace(e[0], e[1]);
+  }
 
   double meshedArea = 0.0;
   std::size_t lastReport = 0;
