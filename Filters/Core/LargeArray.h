@@ -47,11 +47,10 @@ struct LargeArrayAllocator
 #if defined(__linux__)
     if (bytes >= Threshold)
     {
-      void* p = std::aligned_alloc(HugePage, rounded(bytes));
-      if (!p)
-      {
-        throw std::bad_alloc();
-      }
+      // The aligned operator new (not aligned_alloc), so that a program that
+      // replaces the global allocation functions, as the benchmarks do to
+      // count memory, sees these arrays too.
+      void* p = ::operator new(rounded(bytes), std::align_val_t(HugePage));
 #if defined(MADV_HUGEPAGE)
       madvise(p, rounded(bytes), MADV_HUGEPAGE);
 #endif
@@ -66,7 +65,7 @@ struct LargeArrayAllocator
 #if defined(__linux__)
     if (n * sizeof(T) >= Threshold)
     {
-      std::free(p);
+      ::operator delete(p, std::align_val_t(HugePage));
       return;
     }
 #endif

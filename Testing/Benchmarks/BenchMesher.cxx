@@ -43,6 +43,35 @@ void* countedAlloc(std::size_t n)
   return static_cast<char*>(p) + 16;
 }
 
+// Over-aligned blocks (the project's huge-page arrays): the size sits in a
+// header one alignment unit long, so the block handed out keeps the alignment.
+void* countedAlignedAlloc(std::size_t n, std::align_val_t align)
+{
+  const auto a = static_cast<std::size_t>(align);
+  void* p = std::aligned_alloc(a, (n + a + a - 1) / a * a);
+  if (!p)
+  {
+    throw std::bad_alloc();
+  }
+  *static_cast<std::size_t*>(p) = n;
+  const std::size_t now = g_current.fetch_add(n) + n;
+  std::size_t peak = g_peak.load();
+  while (now > peak && !g_peak.compare_exchange_weak(peak, now))
+  {
+  }
+  return static_cast<char*>(p) + a;
+}
+
+void countedAlignedFree(void* p, std::align_val_t align)
+{
+  if (p)
+  {
+    char* base = static_cast<char*>(p) - static_cast<std::size_t>(align);
+    g_current.fetch_sub(*reinterpret_cast<std::size_t*>(base));
+    std::free(base);
+  }
+}
+
 void countedFree(void* p)
 {
   if (p)
@@ -77,6 +106,30 @@ void operator delete(void* p, std::size_t) noexcept
 void operator delete[](void* p, std::size_t) noexcept
 {
   countedFree(p);
+}
+void* operator new(std::size_t n, std::align_val_t align)
+{
+  return countedAlignedAlloc(n, align);
+}
+void* operator new[](std::size_t n, std::align_val_t align)
+{
+  return countedAlignedAlloc(n, align);
+}
+void operator delete(void* p, std::align_val_t align) noexcept
+{
+  countedAlignedFree(p, align);
+}
+void operator delete[](void* p, std::align_val_t align) noexcept
+{
+  countedAlignedFree(p, align);
+}
+void operator delete(void* p, std::size_t, std::align_val_t align) noexcept
+{
+  countedAlignedFree(p, align);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t align) noexcept
+{
+  countedAlignedFree(p, align);
 }
 
 namespace
