@@ -1,86 +1,290 @@
 #include "FrontTree.h"
 
 #include <algorithm>
-#include <limits>
 
 namespace arm
 {
 
-FrontTree::FrontTree()
-  : X(&this->Pool)
-  , Y(&this->Pool)
+void FrontOrderTree::reserve(std::size_t faces)
 {
+  if (this->NodeOf.size() < faces)
+  {
+    this->NodeOf.resize(faces, -1);
+  }
+}
+
+void FrontOrderTree::update(std::int32_t n)
+{
+  Node& node = this->Nodes[n];
+  node.Height = 1 + std::max(this->heightOf(node.Left), this->heightOf(node.Right));
+}
+
+void FrontOrderTree::replaceChild(std::int32_t parent, std::int32_t from, std::int32_t to)
+{
+  if (parent < 0)
+  {
+    this->Root = to;
+  }
+  else if (this->Nodes[parent].Left == from)
+  {
+    this->Nodes[parent].Left = to;
+  }
+  else
+  {
+    this->Nodes[parent].Right = to;
+  }
+}
+
+std::int32_t FrontOrderTree::rotateLeft(std::int32_t x)
+{
+  const std::int32_t y = this->Nodes[x].Right;
+  const std::int32_t between = this->Nodes[y].Left;
+  const std::int32_t parent = this->Nodes[x].Parent;
+  this->Nodes[x].Right = between;
+  if (between >= 0)
+  {
+    this->Nodes[between].Parent = x;
+  }
+  this->Nodes[y].Parent = parent;
+  this->replaceChild(parent, x, y);
+  this->Nodes[y].Left = x;
+  this->Nodes[x].Parent = y;
+  this->update(x);
+  this->update(y);
+  return y;
+}
+
+std::int32_t FrontOrderTree::rotateRight(std::int32_t x)
+{
+  const std::int32_t y = this->Nodes[x].Left;
+  const std::int32_t between = this->Nodes[y].Right;
+  const std::int32_t parent = this->Nodes[x].Parent;
+  this->Nodes[x].Left = between;
+  if (between >= 0)
+  {
+    this->Nodes[between].Parent = x;
+  }
+  this->Nodes[y].Parent = parent;
+  this->replaceChild(parent, x, y);
+  this->Nodes[y].Right = x;
+  this->Nodes[x].Parent = y;
+  this->update(x);
+  this->update(y);
+  return y;
+}
+
+std::int32_t FrontOrderTree::rebalance(std::int32_t n)
+{
+  const std::int32_t left = this->Nodes[n].Left;
+  const std::int32_t right = this->Nodes[n].Right;
+  const int balance = this->heightOf(left) - this->heightOf(right);
+  if (balance > 1)
+  {
+    if (this->heightOf(this->Nodes[left].Left) < this->heightOf(this->Nodes[left].Right))
+    {
+      this->rotateLeft(left);
+    }
+    return this->rotateRight(n);
+  }
+  if (balance < -1)
+  {
+    if (this->heightOf(this->Nodes[right].Right) < this->heightOf(this->Nodes[right].Left))
+    {
+      this->rotateRight(right);
+    }
+    return this->rotateLeft(n);
+  }
+  this->update(n);
+  return n;
+}
+
+// Up to the root: at most the tree's height of steps, each O(1).
+void FrontOrderTree::retrace(std::int32_t n)
+{
+  while (n >= 0)
+  {
+    n = this->Nodes[this->rebalance(n)].Parent;
+  }
+}
+
+void FrontOrderTree::insert(std::int32_t face, double key, double other)
+{
+  if (static_cast<std::size_t>(face) >= this->NodeOf.size())
+  {
+    this->reserve(2 * static_cast<std::size_t>(face) + 16);
+  }
+  if (this->NodeOf[face] >= 0)
+  {
+    return; // in the tree already
+  }
+  std::int32_t n;
+  if (!this->Free.empty())
+  {
+    n = this->Free.back();
+    this->Free.pop_back();
+  }
+  else
+  {
+    n = static_cast<std::int32_t>(this->Nodes.size());
+    this->Nodes.emplace_back();
+  }
+  this->Nodes[n] = { key, other, face, -1, -1, -1, -1, -1, 1 };
+  this->NodeOf[face] = n;
+  ++this->Count;
+  if (this->Root < 0)
+  {
+    this->Root = n;
+    return;
+  }
+  // Down to a free slot, by (key, face).
+  std::int32_t parent = this->Root;
+  for (;;)
+  {
+    const Node& p = this->Nodes[parent];
+    const bool left = key < p.Key || (key == p.Key && face < p.Face);
+    const std::int32_t child = left ? p.Left : p.Right;
+    if (child < 0)
+    {
+      break;
+    }
+    parent = child;
+  }
+  Node& p = this->Nodes[parent];
+  Node& node = this->Nodes[n];
+  node.Parent = parent;
+  if (key < p.Key || (key == p.Key && face < p.Face))
+  {
+    // A new left leaf comes right before its parent in order.
+    p.Left = n;
+    node.Next = parent;
+    node.Prev = p.Prev;
+    if (p.Prev >= 0)
+    {
+      this->Nodes[p.Prev].Next = n;
+    }
+    p.Prev = n;
+  }
+  else
+  {
+    p.Right = n;
+    node.Prev = parent;
+    node.Next = p.Next;
+    if (p.Next >= 0)
+    {
+      this->Nodes[p.Next].Prev = n;
+    }
+    p.Next = n;
+  }
+  this->retrace(parent);
+}
+
+void FrontOrderTree::erase(std::int32_t face)
+{
+  if (face < 0 || static_cast<std::size_t>(face) >= this->NodeOf.size() || this->NodeOf[face] < 0)
+  {
+    return;
+  }
+  const std::int32_t n = this->NodeOf[face];
+  this->NodeOf[face] = -1;
+  // A node with two children takes its successor's face, and the successor's
+  // node (which has no left child) goes instead.
+  std::int32_t gone = n;
+  if (this->Nodes[n].Left >= 0 && this->Nodes[n].Right >= 0)
+  {
+    gone = this->Nodes[n].Next;
+    Node& keep = this->Nodes[n];
+    const Node& next = this->Nodes[gone];
+    keep.Key = next.Key;
+    keep.Other = next.Other;
+    keep.Face = next.Face;
+    this->NodeOf[next.Face] = n;
+  }
+  const Node g = this->Nodes[gone];
+  const std::int32_t child = g.Left >= 0 ? g.Left : g.Right;
+  this->replaceChild(g.Parent, gone, child);
+  if (child >= 0)
+  {
+    this->Nodes[child].Parent = g.Parent;
+  }
+  if (g.Prev >= 0)
+  {
+    this->Nodes[g.Prev].Next = g.Next;
+  }
+  if (g.Next >= 0)
+  {
+    this->Nodes[g.Next].Prev = g.Prev;
+  }
+  this->Free.push_back(gone);
+  --this->Count;
+  this->retrace(g.Parent);
+}
+
+std::int32_t FrontOrderTree::lowerBound(double key) const
+{
+  std::int32_t best = -1;
+  std::int32_t n = this->Root;
+  while (n >= 0)
+  {
+    const Node& node = this->Nodes[n];
+    if (node.Key >= key)
+    {
+      best = n;
+      n = node.Left;
+    }
+    else
+    {
+      n = node.Right;
+    }
+  }
+  return best;
 }
 
 void FrontTree::insert(std::int32_t face, double midX, double midY)
 {
-  const auto inX = this->X.emplace(midX, face);
-  const auto inY = this->Y.emplace(midY, face);
-  if (static_cast<std::size_t>(face) >= this->MidX.size())
-  {
-    this->reserve(2 * static_cast<std::size_t>(face) + 16);
-  }
-  this->MidX[face] = midX;
-  this->MidY[face] = midY;
-  this->AtX[face] = inX.first;
-  this->AtY[face] = inY.first;
+  this->X.insert(face, midX, midY);
+  this->Y.insert(face, midY, midX);
 }
 
 void FrontTree::erase(std::int32_t face)
 {
-  // By the positions kept at insertion: no search. A face not in the trees
-  // (never inserted, or erased already) is left alone.
-  if (static_cast<std::size_t>(face) >= this->AtX.size() || this->AtX[face] == this->X.end())
-  {
-    return;
-  }
-  this->X.erase(this->AtX[face]);
-  this->Y.erase(this->AtY[face]);
-  this->AtX[face] = this->X.end();
-  this->AtY[face] = this->Y.end();
+  this->X.erase(face);
+  this->Y.erase(face);
 }
 
 void FrontTree::rangeQuery(
   double x0, double x1, double y0, double y1, std::vector<std::int32_t>& out)
 {
-  out.clear();
-  constexpr auto lowest = std::numeric_limits<std::int32_t>::min();
-  auto itX = this->X.lower_bound({ x0, lowest });
-  auto itY = this->Y.lower_bound({ y0, lowest });
-  const auto endX = this->X.end();
-  const auto endY = this->Y.end();
-  // Walk both slabs one step at a time; the first to end is the shorter, and
-  // what was gathered of it is then the whole slab.
+  std::int32_t ix = this->X.lowerBound(x0);
+  std::int32_t iy = this->Y.lowerBound(y0);
+  // Walk both slabs one step at a time, keeping the faces whose other
+  // coordinate is in range; the first slab to end is the shorter, and what was
+  // kept of it is the answer.
   this->SlabX.clear();
   this->SlabY.clear();
   for (;;)
   {
-    if (itX == endX || itX->first > x1)
+    if (ix < 0 || this->X.node(ix).Key > x1)
     {
-      for (std::int32_t f : this->SlabX)
-      {
-        if (this->MidY[f] >= y0 && this->MidY[f] <= y1)
-        {
-          out.push_back(f);
-        }
-      }
+      out.swap(this->SlabX);
       break;
     }
-    if (itY == endY || itY->first > y1)
+    if (iy < 0 || this->Y.node(iy).Key > y1)
     {
-      for (std::int32_t f : this->SlabY)
-      {
-        if (this->MidX[f] >= x0 && this->MidX[f] <= x1)
-        {
-          out.push_back(f);
-        }
-      }
+      out.swap(this->SlabY);
       break;
     }
-    this->SlabX.push_back(itX->second);
-    this->SlabY.push_back(itY->second);
-    ++itX;
-    ++itY;
+    const FrontOrderTree::Node& nx = this->X.node(ix);
+    if (nx.Other >= y0 && nx.Other <= y1)
+    {
+      this->SlabX.push_back(nx.Face);
+    }
+    ix = nx.Next;
+    const FrontOrderTree::Node& ny = this->Y.node(iy);
+    if (ny.Other >= x0 && ny.Other <= x1)
+    {
+      this->SlabY.push_back(ny.Face);
+    }
+    iy = ny.Next;
   }
   std::sort(out.begin(), out.end());
 }

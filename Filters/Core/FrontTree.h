@@ -9,26 +9,73 @@
 // cost is twice the shorter slab instead of both slabs plus two sorts: on a
 // square the x slab through a vertical stretch of front holds hundreds of
 // faces while the y slab holds a handful.
+//
+// Each tree is an AVL tree (heights of sibling subtrees differ by at most one,
+// so the depth stays below 1.44 log2 n) laid out in one array with 32-bit
+// links, and threaded: every node also links to its in-order successor, so a
+// slab is walked one load a step. Each node keeps the face's other coordinate
+// too, so filtering the shorter slab reads no other array. (The trees were
+// std::set before; walking its nodes, one library call a step, took a fifth of
+// the run on a square with 3,600 holes.)
 #pragma once
 
 #include "LargeArray.h"
 
+#include <algorithm>
 #include <cstdint>
-#include <memory_resource>
-#include <set>
-#include <utility>
 #include <vector>
 
 namespace arm
 {
 
+// One of the two trees: faces ordered by (key, face number).
+class FrontOrderTree
+{
+public:
+  struct Node
+  {
+    double Key;
+    double Other; // the face's mid-point on the other axis
+    std::int32_t Face;
+    std::int32_t Left;
+    std::int32_t Right;
+    std::int32_t Parent;
+    std::int32_t Next; // in-order successor, -1 after the last
+    std::int32_t Prev;
+    std::int32_t Height; // of the subtree; a leaf has 1
+  };
+
+  void insert(std::int32_t face, double key, double other);
+  /// Removes a face; nothing if it is not in the tree.
+  void erase(std::int32_t face);
+  /// The first node whose key is at least `key`, or -1.
+  std::int32_t lowerBound(double key) const;
+  const Node& node(std::int32_t n) const { return this->Nodes[n]; }
+  std::size_t size() const { return this->Count; }
+  /// The height of the whole tree (0 when empty).
+  int height() const { return this->heightOf(this->Root); }
+  void reserve(std::size_t faces);
+
+private:
+  int heightOf(std::int32_t n) const { return n < 0 ? 0 : this->Nodes[n].Height; }
+  void update(std::int32_t n);
+  void replaceChild(std::int32_t parent, std::int32_t from, std::int32_t to);
+  std::int32_t rotateLeft(std::int32_t x);
+  std::int32_t rotateRight(std::int32_t x);
+  // Restores the AVL condition at n, returning the subtree's new root.
+  std::int32_t rebalance(std::int32_t n);
+  void retrace(std::int32_t n);
+
+  LargeArray<Node> Nodes;
+  std::vector<std::int32_t> Free;    // nodes to reuse
+  LargeArray<std::int32_t> NodeOf;   // face -> node, -1 when not in the tree
+  std::int32_t Root = -1;
+  std::size_t Count = 0;
+};
+
 class FrontTree
 {
 public:
-  FrontTree();
-  FrontTree(const FrontTree&) = delete;
-  FrontTree& operator=(const FrontTree&) = delete;
-
   void insert(std::int32_t face, double midX, double midY);
   /// Removes a face (nothing if it is not in the trees).
   void erase(std::int32_t face);
@@ -37,32 +84,19 @@ public:
   void rangeQuery(double x0, double x1, double y0, double y1, std::vector<std::int32_t>& out);
 
   std::size_t size() const { return this->X.size(); }
+  /// The larger of the two trees' heights.
+  int height() const { return std::max(this->X.height(), this->Y.height()); }
   /// Room for faces numbered below `faces` without regrowing.
   void reserve(std::size_t faces)
   {
-    if (this->MidX.size() < faces)
-    {
-      this->MidX.resize(faces);
-      this->MidY.resize(faces);
-      this->AtX.resize(faces, this->X.end());
-      this->AtY.resize(faces, this->Y.end());
-    }
+    this->X.reserve(faces);
+    this->Y.reserve(faces);
   }
 
 private:
-  // Ties on a coordinate are broken by face number so every key is unique.
-  using Key = std::pair<double, std::int32_t>;
-  // The trees' nodes come from a pool: the front inserts and erases millions of
-  // nodes of one size, and a pool keeps that off the general allocator.
-  std::pmr::unsynchronized_pool_resource Pool;
-  std::pmr::set<Key> X;
-  std::pmr::set<Key> Y;
-  LargeArray<double> MidX; // by face number, for the filter of the shorter slab
-  LargeArray<double> MidY;
-  // Where each face sits in X and Y (end() once erased), so erasing needs no search.
-  LargeArray<std::pmr::set<Key>::iterator> AtX;
-  LargeArray<std::pmr::set<Key>::iterator> AtY;
-  std::vector<std::int32_t> SlabX; // scratch: the slabs walked so far
+  FrontOrderTree X;
+  FrontOrderTree Y;
+  std::vector<std::int32_t> SlabX; // scratch: the filtered slabs walked so far
   std::vector<std::int32_t> SlabY;
 };
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -55,4 +56,46 @@ TEST(FrontTree, RangeQueryMatchesBruteForceUnderInsertAndErase)
   }
   const auto live = std::count_if(items.begin(), items.end(), [](const Item& i) { return i.Live; });
   EXPECT_EQ(tree.size(), static_cast<std::size_t>(live));
+}
+
+// Faces inserted in sorted order, the worst case for a tree that does not
+// rebalance (it would become a list as deep as the front), then half erased:
+// both trees stay within the AVL bound of 1.44 log2(n + 2), and queries still
+// match a brute force.
+TEST(FrontTree, StaysBalancedUnderSortedInsertsAndErases)
+{
+  arm::FrontTree tree;
+  const int n = 100000;
+  for (int f = 0; f < n; ++f)
+  {
+    tree.insert(f, f * 1e-5, 1.0 - f * 1e-5);
+  }
+  auto bound = [](std::size_t count) { return 1.4405 * std::log2(static_cast<double>(count) + 2.0); };
+  EXPECT_LE(tree.height(), bound(tree.size()));
+  EXPECT_GE(tree.height(), std::log2(static_cast<double>(n)));
+  for (int f = 0; f < n; f += 2)
+  {
+    tree.erase(f);
+  }
+  EXPECT_EQ(tree.size(), static_cast<std::size_t>(n / 2));
+  EXPECT_LE(tree.height(), bound(tree.size()));
+  std::vector<std::int32_t> answer;
+  tree.rangeQuery(0.1, 0.2, 0.0, 1.0, answer);
+  std::vector<std::int32_t> expected;
+  for (int f = 1; f < n; f += 2)
+  {
+    if (f * 1e-5 >= 0.1 && f * 1e-5 <= 0.2)
+    {
+      expected.push_back(f);
+    }
+  }
+  EXPECT_EQ(answer, expected);
+  for (int f = 1; f < n; f += 2)
+  {
+    tree.erase(f);
+  }
+  EXPECT_EQ(tree.size(), 0u);
+  EXPECT_EQ(tree.height(), 0);
+  tree.rangeQuery(0.0, 1.0, 0.0, 1.0, answer);
+  EXPECT_TRUE(answer.empty());
 }
