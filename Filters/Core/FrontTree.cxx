@@ -98,12 +98,20 @@ std::int32_t FrontOrderTree::rebalance(std::int32_t n)
   return n;
 }
 
-// Up to the root: at most the tree's height of steps, each O(1).
+// Upward from n, at most the tree's height of steps, each O(1), until a
+// subtree's height comes out as it was: its ancestors' heights and balances
+// then are as they were too.
 void FrontOrderTree::retrace(std::int32_t n)
 {
   while (n >= 0)
   {
-    n = this->Nodes[this->rebalance(n)].Parent;
+    const int before = this->Nodes[n].Height;
+    const std::int32_t top = this->rebalance(n);
+    if (this->Nodes[top].Height == before)
+    {
+      return;
+    }
+    n = this->Nodes[top].Parent;
   }
 }
 
