@@ -48,12 +48,15 @@ public:
   }
 
   FrontResult run(const std::vector<std::array<std::int32_t, 2>>& initial, double domainArea,
-    const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes);
+    const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes,
+    const std::vector<std::array<std::int32_t, 3>>& corners);
 
 private:
   std::int32_t addFace(std::int32_t a, std::int32_t b);
   void removeFace(std::int32_t f);
   bool tryFace(std::int32_t f);
+  bool fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previous);
+  void gatherRange(const double lo[2], const double hi[2]);
   Vec2 spreadIdealPoint(const Face& face, double len, Vec2 ideal, double side) const;
   void activateHoles(const double lo[2], const double hi[2]);
   bool closeSmallLoop(std::int32_t f, double h, double minimumAngle);
@@ -710,6 +713,61 @@ Vec2 Front::spreadIdealPoint(const Face& face, double len, Vec2 ideal, double si
   return ideal + (offset > 0.0 ? shift : -shift) * along;
 }
 
+// The faces (Range) and their points (RangePoints) that a new triangle
+// inside [lo, hi] must be checked against; holes there join the front first.
+void Front::gatherRange(const double lo[2], const double hi[2])
+{
+  this->activateHoles(lo, hi);
+  this->Tree.rangeQuery(lo[0], hi[0], lo[1], hi[1], this->Range);
+  if (this->LongCell > 0.0)
+  {
+    this->addLongFaces(lo, hi);
+  }
+  this->RangePoints.clear();
+  for (std::int32_t g : this->Range)
+  {
+    this->RangePoints.push_back(this->Faces[g].A);
+    this->RangePoints.push_back(this->Faces[g].B);
+  }
+  std::sort(this->RangePoints.begin(), this->RangePoints.end());
+  this->RangePoints.erase(
+    std::unique(this->RangePoints.begin(), this->RangePoints.end()), this->RangePoints.end());
+}
+
+// A sharp input corner: the triangle of its apex and the first nodes on its
+// two sides, when it is valid (the faces are there, it crosses no face and
+// holds no front point). The front itself would take such a triangle only
+// after failing the faces several times, and meanwhile it put points into
+// the corner (a 10 degree corner came out as two triangles of 5 degrees).
+bool Front::fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previous)
+{
+  const auto it = this->Edges.find(edgeKey(apex, next));
+  if (it == this->Edges.end() || this->Edges.count(edgeKey(previous, apex)) == 0)
+  {
+    return false;
+  }
+  const std::int32_t f = it->second;
+  const Vec2 a = this->Points[apex];
+  const Vec2 b = this->Points[next];
+  const Vec2 c = this->Points[previous];
+  const Vec2 centre = (1.0 / 3.0) * (a + b + c);
+  // As in tryFace: the range reaches over half the longest face nearby.
+  const double reach = std::max({ dist(a, b), dist(b, c), dist(c, a), this->Field(centre) });
+  const double halfWidth = this->Options.RangeFactor * reach;
+  const double lo[2] = { centre.x - halfWidth, centre.y - halfWidth };
+  const double hi[2] = { centre.x + halfWidth, centre.y + halfWidth };
+  this->gatherRange(lo, hi);
+  if (!this->triangleIsValid(apex, next, previous, c, 0.0))
+  {
+    return false;
+  }
+  this->Triangles.push_back({ apex, next, previous });
+  this->removeFace(f);
+  this->closeOrAdd(apex, previous);
+  this->closeOrAdd(previous, next);
+  return true;
+}
+
 bool Front::tryFace(std::int32_t f)
 {
   const Face face = this->Faces[f];
@@ -744,22 +802,7 @@ bool Front::tryFace(std::int32_t f)
 
   const double rangeLo[2] = { ideal.x - halfWidth, ideal.y - halfWidth };
   const double rangeHi[2] = { ideal.x + halfWidth, ideal.y + halfWidth };
-  this->activateHoles(rangeLo, rangeHi);
-  this->Tree.rangeQuery(rangeLo[0], rangeHi[0], rangeLo[1], rangeHi[1], this->Range);
-  if (this->LongCell > 0.0)
-  {
-    this->addLongFaces(rangeLo, rangeHi);
-  }
-
-  this->RangePoints.clear();
-  for (std::int32_t g : this->Range)
-  {
-    this->RangePoints.push_back(this->Faces[g].A);
-    this->RangePoints.push_back(this->Faces[g].B);
-  }
-  std::sort(this->RangePoints.begin(), this->RangePoints.end());
-  this->RangePoints.erase(
-    std::unique(this->RangePoints.begin(), this->RangePoints.end()), this->RangePoints.end());
+  this->gatherRange(rangeLo, rangeHi);
 
   if (level == 0 && !this->Field.uniform() && len < this->Options.SpreadRatio * side)
   {
@@ -864,7 +907,8 @@ bool Front::tryFace(std::int32_t f)
 }
 
 FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, double domainArea,
-  const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes)
+  const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes,
+  const std::vector<std::array<std::int32_t, 3>>& corners)
 {
   FrontResult result;
   std::vector<double> boxes;
@@ -930,6 +974,10 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       return result;
     }
     this->addFace(e[0], e[1]);
+  }
+  for (const auto& c : corners)
+  {
+    this->fillCorner(c[0], c[1], c[2]);
   }
 
   double meshedArea = 0.0;
@@ -1067,10 +1115,11 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
 
 FrontResult advanceFront(std::vector<Vec2> points, std::vector<double> sizes,
   const std::vector<std::array<std::int32_t, 2>>& faces, const SizeField& field, double domainArea,
-  const FrontOptions& options, const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes)
+  const FrontOptions& options, const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes,
+  const std::vector<std::array<std::int32_t, 3>>& corners)
 {
   Front front(std::move(points), std::move(sizes), field, options);
-  return front.run(faces, domainArea, holes);
+  return front.run(faces, domainArea, holes, corners);
 }
 
 } // namespace arm

@@ -73,9 +73,13 @@ struct FrontResult
 /// left, as `faces`) inside that region that join the front only when a range
 /// query first reaches their bounding box, so a domain with many holes keeps a
 /// short front (the range queries cost as much as the front faces in a slab).
+/// `corners` (apex, next, previous node) are sharp corners between the faces
+/// previous -> apex -> next: each gets the triangle of those three nodes before
+/// the front moves, where that triangle is valid.
 FrontResult advanceFront(std::vector<Vec2> points, std::vector<double> sizes,
   const std::vector<std::array<std::int32_t, 2>>& faces, const SizeField& field,
   double domainArea, const FrontOptions& options,
-  const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes = {});
+  const std::vector<std::vector<std::array<std::int32_t, 2>>>& holes = {},
+  const std::vector<std::array<std::int32_t, 3>>& corners = {});
 
 } // namespace arm

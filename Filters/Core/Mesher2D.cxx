@@ -28,6 +28,11 @@ constexpr double GapShrink = 0.8;
 constexpr double MinGapFraction = 1e-2;
 constexpr double SameFeatureArc = 3.0;
 constexpr int GapRounds = 6;
+// A loop corner sharper than this inside the domain is guarded (see
+// guardSharpCorners): below it, points on the corner's two sides are farther
+// apart along the boundary than SameFeatureArc times their distance, so the
+// gap pass sees the sides as facing each other.
+const double SharpCorner = 2.0 * std::atan(1.0 / SameFeatureArc); // 36.87 degrees
 
 struct Segment
 {
@@ -35,6 +40,10 @@ struct Segment
   std::int32_t V;
   std::int32_t Owner; // loop index, or loop count + constraint index
   bool Keep = false;  // never split
+  // Stretches next to U and V left whole, each ending at one node: the guards
+  // of a sharp corner (see guardSharpCorners).
+  double GuardU = 0.0;
+  double GuardV = 0.0;
 };
 
 std::string where(Vec2 p)
@@ -217,6 +226,50 @@ public:
     return true;
   }
 
+  /// As split, for segment sg from a to b: a guard at either end is left
+  /// whole, with one node where it ends, and the rest is split.
+  bool split(const Segment& sg, Vec2 a, Vec2 b, double ha, double hb, const SizeField& field)
+  {
+    if (sg.GuardU <= 0.0 && sg.GuardV <= 0.0)
+    {
+      return this->split(a, b, ha, hb, field);
+    }
+    const double len = dist(a, b);
+    const double t0 = sg.GuardU / len;
+    const double t1 = 1.0 - sg.GuardV / len;
+    auto sizeAt = [&](double t) { return std::min(ha + (hb - ha) * t, field(a + t * (b - a))); };
+    const double h0 = sizeAt(t0);
+    const double h1 = sizeAt(t1);
+    std::vector<double> params;
+    std::vector<double> sizes;
+    if (t0 > 0.0)
+    {
+      params.push_back(t0);
+      sizes.push_back(h0);
+    }
+    if (t1 - t0 > 1e-9)
+    {
+      const Vec2 a0 = a + t0 * (b - a);
+      if (!this->split(a0, a + t1 * (b - a), h0, h1, field))
+      {
+        return false;
+      }
+      for (std::size_t i = 0; i < this->Params.size(); ++i)
+      {
+        params.push_back(t0 + this->Params[i] * (t1 - t0));
+        sizes.push_back(this->Sizes[i]);
+      }
+      if (t1 < 1.0)
+      {
+        params.push_back(t1);
+        sizes.push_back(h1);
+      }
+    }
+    this->Params = std::move(params);
+    this->Sizes = std::move(sizes);
+    return true;
+  }
+
   std::vector<double> Params;
   std::vector<double> Sizes;
 
@@ -224,6 +277,75 @@ private:
   std::vector<double> Cumulative; // integral of 1/h up to each step
   std::vector<double> Steps;      // the steps' parameters
 };
+
+// A loop corner sharper than SharpCorner inside the domain is a gap that
+// narrows to nothing: its two sides face each other across the domain. Sized
+// to its width all the way, the sides would be split ever finer toward the
+// corner (and the field's cones, reaching back from the first sources, made
+// sides of a 5 degree wedge split finer than their width near the corner:
+// triangles of 13 degrees). So each side keeps its first stretch whole, a
+// guard as long as the corner's size (at most half the side), ending at one
+// node: one triangle, with the corner's angle, fills the corner, and from the
+// guards on the gap pass sizes the sides to the width between them.
+struct SharpCornerAt
+{
+  std::size_t Before; // the segments that end and start at the corner
+  std::size_t After;
+  bool DomainLeft;    // the domain lies left of Before -> After
+};
+
+std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
+  std::vector<Segment>& segs, std::int32_t nLoops, const std::vector<double>& area,
+  const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize)
+{
+  std::vector<SharpCornerAt> corners;
+  // Each loop's segments are consecutive in segs, in loop order.
+  std::size_t first = 0;
+  while (first < segs.size() && segs[first].Owner < nLoops)
+  {
+    const std::int32_t owner = segs[first].Owner;
+    std::size_t end = first;
+    while (end < segs.size() && segs[end].Owner == owner)
+    {
+      ++end;
+    }
+    const bool domainLeft = (area[owner] > 0.0) == (depth[owner] % 2 == 0);
+    for (std::size_t k = first; k < end; ++k)
+    {
+      const std::size_t beforeIndex = k == first ? end - 1 : k - 1;
+      Segment& before = segs[beforeIndex];
+      Segment& after = segs[k];
+      if (before.Keep || after.Keep)
+      {
+        continue;
+      }
+      const Vec2 c = pts[after.U];
+      Vec2 a = pts[before.U];
+      Vec2 b = pts[after.V];
+      if (!domainLeft)
+      {
+        std::swap(a, b);
+      }
+      // The domain's angle at c: from c -> b counter-clockwise to c -> a.
+      double angle = std::atan2(cross(b - c, a - c), dot(b - c, a - c));
+      if (angle < 0.0)
+      {
+        angle += 2.0 * M_PI;
+      }
+      if (!(angle < SharpCorner))
+      {
+        continue;
+      }
+      const double guard = std::min(
+        { inputSize(after.U), 0.5 * dist(c, pts[before.U]), 0.5 * dist(c, pts[after.V]) });
+      before.GuardV = guard;
+      after.GuardU = guard;
+      corners.push_back({ beforeIndex, k, domainLeft });
+    }
+    first = end;
+  }
+  return corners;
+}
 
 // Narrow gaps: where two boundaries, or two parts of one far apart along it,
 // face each other closer than the sizes there, the gap's width caps the size,
@@ -306,6 +428,12 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
     return segs[k].U == segs[m].U || segs[k].U == segs[m].V || segs[k].V == segs[m].U ||
       segs[k].V == segs[m].V;
   };
+  auto sharedVertex = [&](std::size_t k, std::size_t m) {
+    return (segs[k].U == segs[m].U || segs[k].U == segs[m].V) ? segs[k].U : segs[k].V;
+  };
+  auto guardedAt = [&](std::size_t k, std::int32_t v) {
+    return v == segs[k].U ? segs[k].GuardU > 0.0 : segs[k].GuardV > 0.0;
+  };
   struct Node
   {
     Vec2 P;
@@ -340,7 +468,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
       nodes.push_back({ a, ha, static_cast<std::int32_t>(k), 0.0 });
       if (!sg.Keep)
       {
-        if (!splitter.split(a, b, ha, hb, roundField))
+        if (!splitter.split(sg, a, b, ha, hb, roundField))
         {
           return TooManyBoundaryNodes;
         }
@@ -391,14 +519,24 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
       const double hi[2] = { n.P.x + n.H, n.P.y + n.H };
       tree.queryBox(lo, hi, [&](std::int32_t e) {
         const auto m = static_cast<std::size_t>(nodes[edges[e][0]].Seg);
-        if (m == k || shareVertex(k, m))
+        if (m == k)
         {
-          return; // the same input edge, or one meeting it at a corner
+          return; // the same input edge
         }
         const Vec2 a = nodes[edges[e][0]].P;
         const Vec2 b = nodes[edges[e][1]].P;
         const double along = std::clamp(dot(n.P - a, b - a) / dot(b - a, b - a), 0.0, 1.0);
         const Vec2 q = a + along * (b - a);
+        if (shareVertex(k, m))
+        {
+          // Edges meeting at a corner face each other only at a guarded
+          // sharp corner, and not at the corner itself.
+          const std::int32_t v = sharedVertex(k, m);
+          if (!guardedAt(k, v) || !guardedAt(m, v) || !(dist(q, pts[v]) > 0.0))
+          {
+            return;
+          }
+        }
         const double d = dist(n.P, q);
         if (!(d < gap))
         {
@@ -763,8 +901,10 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   // where no edge can follow a gap.
   double unresolvedGap = HUGE_VAL;
   Vec2 unresolvedAt{ 0.0, 0.0 };
+  std::vector<SharpCornerAt> sharpCorners;
   if (!options.KeepBoundaryVertices)
   {
+    sharpCorners = guardSharpCorners(pts, segs, nLoops, area, depth, inputSize);
     const std::size_t asked = sourcePoints.size();
     const std::string error = addGapSources(pts, segs, nLoops, in.Constraints.size(), area, depth,
       inputSize, boundaryField, sourcePoints, sourceSizes, unresolvedGap, unresolvedAt);
@@ -827,7 +967,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     {
       const Vec2 a = pts[s.U];
       const Vec2 b = pts[s.V];
-      if (!splitter.split(a, b, result.Sizes[mu], result.Sizes[mv], boundaryField))
+      if (!splitter.split(s, a, b, result.Sizes[mu], result.Sizes[mv], boundaryField))
       {
         return fail(TooManyBoundaryNodes);
       }
@@ -979,8 +1119,24 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   };
   FrontOptions frontOptions = options.Front;
   frontOptions.Progress = progressPart(0.0, frontShare);
+  // Sharp corners (apex, next, previous) in the front's order: domain on the left.
+  std::vector<std::array<std::int32_t, 3>> corners;
+  for (const SharpCornerAt& c : sharpCorners)
+  {
+    const auto& before = chains[c.Before];
+    const auto& after = chains[c.After];
+    if (before.size() < 3 || after.size() < 3)
+    {
+      continue; // no guard node on a side
+    }
+    const std::int32_t apex = after.front();
+    const std::int32_t onBefore = before[before.size() - 2];
+    const std::int32_t onAfter = after[1];
+    corners.push_back(c.DomainLeft ? std::array<std::int32_t, 3>{ apex, onAfter, onBefore }
+                                   : std::array<std::int32_t, 3>{ apex, onBefore, onAfter });
+  }
   FrontResult front = advanceFront(std::move(result.Points), std::move(result.Sizes), frontFaces,
-    field, domainArea, frontOptions, holeFaces);
+    field, domainArea, frontOptions, holeFaces, corners);
   if (!front.Ok)
   {
     return fail(front.Error);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using armtest::circleLoop;
@@ -163,6 +164,28 @@ Shape channel(double w)
 TEST(Mesher, NarrowChannelIsMeshedAcrossItsWidth)
 {
   expectGoodMesh(channel(0.005), withSize(0.1));
+}
+
+// Wedges of 10, 5 and 2 degrees, 1 long, at size 0.05: the corner's sides
+// face each other across the domain, so from a guard next to the corner on
+// the sides are sized to the width between them, and one triangle fills the
+// corner. Before, the sides kept the size asked until the width was far below
+// it (24.8 degrees next to the 10 degree corner, 15.4 next to the 5 degree
+// one) and the 2 degree wedge failed the angle bar by 24 degrees.
+TEST(Mesher, SharpWedgesMeetTheAngleBars)
+{
+  for (const double degrees : { 10.0, 5.0, 2.0 })
+  {
+    const double t = std::tan(0.5 * degrees * M_PI / 180.0);
+    Shape s;
+    s.Loops = { { { 0, 0 }, { 1, -t }, { 1.5, -t }, { 1.5, t }, { 1, t } } };
+    const armtest::Report r = armtest::meshAndCheck(s, withSize(0.05));
+    ASSERT_EQ(r.Validity, "") << degrees << " degrees";
+    std::printf("  %g degrees: %zu triangles, min angle %.2f, mean quality %.4f\n", degrees,
+      r.Triangles, r.Quality.MinAngle, r.Quality.MeanQuality);
+    EXPECT_LE(r.AngleShortfall, 0.0) << degrees << " degrees";
+    EXPECT_GE(r.Quality.MeanQuality, 0.90) << degrees << " degrees";
+  }
 }
 
 // A channel 200 times narrower than the size is left to the front (resolving
