@@ -124,6 +124,7 @@ private:
   // Holes not yet in the front, found by their bounding boxes.
   std::vector<const std::vector<std::array<std::int32_t, 2>>*> Holes;
   std::vector<char> HoleActive;
+  std::vector<std::vector<std::array<std::int32_t, 3>>> HoleCorners; // filled as a hole joins
   SegmentTree<2> HoleBoxes;
   std::size_t InactiveHoles = 0;
   std::vector<std::int32_t> Reached;
@@ -659,6 +660,7 @@ void Front::activateHoles(const double lo[2], const double hi[2])
   }
   this->Reached.clear();
   this->HoleBoxes.queryBox(lo, hi, [this](std::int32_t g) { this->Reached.push_back(g); });
+  std::vector<std::array<std::int32_t, 3>> corners;
   for (std::int32_t g : this->Reached)
   {
     if (this->HoleActive[g])
@@ -671,6 +673,13 @@ void Front::activateHoles(const double lo[2], const double hi[2])
     {
       this->addFace(e[0], e[1]);
     }
+    corners.insert(corners.end(), this->HoleCorners[g].begin(), this->HoleCorners[g].end());
+  }
+  // After the loop: filling a corner gathers a range, which may reach more
+  // holes and so reuses Reached.
+  for (const auto& c : corners)
+  {
+    this->fillCorner(c[0], c[1], c[2]);
   }
 }
 
@@ -975,9 +984,35 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     }
     this->addFace(e[0], e[1]);
   }
-  for (const auto& c : corners)
+  // Sharp corners: those of holes are filled when their hole joins the front.
   {
-    this->fillCorner(c[0], c[1], c[2]);
+    std::unordered_map<std::uint64_t, std::size_t> holeOf;
+    for (std::size_t g = 0; g < this->Holes.size(); ++g)
+    {
+      for (const auto& e : *this->Holes[g])
+      {
+        holeOf.emplace(edgeKey(e[0], e[1]), g);
+      }
+    }
+    this->HoleCorners.assign(this->Holes.size(), {});
+    std::vector<std::array<std::int32_t, 3>> now;
+    for (const auto& c : corners)
+    {
+      const auto it = holeOf.find(edgeKey(c[0], c[1]));
+      if (it != holeOf.end())
+      {
+        this->HoleCorners[it->second].push_back(c);
+      }
+      else
+      {
+        now.push_back(c);
+      }
+    }
+    // Only now, when every hole knows its corners: a corner's range may reach holes.
+    for (const auto& c : now)
+    {
+      this->fillCorner(c[0], c[1], c[2]);
+    }
   }
 
   double meshedArea = 0.0;

@@ -188,6 +188,24 @@ TEST(Mesher, SharpWedgesMeetTheAngleBars)
   }
 }
 
+// The same for a hole's corner: a notch of 5 degrees cut into a square hole,
+// so the domain reaches into the hole as a sharp wedge. A hole joins the front
+// only when the front reaches it, and its corner is filled then (before, the
+// front cut this corner in two triangles of half its angle, 2.5 degrees).
+TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
+{
+  const double t = 0.3 * std::tan(0.5 * 5.0 * M_PI / 180.0);
+  std::vector<arm::Vec2> hole = { { 0.3, 0.3 }, { 0.7, 0.3 }, { 0.7, 0.7 }, { 0.5 + t, 0.7 },
+    { 0.5, 0.4 }, { 0.5 - t, 0.7 }, { 0.3, 0.7 } };
+  std::reverse(hole.begin(), hole.end());
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false), hole };
+  const armtest::Report r = armtest::meshAndCheck(s, withSize(0.05));
+  ASSERT_EQ(r.Validity, "");
+  EXPECT_LT(r.AngleShortfall, -1.0) << "min angle " << r.Quality.MinAngle;
+  EXPECT_GE(r.Quality.MeanQuality, 0.90);
+}
+
 // A channel 200 times narrower than the size is left to the front (resolving
 // it would take 200 times as many boundary nodes as asked there): the mesh is
 // valid, and the warning names the gap.
