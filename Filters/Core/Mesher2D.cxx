@@ -278,6 +278,13 @@ private:
   std::vector<double> Steps;      // the steps' parameters
 };
 
+struct SharpCornerAt
+{
+  std::size_t Before; // the segments that end and start at the corner
+  std::size_t After;
+  bool DomainLeft;    // the domain lies left of Before -> After
+};
+
 // A loop corner sharper than SharpCorner inside the domain is a gap that
 // narrows to nothing: its two sides face each other across the domain. Sized
 // to its width all the way, the sides would be split ever finer toward the
@@ -286,14 +293,8 @@ private:
 // triangles of 13 degrees). So each side keeps its first stretch whole, a
 // guard as long as the corner's size (at most half the side), ending at one
 // node: one triangle, with the corner's angle, fills the corner, and from the
-// guards on the gap pass sizes the sides to the width between them.
-struct SharpCornerAt
-{
-  std::size_t Before; // the segments that end and start at the corner
-  std::size_t After;
-  bool DomainLeft;    // the domain lies left of Before -> After
-};
-
+// guards on the gap pass sizes the sides to the width between them. Returns
+// the corners guarded.
 std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
   std::vector<Segment>& segs, std::int32_t nLoops, const std::vector<double>& area,
   const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize)
