@@ -987,7 +987,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   // Sharp corners: those of holes are filled when their hole joins the front.
   {
     std::unordered_map<std::uint64_t, std::size_t> holeOf;
-    for (std::size_t g = 0; g < this->Holes.size(); ++g)
+    for (std::size_t g = 0; g < this->Holes.size() && !corners.empty(); ++g)
     {
       for (const auto& e : *this->Holes[g])
       {
