@@ -1,4 +1,6 @@
-// An allocator for the large flat arrays of the static search structures.
+// An allocator for large flat arrays: the static search structures' and the
+// advancing front's per-face arrays (page faults were 8% of a 1e6-triangle
+// run with plain vectors).
 //
 // A segment tree over a million cells is about 100 MB read at random: with
 // 4 KB pages nearly every query step also misses the TLB, and building it
