@@ -142,25 +142,92 @@ void FrontOrderTree::insert(std::int32_t face, double key, double other)
   if (this->Root < 0)
   {
     this->Root = n;
+    this->LastInserted = n;
     return;
   }
-  // Down to a free slot, by (key, face).
-  std::int32_t parent = this->Root;
-  for (;;)
+  std::int32_t parent = -1;
+  bool asLeft = false;
+  // New faces come next to the last one: walk the thread from it a few steps
+  // to the in-order neighbours, then attach below one of them.
+  std::int32_t h = this->LastInserted;
+  if (h >= 0 && h != n && this->NodeOf[this->Nodes[h].Face] == h)
   {
-    const Node& p = this->Nodes[parent];
-    const bool left = key < p.Key || (key == p.Key && face < p.Face);
-    const std::int32_t child = left ? p.Left : p.Right;
-    if (child < 0)
+    std::int32_t pred = -1; // last node before (key, face)
+    std::int32_t succ = -1; // first node after
+    if (this->before(key, face, h))
     {
-      break;
+      succ = h;
+      for (int step = 0; step < 8 && succ >= 0; ++step)
+      {
+        const std::int32_t p = this->Nodes[succ].Prev;
+        if (p < 0 || !this->before(key, face, p))
+        {
+          pred = p;
+          break;
+        }
+        succ = p;
+      }
+      if (succ >= 0 && (pred >= 0 || this->Nodes[succ].Prev < 0))
+      {
+        parent = -2; // found
+      }
     }
-    parent = child;
+    else
+    {
+      pred = h;
+      for (int step = 0; step < 8 && pred >= 0; ++step)
+      {
+        const std::int32_t q = this->Nodes[pred].Next;
+        if (q < 0 || this->before(key, face, q))
+        {
+          succ = q;
+          break;
+        }
+        pred = q;
+      }
+      if (pred >= 0 && (succ >= 0 || this->Nodes[pred].Next < 0))
+      {
+        parent = -2;
+      }
+    }
+    if (parent == -2)
+    {
+      // Between pred and succ: the right child of pred if it has none, else
+      // the left child of succ (the leftmost of pred's right subtree).
+      if (pred >= 0 && this->Nodes[pred].Right < 0)
+      {
+        parent = pred;
+        asLeft = false;
+      }
+      else
+      {
+        parent = succ;
+        asLeft = true;
+      }
+    }
   }
+  if (parent < 0)
+  {
+    // Down to a free slot, by (key, face).
+    parent = this->Root;
+    for (;;)
+    {
+      const Node& p = this->Nodes[parent];
+      const bool left = key < p.Key || (key == p.Key && face < p.Face);
+      const std::int32_t child = left ? p.Left : p.Right;
+      if (child < 0)
+      {
+        asLeft = left;
+        break;
+      }
+      parent = child;
+    }
+  }
+  this->LastInserted = n;
   Node& p = this->Nodes[parent];
   Node& node = this->Nodes[n];
   node.Parent = parent;
-  if (key < p.Key || (key == p.Key && face < p.Face))
+  if (asLeft)
   {
     // A new left leaf comes right before its parent in order.
     p.Left = n;

@@ -13,7 +13,9 @@
 // Each tree is an AVL tree (heights of sibling subtrees differ by at most one,
 // so the depth stays below 1.44 log2 n) laid out in one array with 32-bit
 // links, and threaded: every node also links to its in-order successor, so a
-// slab is walked one load a step. Each node keeps the face's other coordinate
+// slab is walked one load a step, and an insertion first walks a few steps
+// from the last node inserted (the front adds faces next to each other)
+// before it falls back to a descent from the root. Each node keeps the face's other coordinate
 // too, so filtering the shorter slab reads no other array. (The trees were
 // std::set before; walking its nodes, one library call a step, took a fifth of
 // the run on a square with 3,600 holes.)
@@ -71,6 +73,12 @@ private:
   LargeArray<std::int32_t> NodeOf;   // face -> node, -1 when not in the tree
   std::int32_t Root = -1;
   std::size_t Count = 0;
+  std::int32_t LastInserted = -1; // where the next insertion's walk starts
+  bool before(double key, std::int32_t face, std::int32_t n) const
+  {
+    const Node& node = this->Nodes[n];
+    return key < node.Key || (key == node.Key && face < node.Face);
+  }
 };
 
 class FrontTree

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -98,4 +99,52 @@ TEST(FrontTree, StaysBalancedUnderSortedInsertsAndErases)
   EXPECT_EQ(tree.height(), 0);
   tree.rangeQuery(0.0, 1.0, 0.0, 1.0, answer);
   EXPECT_TRUE(answer.empty());
+}
+
+// Each face next to the one before, as the front makes them: insertion walks
+// the thread from the last inserted node, either way, through ties on the
+// lattice, and falls back to a descent from the root when the walk is long.
+TEST(FrontTree, InsertsNearTheLastOneMatchBruteForce)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> step(-0.02, 0.02);
+  arm::FrontTree tree;
+  std::vector<std::array<double, 2>> at;
+  std::vector<char> live;
+  double x = 0.5, y = 0.5;
+  std::vector<std::int32_t> answer;
+  for (int k = 0; k < 30000; ++k)
+  {
+    x = std::clamp(x + step(rng), 0.0, 1.0);
+    y = std::clamp(y + step(rng), 0.0, 1.0);
+    if (k % 97 == 0)
+    {
+      x = std::uniform_real_distribution<double>(0.0, 1.0)(rng); // a jump
+    }
+    const double qx = (k % 3 == 0) ? std::round(x * 50) / 50 : x; // ties
+    tree.insert(static_cast<std::int32_t>(at.size()), qx, y);
+    at.push_back({ qx, y });
+    live.push_back(1);
+    if (k % 2 == 1)
+    {
+      const auto gone = rng() % at.size();
+      tree.erase(static_cast<std::int32_t>(gone));
+      live[gone] = 0;
+    }
+    if (k % 100 == 0)
+    {
+      const double x0 = x - 0.05, y0 = y - 0.05;
+      tree.rangeQuery(x0, x0 + 0.1, y0, y0 + 0.1, answer);
+      std::vector<std::int32_t> expected;
+      for (std::size_t f = 0; f < at.size(); ++f)
+      {
+        if (live[f] && at[f][0] >= x0 && at[f][0] <= x0 + 0.1 && at[f][1] >= y0 && at[f][1] <= y0 + 0.1)
+        {
+          expected.push_back(static_cast<std::int32_t>(f));
+        }
+      }
+      ASSERT_EQ(answer, expected) << "after " << k << " inserts";
+    }
+  }
+  EXPECT_LE(tree.height(), 1.4405 * std::log2(static_cast<double>(tree.size()) + 2.0));
 }
