@@ -35,38 +35,24 @@ void FrontOrderTree::replaceChild(std::int32_t parent, std::int32_t from, std::i
   }
 }
 
-std::int32_t FrontOrderTree::rotateLeft(std::int32_t x)
+// Turns the subtree at x so that its child on the side away from `left`
+// becomes its root (a left rotation when `left`), returning that new root.
+std::int32_t FrontOrderTree::rotate(std::int32_t x, bool left)
 {
-  const std::int32_t y = this->Nodes[x].Right;
-  const std::int32_t between = this->Nodes[y].Left;
+  auto child = [this](std::int32_t n, bool right) -> std::int32_t& {
+    return right ? this->Nodes[n].Right : this->Nodes[n].Left;
+  };
+  const std::int32_t y = child(x, left);
+  const std::int32_t between = child(y, !left);
   const std::int32_t parent = this->Nodes[x].Parent;
-  this->Nodes[x].Right = between;
+  child(x, left) = between;
   if (between >= 0)
   {
     this->Nodes[between].Parent = x;
   }
   this->Nodes[y].Parent = parent;
   this->replaceChild(parent, x, y);
-  this->Nodes[y].Left = x;
-  this->Nodes[x].Parent = y;
-  this->update(x);
-  this->update(y);
-  return y;
-}
-
-std::int32_t FrontOrderTree::rotateRight(std::int32_t x)
-{
-  const std::int32_t y = this->Nodes[x].Left;
-  const std::int32_t between = this->Nodes[y].Right;
-  const std::int32_t parent = this->Nodes[x].Parent;
-  this->Nodes[x].Left = between;
-  if (between >= 0)
-  {
-    this->Nodes[between].Parent = x;
-  }
-  this->Nodes[y].Parent = parent;
-  this->replaceChild(parent, x, y);
-  this->Nodes[y].Right = x;
+  child(y, !left) = x;
   this->Nodes[x].Parent = y;
   this->update(x);
   this->update(y);
@@ -82,17 +68,17 @@ std::int32_t FrontOrderTree::rebalance(std::int32_t n)
   {
     if (this->heightOf(this->Nodes[left].Left) < this->heightOf(this->Nodes[left].Right))
     {
-      this->rotateLeft(left);
+      this->rotate(left, true);
     }
-    return this->rotateRight(n);
+    return this->rotate(n, false);
   }
   if (balance < -1)
   {
     if (this->heightOf(this->Nodes[right].Right) < this->heightOf(this->Nodes[right].Left))
     {
-      this->rotateRight(right);
+      this->rotate(right, false);
     }
-    return this->rotateLeft(n);
+    return this->rotate(n, true);
   }
   this->update(n);
   return n;

@@ -62,8 +62,7 @@ private:
   int heightOf(std::int32_t n) const { return n < 0 ? 0 : this->Nodes[n].Height; }
   void update(std::int32_t n);
   void replaceChild(std::int32_t parent, std::int32_t from, std::int32_t to);
-  std::int32_t rotateLeft(std::int32_t x);
-  std::int32_t rotateRight(std::int32_t x);
+  std::int32_t rotate(std::int32_t x, bool left);
   // Restores the AVL condition at n, returning the subtree's new root.
   std::int32_t rebalance(std::int32_t n);
   void retrace(std::int32_t n);

@@ -46,6 +46,14 @@ struct Segment
   double GuardV = 0.0;
 };
 
+// Whether the domain lies left of loop l's edges in their input order: an
+// outer loop (even nesting depth) drawn counter-clockwise, or a hole drawn
+// clockwise.
+bool domainLeftOf(const std::vector<double>& area, const std::vector<int>& depth, std::int32_t l)
+{
+  return (area[l] > 0.0) == (depth[l] % 2 == 0);
+}
+
 std::string where(Vec2 p)
 {
   std::ostringstream s;
@@ -192,7 +200,7 @@ public:
     this->Params.clear();
     this->Sizes.clear();
     const double len = dist(a, b);
-    auto sizeAt = [&](double t) { return std::min(ha + (hb - ha) * t, field(a + t * (b - a))); };
+    auto sizeAt = [&](double t) { return sizeAlong(a, b, ha, hb, field, t); };
     this->Cumulative.assign(1, 0.0);
     this->Steps.assign(1, 0.0);
     double t = 0.0;
@@ -237,9 +245,8 @@ public:
     const double len = dist(a, b);
     const double t0 = sg.GuardU / len;
     const double t1 = 1.0 - sg.GuardV / len;
-    auto sizeAt = [&](double t) { return std::min(ha + (hb - ha) * t, field(a + t * (b - a))); };
-    const double h0 = sizeAt(t0);
-    const double h1 = sizeAt(t1);
+    const double h0 = sizeAlong(a, b, ha, hb, field, t0);
+    const double h1 = sizeAlong(a, b, ha, hb, field, t1);
     std::vector<double> params;
     std::vector<double> sizes;
     if (t0 > 0.0)
@@ -274,6 +281,12 @@ public:
   std::vector<double> Sizes;
 
 private:
+  // The size at a + t (b - a): the end sizes interpolated, limited by the field.
+  static double sizeAlong(Vec2 a, Vec2 b, double ha, double hb, const SizeField& field, double t)
+  {
+    return std::min(ha + (hb - ha) * t, field(a + t * (b - a)));
+  }
+
   std::vector<double> Cumulative; // integral of 1/h up to each step
   std::vector<double> Steps;      // the steps' parameters
 };
@@ -310,7 +323,7 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
     {
       ++end;
     }
-    const bool domainLeft = (area[owner] > 0.0) == (depth[owner] % 2 == 0);
+    const bool domainLeft = domainLeftOf(area, depth, owner);
     for (std::size_t k = first; k < end; ++k)
     {
       const std::size_t beforeIndex = k == first ? end - 1 : k - 1;
@@ -379,7 +392,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
     ownerLength[sg.Owner] += segLength[k];
     if (sg.Owner < nLoops)
     {
-      domainLeft[k] = (area[sg.Owner] > 0.0) == (depth[sg.Owner] % 2 == 0);
+      domainLeft[k] = domainLeftOf(area, depth, sg.Owner);
     }
     if (k > 0 && segs[k - 1].Owner == sg.Owner)
     {
@@ -1025,9 +1038,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     bool backward = false;
     if (s.Owner < nLoops)
     {
-      const bool ccw = area[s.Owner] > 0.0;
-      const bool outer = depth[s.Owner] % 2 == 0;
-      forward = (ccw == outer);
+      forward = domainLeftOf(area, depth, s.Owner);
       backward = !forward;
     }
     else

@@ -438,6 +438,29 @@ vtkUnstructuredGrid* cachedMesh(const MeshCase& mc)
   return mesh;
 }
 
+// Queries per second of every query set of the mesh on one and two threads
+// into the row and the counters; rateOf(set, points, threads, &found)
+// measures one.
+template <class RateOf>
+void measureRates(benchmark::State& state, const MeshCase& mc, Row& row, RateOf&& rateOf)
+{
+  for (const auto& [set, points] : g_queryCache[mc.Name])
+  {
+    for (int threads : { 1, 2 })
+    {
+      vtkIdType found = 0;
+      const double rate = rateOf(set, points, threads, &found);
+      const std::string key = set + (threads == 1 ? "/1t" : "/2t");
+      row.Rate[key] = rate;
+      state.counters[key] = rate;
+      state.counters[set + "_found"] = static_cast<double>(found);
+    }
+  }
+  state.counters["cells"] = static_cast<double>(row.Cells);
+  state.counters["B_per_cell"] = row.BytesPerCell;
+  g_rows.push_back(row);
+}
+
 void runBruteForce(benchmark::State& state, const MeshCase& mc)
 {
   for (auto _ : state)
@@ -453,21 +476,11 @@ void runBruteForce(benchmark::State& state, const MeshCase& mc)
     row.Locator = "BruteForce";
     row.Cells = mesh->GetNumberOfCells();
     state.SetIterationTime(row.Build);
-    for (const auto& [set, points] : g_queryCache[mc.Name])
-    {
-      for (int threads : { 1, 2 })
-      {
-        vtkIdType found = 0;
-        const double rate = bruteForceRate(search, points, threads, &found);
-        const std::string key = set + (threads == 1 ? "/1t" : "/2t");
-        row.Rate[key] = rate;
-        state.counters[key] = rate;
-        state.counters[set + "_found"] = static_cast<double>(found);
+    measureRates(state, mc, row,
+      [&](const std::string& set, const Points& points, int threads, vtkIdType* found) {
         state.counters[set + "_asked"] = static_cast<double>(search.queryCount(points.size()));
-      }
-    }
-    state.counters["cells"] = static_cast<double>(row.Cells);
-    g_rows.push_back(row);
+        return bruteForceRate(search, points, threads, found);
+      });
   }
 }
 
@@ -488,21 +501,10 @@ void runLocator(benchmark::State& state, const MeshCase& mc, const std::string& 
     row.Locator = name;
     row.Cells = mesh->GetNumberOfCells();
     state.SetIterationTime(row.Build);
-    for (const auto& [set, points] : g_queryCache[mc.Name])
-    {
-      for (int threads : { 1, 2 })
-      {
-        vtkIdType found = 0;
-        const double rate = queryRate(locator, points, threads, &found);
-        const std::string key = set + (threads == 1 ? "/1t" : "/2t");
-        row.Rate[key] = rate;
-        state.counters[key] = rate;
-        state.counters[set + "_found"] = static_cast<double>(found);
-      }
-    }
-    state.counters["cells"] = static_cast<double>(row.Cells);
-    state.counters["B_per_cell"] = row.BytesPerCell;
-    g_rows.push_back(row);
+    measureRates(state, mc, row,
+      [&](const std::string&, const Points& points, int threads, vtkIdType* found) {
+        return queryRate(locator, points, threads, found);
+      });
   }
 }
 
