@@ -998,7 +998,12 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     std::vector<std::array<std::int32_t, 3>> now;
     for (const auto& c : corners)
     {
-      const auto it = holeOf.find(edgeKey(c[0], c[1]));
+      // Either side may be a hole's (the other a constraint that meets it).
+      auto it = holeOf.find(edgeKey(c[0], c[1]));
+      if (it == holeOf.end())
+      {
+        it = holeOf.find(edgeKey(c[2], c[0]));
+      }
       if (it != holeOf.end())
       {
         this->HoleCorners[it->second].push_back(c);

@@ -28,11 +28,19 @@ constexpr double GapShrink = 0.8;
 constexpr double MinGapFraction = 1e-2;
 constexpr double SameFeatureArc = 3.0;
 constexpr int GapRounds = 6;
-// A loop corner sharper than this inside the domain is guarded (see
+// A corner sharper than this inside the domain is guarded (see
 // guardSharpCorners): below it, points on the corner's two sides are farther
 // apart along the boundary than SameFeatureArc times their distance, so the
 // gap pass sees the sides as facing each other.
 const double SharpCorner = 2.0 * std::atan(1.0 / SameFeatureArc); // 36.87 degrees
+// A corner whose sides have the domain beyond them too (a constraint's bend,
+// or a constraint meeting a wall) is guarded only below this. The guard, a
+// face as long as the corner's size next to faces as short as the width,
+// leaves a jump in the sizes on the sides' far side: measured on a bend and on
+// a constraint meeting a wall at size 0.05, guarded corners give 31.5 degrees
+// away from the corner at 8 degrees (25.7 unguarded) and 34.6 at 10 (30.0),
+// but unguarded ones give 33.8 at 12 and 36.9 at 15 with 15% fewer triangles.
+const double SharpCornerBothSides = 12.0 * M_PI / 180.0;
 
 struct Segment
 {
@@ -293,68 +301,126 @@ private:
 
 struct SharpCornerAt
 {
-  std::size_t Before; // the segments that end and start at the corner
-  std::size_t After;
-  bool DomainLeft;    // the domain lies left of Before -> After
+  std::int32_t Apex;     // the input vertex at the corner
+  std::size_t Next;      // the segment the front leaves the corner along, domain on its left
+  std::size_t Previous;  // the segment it comes in along
 };
 
-// A loop corner sharper than SharpCorner inside the domain is a gap that
-// narrows to nothing: its two sides face each other across the domain. Sized
-// to its width all the way, the sides would be split ever finer toward the
-// corner (and the field's cones, reaching back from the first sources, made
-// sides of a 5 degree wedge split finer than their width near the corner:
-// triangles of 13 degrees). So each side keeps its first stretch whole, a
-// guard as long as the corner's size (at most half the side), ending at one
-// node: one triangle, with the corner's angle, fills the corner, and from the
-// guards on the gap pass sizes the sides to the width between them. Returns
-// the corners guarded.
+// A corner sharper than SharpCorner inside the domain is a gap that narrows to
+// nothing: its two sides face each other across the domain. Sized to its width
+// all the way, the sides would be split ever finer toward the corner (and the
+// field's cones, reaching back from the first sources, made sides of a 5
+// degree wedge split finer than their width near the corner: triangles of 13
+// degrees). So each side keeps its first stretch whole, a guard as long as the
+// corner's size (at most half the side), ending at one node: one triangle,
+// with the corner's angle, fills the corner, and from the guards on the gap
+// pass sizes the sides to the width between them. A corner is any sector
+// between two neighbouring segments around a vertex that lies in the domain:
+// a loop's corner, either side of a constraint's bend, or the angle between a
+// constraint and a loop (or another constraint) that it meets. Returns the
+// corners guarded.
 std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
   std::vector<Segment>& segs, std::int32_t nLoops, const std::vector<double>& area,
   const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize)
 {
-  std::vector<SharpCornerAt> corners;
-  // Each loop's segments are consecutive in segs, in loop order.
-  std::size_t first = 0;
-  while (first < segs.size() && segs[first].Owner < nLoops)
+  // Each segment seen from each of its ends, as a ray from that vertex, with
+  // the sides of the ray the domain lies on (a constraint has it on both).
+  struct Ray
   {
-    const std::int32_t owner = segs[first].Owner;
+    std::int32_t Vertex;
+    double Angle;
+    std::size_t Seg;
+    bool DomainCcw; // the domain lies counter-clockwise of the ray, near the vertex
+    bool DomainCw;
+  };
+  std::vector<Ray> rays;
+  rays.reserve(2 * segs.size());
+  for (std::size_t k = 0; k < segs.size(); ++k)
+  {
+    const Segment& sg = segs[k];
+    const bool loop = sg.Owner < nLoops;
+    const bool left = !loop || domainLeftOf(area, depth, sg.Owner);
+    const bool right = !loop || !left;
+    const Vec2 d = pts[sg.V] - pts[sg.U];
+    // From U the ray runs along U -> V, whose left is its counter-clockwise
+    // side; from V it runs back, and the sides swap.
+    rays.push_back({ sg.U, std::atan2(d.y, d.x), k, left, right });
+    rays.push_back({ sg.V, std::atan2(-d.y, -d.x), k, right, left });
+  }
+  std::sort(rays.begin(), rays.end(), [](const Ray& r, const Ray& s) {
+    return r.Vertex < s.Vertex || (r.Vertex == s.Vertex && r.Angle < s.Angle);
+  });
+  // The segments' boxes: a guard stays whole, so it must stay clear of every
+  // other part of the boundary (a constraint zigzagging back next to its own
+  // corner left a whole guard 0.003 from a vertex, and the front could not
+  // close there).
+  std::vector<double> boxes(4 * segs.size());
+  for (std::size_t k = 0; k < segs.size(); ++k)
+  {
+    const Vec2 a = pts[segs[k].U];
+    const Vec2 b = pts[segs[k].V];
+    const double box[4] = { std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y),
+      std::max(a.y, b.y) };
+    std::copy(box, box + 4, boxes.begin() + 4 * k);
+  }
+  SegmentTree<2> segmentBoxes;
+  segmentBoxes.build(boxes.data(), static_cast<std::int32_t>(segs.size()), 0.0);
+  std::vector<SharpCornerAt> corners;
+  auto setGuard = [&](std::size_t k, std::int32_t v, double guard) {
+    double& g = segs[k].U == v ? segs[k].GuardU : segs[k].GuardV;
+    g = g > 0.0 ? std::min(g, guard) : guard;
+  };
+  for (std::size_t first = 0; first < rays.size();)
+  {
     std::size_t end = first;
-    while (end < segs.size() && segs[end].Owner == owner)
+    while (end < rays.size() && rays[end].Vertex == rays[first].Vertex)
     {
       ++end;
     }
-    const bool domainLeft = domainLeftOf(area, depth, owner);
-    for (std::size_t k = first; k < end; ++k)
+    const std::size_t n = end - first;
+    // The sector from each ray counter-clockwise to the next one around the vertex.
+    for (std::size_t i = 0; n >= 2 && i < n; ++i)
     {
-      const std::size_t beforeIndex = k == first ? end - 1 : k - 1;
-      Segment& before = segs[beforeIndex];
-      Segment& after = segs[k];
-      if (before.Keep || after.Keep)
+      const Ray& out = rays[first + i];
+      const Ray& in = rays[first + (i + 1) % n];
+      const double angle = in.Angle - out.Angle + (i + 1 == n ? 2.0 * M_PI : 0.0);
+      const bool bothSides = out.DomainCw || in.DomainCcw;
+      if (!(out.DomainCcw && in.DomainCw) ||
+        !(angle < (bothSides ? SharpCornerBothSides : SharpCorner)) || segs[out.Seg].Keep ||
+        segs[in.Seg].Keep)
       {
         continue;
       }
-      const Vec2 c = pts[after.U];
-      Vec2 a = pts[before.U];
-      Vec2 b = pts[after.V];
-      if (!domainLeft)
-      {
-        std::swap(a, b);
-      }
-      // The domain's angle at c: from c -> b counter-clockwise to c -> a.
-      double angle = std::atan2(cross(b - c, a - c), dot(b - c, a - c));
-      if (angle < 0.0)
-      {
-        angle += 2.0 * M_PI;
-      }
-      if (!(angle < SharpCorner))
+      const std::int32_t v = out.Vertex;
+      const Segment& a = segs[out.Seg];
+      const Segment& b = segs[in.Seg];
+      const double guard = std::min({ inputSize(v), 0.5 * dist(pts[a.U], pts[a.V]),
+        0.5 * dist(pts[b.U], pts[b.V]) });
+      // Only a corner with no other segment within twice the guard: the
+      // guards then stay at least as far from the rest of the boundary as they
+      // are long. Shorter guards next to another feature left the front faces
+      // it could not close (a corner 0.001 from another segment, size 0.023);
+      // such a corner is left as it was before guards.
+      const Vec2 c = pts[v];
+      const double lo[2] = { c.x - 2.0 * guard, c.y - 2.0 * guard };
+      const double hi[2] = { c.x + 2.0 * guard, c.y + 2.0 * guard };
+      bool clear = true;
+      segmentBoxes.queryBox(lo, hi, [&](std::int32_t m) {
+        const Segment& other = segs[m];
+        clear = clear && (other.U == v || other.V == v ||
+          !(distToSegment(c, pts[other.U], pts[other.V]) < 2.0 * guard));
+      });
+      // A both-sided corner whose sides are shorter than twice its size is one
+      // feature of the size: guarding it only split its sides finer (twice the
+      // triangles in fuzzed cases, and the same smallest angle).
+      const bool shortSides = bothSides && guard < inputSize(v);
+      if (!clear || shortSides)
       {
         continue;
       }
-      const double guard = std::min(
-        { inputSize(after.U), 0.5 * dist(c, pts[before.U]), 0.5 * dist(c, pts[after.V]) });
-      before.GuardV = guard;
-      after.GuardU = guard;
-      corners.push_back({ beforeIndex, k, domainLeft });
+      setGuard(out.Seg, v, guard);
+      setGuard(in.Seg, v, guard);
+      corners.push_back({ v, out.Seg, in.Seg });
     }
     first = end;
   }
@@ -1135,17 +1201,22 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   std::vector<std::array<std::int32_t, 3>> corners;
   for (const SharpCornerAt& c : sharpCorners)
   {
-    const auto& before = chains[c.Before];
-    const auto& after = chains[c.After];
-    if (before.size() < 3 || after.size() < 3)
+    const std::int32_t apex = result.InputToMesh[c.Apex];
+    // The node that ends the guard of segment k at the apex.
+    auto guardNode = [&](std::size_t k) {
+      const auto& chain = chains[k];
+      if (chain.size() < 3)
+      {
+        return std::int32_t{ -1 }; // no guard node on that side
+      }
+      return chain.front() == apex ? chain[1] : chain[chain.size() - 2];
+    };
+    const std::int32_t next = guardNode(c.Next);
+    const std::int32_t previous = guardNode(c.Previous);
+    if (next >= 0 && previous >= 0)
     {
-      continue; // no guard node on a side
+      corners.push_back({ apex, next, previous });
     }
-    const std::int32_t apex = after.front();
-    const std::int32_t onBefore = before[before.size() - 2];
-    const std::int32_t onAfter = after[1];
-    corners.push_back(c.DomainLeft ? std::array<std::int32_t, 3>{ apex, onAfter, onBefore }
-                                   : std::array<std::int32_t, 3>{ apex, onBefore, onAfter });
   }
   FrontResult front = advanceFront(std::move(result.Points), std::move(result.Sizes), frontFaces,
     field, domainArea, frontOptions, holeFaces, corners);

@@ -46,11 +46,23 @@ arm::BoundaryInput toInput(const Shape& shape)
     }
     in.Loops.push_back(ids);
   }
+  // A constraint point at a loop's vertex is that vertex: the constraint meets the loop there.
+  std::map<std::pair<double, double>, std::int32_t> loopVertex;
+  for (std::size_t i = 0; i < in.Points.size(); ++i)
+  {
+    loopVertex[{ in.Points[i].x, in.Points[i].y }] = static_cast<std::int32_t>(i);
+  }
   for (const auto& line : shape.Constraints)
   {
     std::vector<std::int32_t> ids;
     for (const auto& p : line)
     {
+      const auto at = loopVertex.find({ p.x, p.y });
+      if (at != loopVertex.end())
+      {
+        ids.push_back(at->second);
+        continue;
+      }
       ids.push_back(static_cast<std::int32_t>(in.Points.size()));
       in.Points.push_back(p);
       if (sized)

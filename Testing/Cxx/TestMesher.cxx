@@ -206,6 +206,41 @@ TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
   EXPECT_GE(r.Quality.MeanQuality, 0.90);
 }
 
+// Constraints have the domain on both sides, and their corners are guarded
+// too: a bend of a crack, a crack meeting a wall and one meeting a hole's
+// corner, each at 8 and 10 degrees. Unguarded, the sides kept the size asked
+// until they were far closer together than that (25.7 degrees next to the 8
+// degree bend, 26.7 next to the 8 degree wall corner, 30.0 next to the 8
+// degree hole corner when that corner was not filled with its hole).
+TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
+{
+  for (const double degrees : { 10.0, 8.0 })
+  {
+    const double t = degrees * M_PI / 180.0;
+    Shape bend;
+    bend.Loops = { rectLoop(0, 0, 1, 1, false) };
+    bend.Constraints = { { { 0.3 + 0.5 * std::cos(t / 2), 0.5 + 0.5 * std::sin(t / 2) },
+      { 0.3, 0.5 }, { 0.3 + 0.5 * std::cos(t / 2), 0.5 - 0.5 * std::sin(t / 2) } } };
+    Shape wall;
+    wall.Loops = { { { 0, 0 }, { 0.2, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } };
+    wall.Constraints = { { { 0.2, 0 }, { 0.2 + 0.6 * std::cos(t), 0.6 * std::sin(t) } } };
+    Shape hole;
+    hole.Loops = { rectLoop(0, 0, 1, 1, false), rectLoop(0.4, 0.4, 0.6, 0.6, true) };
+    hole.Constraints = { { { 0.6, 0.4 }, { 0.6 + 0.3 * std::sin(t), 0.4 + 0.3 * std::cos(t) } } };
+    const char* names[] = { "bend", "wall", "hole" };
+    const Shape* shapes[] = { &bend, &wall, &hole };
+    for (int k = 0; k < 3; ++k)
+    {
+      const armtest::Report r = armtest::meshAndCheck(*shapes[k], withSize(0.05));
+      ASSERT_EQ(r.Validity, "") << names[k] << ", " << degrees << " degrees";
+      std::printf("  %s, %g degrees: %zu triangles, min angle %.2f, mean quality %.4f\n", names[k],
+        degrees, r.Triangles, r.Quality.MinAngle, r.Quality.MeanQuality);
+      EXPECT_LE(r.AngleShortfall, 0.0) << names[k] << ", " << degrees << " degrees";
+      EXPECT_GE(r.Quality.MeanQuality, 0.90) << names[k] << ", " << degrees << " degrees";
+    }
+  }
+}
+
 // A channel 200 times narrower than the size is left to the front (resolving
 // it would take 200 times as many boundary nodes as asked there): the mesh is
 // valid, and the warning names the gap.
