@@ -6,6 +6,10 @@
 
 namespace arm
 {
+namespace
+{
+constexpr double UniformTolerance = 0.01;
+}
 
 SizeField::SizeField(
   std::vector<Vec2> points, std::vector<double> sizes, double gradation, double hMax)
@@ -18,6 +22,14 @@ SizeField::SizeField(
   for (double h : this->Sizes)
   {
     this->HMin = std::min(this->HMin, h);
+  }
+  // Sources within 1% of the cap are one size: splitting a boundary into a
+  // whole number n of edges makes them up to 1/(2n) shorter than asked, and
+  // the front's uniform path (one size, no second lookup toward the apex)
+  // cannot tell 1% apart (a 1e6 square in 2.3 s instead of 2.7).
+  if (this->HMin >= (1.0 - UniformTolerance) * this->HMax)
+  {
+    this->HMin = this->HMax;
   }
   if (this->Points.empty())
   {

@@ -128,3 +128,18 @@ TEST(SizeField, GradedChainsAndCoincidentSourcesMatchBruteForce)
   }
   EXPECT_NEAR(field({ 0.7, 0.7 }), 1e-4, 1e-12);
 }
+
+// A boundary split into a whole number of edges has sizes a little below the
+// one asked: within 1% the field is that one size everywhere (the front's
+// uniform path); 2% below it, the sources shape the field.
+TEST(SizeField, SourcesWithinOnePercentOfTheCapAreOneSize)
+{
+  const std::vector<arm::Vec2> points = { { 0.0, 0.0 }, { 1.0, 0.0 } };
+  const arm::SizeField nearly(points, { 0.0998, 0.1 }, 1.25, 0.1);
+  EXPECT_TRUE(nearly.uniform());
+  EXPECT_EQ(nearly({ 0.0, 0.0 }), 0.1);
+  EXPECT_EQ(nearly.minSize(), 0.1);
+  const arm::SizeField graded(points, { 0.098, 0.1 }, 1.25, 0.1);
+  EXPECT_FALSE(graded.uniform());
+  EXPECT_DOUBLE_EQ(graded({ 0.0, 0.0 }), 0.098);
+}
