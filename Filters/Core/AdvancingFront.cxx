@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 #ifdef ARM_FRONT_CHECKS
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +32,109 @@ inline std::uint64_t edgeKey(std::int32_t a, std::int32_t b)
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
     static_cast<std::uint32_t>(b);
 }
+
+// The work list: the active faces by key, smallest first (ties by index), in
+// a binary heap that holds each active face once and knows where it sits, so
+// a face leaves it as soon as the front removes it. The heap thus stays as
+// small as the front and in cache; a heap with lazy deletion held every face
+// ever made (1.6e6 entries at 1e6 triangles), most of them removed long
+// before they reached the top, and popping those took 7% of the run.
+class FaceHeap
+{
+public:
+  void reserveFaces(std::size_t n) { this->Slot.reserve(n); }
+  bool empty() const { return this->Heap.empty(); }
+  std::int32_t top() const { return this->Heap[0].Face; }
+  double topKey() const { return this->Heap[0].Key; }
+
+  /// Adds face f (not in the heap) with its key.
+  void push(std::int32_t f, double key)
+  {
+    if (static_cast<std::size_t>(f) >= this->Slot.size())
+    {
+      this->Slot.resize(static_cast<std::size_t>(f) + 1, -1);
+    }
+    this->Heap.push_back({ key, f });
+    this->siftUp(this->Heap.size() - 1);
+  }
+
+  /// Removes face f, which is in the heap.
+  void remove(std::int32_t f)
+  {
+    const auto i = static_cast<std::size_t>(this->Slot[f]);
+    this->Slot[f] = -1;
+    const Entry last = this->Heap.back();
+    this->Heap.pop_back();
+    if (i < this->Heap.size())
+    {
+      this->place(i, last);
+      this->siftUp(i);
+      this->siftDown(static_cast<std::size_t>(this->Slot[last.Face]));
+    }
+  }
+
+  /// A new key for face f, which is in the heap.
+  void update(std::int32_t f, double key)
+  {
+    const auto i = static_cast<std::size_t>(this->Slot[f]);
+    this->Heap[i].Key = key;
+    this->siftUp(i);
+    this->siftDown(static_cast<std::size_t>(this->Slot[f]));
+  }
+
+private:
+  struct Entry
+  {
+    double Key;
+    std::int32_t Face;
+  };
+  static bool before(const Entry& a, const Entry& b)
+  {
+    return a.Key < b.Key || (a.Key == b.Key && a.Face < b.Face);
+  }
+  void place(std::size_t i, const Entry& e)
+  {
+    this->Heap[i] = e;
+    this->Slot[e.Face] = static_cast<std::int32_t>(i);
+  }
+  void siftUp(std::size_t i)
+  {
+    const Entry e = this->Heap[i];
+    while (i > 0 && before(e, this->Heap[(i - 1) / 2]))
+    {
+      this->place(i, this->Heap[(i - 1) / 2]);
+      i = (i - 1) / 2;
+    }
+    this->place(i, e);
+  }
+  void siftDown(std::size_t i)
+  {
+    const Entry e = this->Heap[i];
+    const std::size_t n = this->Heap.size();
+    for (;;)
+    {
+      std::size_t child = 2 * i + 1;
+      if (child >= n)
+      {
+        break;
+      }
+      if (child + 1 < n && before(this->Heap[child + 1], this->Heap[child]))
+      {
+        ++child;
+      }
+      if (!before(this->Heap[child], e))
+      {
+        break;
+      }
+      this->place(i, this->Heap[child]);
+      i = child;
+    }
+    this->place(i, e);
+  }
+
+  std::vector<Entry> Heap;
+  LargeArray<std::int32_t> Slot; // per face: its index in Heap, -1 when not in it
+};
 
 class Front
 {
@@ -157,14 +259,8 @@ private:
   // in Sizes.
   std::vector<double> InputField;
   void addLongFaces(const double lo[2], const double hi[2]);
-  // Work list: shortest face first, failed faces pushed back with a larger key.
-  using Work = std::pair<double, std::int32_t>;
-  struct WorkQueue : std::priority_queue<Work, LargeArray<Work>, std::greater<Work>>
-  {
-    void reserve(std::size_t n) { this->c.reserve(n); }
-  };
-  WorkQueue Queue;
-  void schedule(std::int32_t f);
+  // Work list: shortest face first; a failed face gets a larger key.
+  FaceHeap Queue;
   double keyOf(std::int32_t f) const;
   std::vector<std::array<std::int32_t, 3>> Triangles;
   std::int64_t ActiveCount = 0;
@@ -196,14 +292,9 @@ std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
   }
   this->Tree.insert(id, this->Faces.back().MidX, this->Faces.back().MidY);
   this->Edges.emplace(edgeKey(a, b), id);
-  this->schedule(id);
+  this->Queue.push(id, this->keyOf(id));
   ++this->ActiveCount;
   return id;
-}
-
-void Front::schedule(std::int32_t f)
-{
-  this->Queue.emplace(this->keyOf(f), f);
 }
 
 double Front::keyOf(std::int32_t f) const
@@ -219,6 +310,7 @@ void Front::removeFace(std::int32_t f)
   face.Active = false;
   this->Tree.erase(f);
   this->Edges.erase(edgeKey(face.A, face.B));
+  this->Queue.remove(f);
   --this->ActiveCount;
 }
 
@@ -970,9 +1062,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   this->Tree.reserve(static_cast<std::size_t>(1.6 * atLargest));
   this->Points.reserve(this->Points.size() + static_cast<std::size_t>(0.55 * atLargest));
   this->Sizes.reserve(this->Points.capacity());
-  // Every face enters the work queue once, and its stale entries stay there
-  // until they reach the top.
-  this->Queue.reserve(static_cast<std::size_t>(1.6 * atLargest));
+  this->Queue.reserveFaces(static_cast<std::size_t>(1.6 * atLargest));
   for (const auto& e : initial)
   {
     if (this->Edges.count(edgeKey(e[0], e[1])) != 0)
@@ -1044,22 +1134,12 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     next = -1;
     if (f < 0 || !this->Faces[f].Active)
     {
-      f = -1;
-      while (!this->Queue.empty() && f < 0)
-      {
-        const Work top = this->Queue.top();
-        this->Queue.pop();
-        // Entries of removed faces, or from before a failure, are stale.
-        if (this->Faces[top.second].Active && top.first == this->keyOf(top.second))
-        {
-          f = top.second;
-        }
-      }
-      if (f < 0)
+      if (this->Queue.empty())
       {
         result.Error = "internal error: active front faces are missing from the work queue";
         return result;
       }
+      f = this->Queue.top();
     }
     if (this->tryFace(f))
     {
@@ -1073,7 +1153,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       // only while that face is about as short as the shortest of the front:
       // on graded meshes shortest-first keeps fine and coarse fronts from
       // meeting at very different sizes.
-      const double shortest = this->Queue.empty() ? HUGE_VAL : this->Queue.top().first;
+      const double shortest = this->Queue.empty() ? HUGE_VAL : this->Queue.topKey();
       for (std::int32_t g : this->Range)
       {
         if (this->Faces[g].Active && this->Faces[g].Level == 0)
@@ -1104,7 +1184,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
         return result;
       }
       ++face.Level;
-      this->schedule(f);
+      this->Queue.update(f, this->keyOf(f));
     }
     if (this->Options.Progress && this->Triangles.size() - lastReport >= 8192)
     {
