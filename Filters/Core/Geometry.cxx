@@ -144,16 +144,29 @@ double radiusRatio(Vec2 a, Vec2 b, Vec2 c)
 
 double minAngleDeg(Vec2 a, Vec2 b, Vec2 c)
 {
-  const Vec2 p[3] = { a, b, c };
-  double smallest = 180.0;
-  for (int i = 0; i < 3; ++i)
+  // The smallest angle lies opposite the shortest side (law of sines): one
+  // arctangent instead of three (they were 3% of a 1e6-triangle run).
+  const double la = dist2(b, c);
+  const double lb = dist2(c, a);
+  const double lc = dist2(a, b);
+  Vec2 at = a;
+  Vec2 u = b;
+  Vec2 w = c;
+  if (lb < la && lb <= lc)
   {
-    const Vec2 u = p[(i + 1) % 3] - p[i];
-    const Vec2 w = p[(i + 2) % 3] - p[i];
-    const double angle = std::atan2(std::fabs(cross(u, w)), dot(u, w)) * 180.0 / M_PI;
-    smallest = std::min(smallest, angle);
+    at = b;
+    u = c;
+    w = a;
   }
-  return smallest;
+  else if (lc < la && lc < lb)
+  {
+    at = c;
+    u = a;
+    w = b;
+  }
+  const Vec2 du = u - at;
+  const Vec2 dw = w - at;
+  return std::atan2(std::fabs(cross(du, dw)), dot(du, dw)) * 180.0 / M_PI;
 }
 
 } // namespace arm

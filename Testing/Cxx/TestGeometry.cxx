@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -75,4 +76,40 @@ TEST(Geometry, QualityMeasures)
   // Right isosceles: r = (2 - sqrt 2)/2, R = sqrt(2)/2.
   EXPECT_NEAR(arm::radiusRatio({ 0, 0 }, { 1, 0 }, { 0, 1 }), 2.0 * (2.0 - std::sqrt(2.0)) / 2.0 / (std::sqrt(2.0) / 2.0), 1e-12);
   EXPECT_EQ(arm::radiusRatio({ 0, 0 }, { 1, 0 }, { 2, 0 }), 0.0);
+}
+
+// minAngleDeg takes the angle opposite the shortest side only; on random
+// triangles, flat ones and ones with a repeated point it must agree with the
+// smallest of the three angles, each from its law-of-cosines value.
+TEST(Geometry, MinAngleIsTheSmallestOfTheThree)
+{
+  auto angleAt = [](arm::Vec2 p, arm::Vec2 q, arm::Vec2 r) {
+    const double a = arm::dist(q, r);
+    const double b = arm::dist(p, r);
+    const double c = arm::dist(p, q);
+    if (b == 0.0 || c == 0.0)
+    {
+      return 0.0;
+    }
+    return std::acos(std::clamp((b * b + c * c - a * a) / (2.0 * b * c), -1.0, 1.0)) * 180.0 / M_PI;
+  };
+  std::uint64_t state = 12345;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int k = 0; k < 20000; ++k)
+  {
+    const arm::Vec2 a{ next(), next() };
+    const arm::Vec2 b{ next(), next() };
+    arm::Vec2 c{ next(), next() };
+    if (k % 4 == 1)
+    {
+      c = a + next() * (b - a) + arm::Vec2{ 1e-3 * next(), 0.0 }; // nearly flat
+    }
+    const double expected = std::min({ angleAt(a, b, c), angleAt(b, c, a), angleAt(c, a, b) });
+    EXPECT_NEAR(arm::minAngleDeg(a, b, c), expected, 1e-6) << k;
+  }
+  EXPECT_EQ(arm::minAngleDeg({ 0, 0 }, { 0, 0 }, { 1, 1 }), 0.0);
+  EXPECT_EQ(arm::minAngleDeg({ 0, 0 }, { 1, 0 }, { 3, 0 }), 0.0);
 }
