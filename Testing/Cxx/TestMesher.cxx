@@ -26,6 +26,13 @@ void expectGoodMesh(const Shape& shape, const arm::MesherOptions& options)
     << "min angle " << r.Quality.MinAngle << " over " << r.Triangles << " triangles";
   EXPECT_GE(r.Quality.MeanQuality, 0.90);
   EXPECT_GE(r.EdgeFractionInRange, 0.95);
+  // For the README's Quality table: the same shape with the front alone.
+  arm::MesherOptions raw = options;
+  raw.OptimizePasses = 0;
+  const armtest::Report front = armtest::meshAndCheck(shape, raw);
+  EXPECT_EQ(front.Validity, "");
+  std::printf("  front alone: %zu triangles, min angle %.2f, mean quality %.4f, edges in range %.3f\n",
+    front.Triangles, front.Quality.MinAngle, front.Quality.MeanQuality, front.EdgeFractionInRange);
 }
 
 arm::MesherOptions withSize(double h)
@@ -396,6 +403,12 @@ TEST(Mesher, CombWithSlotsNarrowerThanTheTargetSize)
     // The sizes must grow from 0.04 to h along 0.4-long walls, faster than the
     // sqrt 2 band allows everywhere: 93-97% of the edges are in it.
     EXPECT_GE(r.EdgeFractionInRange, 0.90) << "h = " << h;
+    arm::MesherOptions raw = withSize(h);
+    raw.OptimizePasses = 0;
+    const armtest::Report front = armtest::meshAndCheck(s, raw);
+    EXPECT_EQ(front.Validity, "") << "h = " << h;
+    std::printf("  front alone at h = %g: min angle %.2f, mean quality %.4f\n", h,
+      front.Quality.MinAngle, front.Quality.MeanQuality);
   }
 }
 
