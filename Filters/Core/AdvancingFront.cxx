@@ -27,6 +27,20 @@ struct Face
   bool Active;
 };
 
+// Counter-clockwise by the exact test, but flat to the rounding of its nodes:
+// twice its area is below 1e-13 of its longest side squared (the sine of its
+// smallest angle is below about 1e-13). Three nodes that split one straight
+// input edge are such a triangle, positive only by the rounding of where the
+// split put them; the front took one, at its last fallback level, next to a
+// 1.3 degree bend of a constraint. Boundaries 1e-12 apart on a unit domain
+// still give triangles 200 times above the bound.
+constexpr double RoundingSine = 1e-13;
+bool flat(Vec2 a, Vec2 b, Vec2 c)
+{
+  const double longest = std::max({ dist2(a, b), dist2(b, c), dist2(c, a) });
+  return std::fabs(cross(b - a, c - a)) <= RoundingSine * longest;
+}
+
 inline std::uint64_t edgeKey(std::int32_t a, std::int32_t b)
 {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
@@ -489,7 +503,7 @@ bool Front::triangleIsValid(
 {
   const Vec2 a = this->Points[ia];
   const Vec2 b = this->Points[ib];
-  if (orient(a, b, c) <= 0)
+  if (orient(a, b, c) <= 0 || flat(a, b, c))
   {
     return false;
   }
@@ -640,7 +654,7 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
   // Max-min-angle triangulation of the polygon by dynamic programming over
   // sub-chains i..j; a triangle is usable when counter-clockwise and empty.
   auto usable = [&](int i, int k, int j) {
-    if (orient(p[i], p[k], p[j]) <= 0)
+    if (orient(p[i], p[k], p[j]) <= 0 || flat(p[i], p[k], p[j]))
     {
       return false;
     }
@@ -941,7 +955,9 @@ bool Front::tryFace(std::int32_t f)
   }
   std::sort(this->Candidates.begin(), this->Candidates.end());
 
-  const double tol = level >= 2 ? 0.0 : this->Options.SineTolerance;
+  // After two failures only a point within rounding of the triangle counts as
+  // inside (it would leave a cavity flat to rounding, which nothing can fill).
+  const double tol = level >= 2 ? RoundingSine : this->Options.SineTolerance;
   auto accept = [&](std::int32_t ic) {
     this->Triangles.push_back({ face.A, face.B, ic });
     this->removeFace(f);
@@ -980,15 +996,22 @@ bool Front::tryFace(std::int32_t f)
   };
 
   // The ideal point last, unless it would crowd an existing front point or face.
-  const double clearance = (level >= 2 ? 0.3 : this->Options.MaxDeviation) * side;
-  if (nearest < clearance)
+  // Each failure eases the clearances: after one, to at most the deviation
+  // (and half of it for faces), after two to 0.3 and 0.15.
+  const double pointFactor = level == 0 ? this->Options.PointClearance
+    : level == 1 ? std::min(this->Options.PointClearance, this->Options.MaxDeviation) : 0.3;
+  const double faceFactor = level == 0 ? this->Options.FaceClearance
+    : level == 1 ? std::min(this->Options.FaceClearance, 0.5 * this->Options.MaxDeviation) : 0.15;
+  const double pointClearance = pointFactor * side;
+  const double faceClearance = faceFactor * side;
+  if (nearest < pointClearance)
   {
     return useFallback();
   }
   for (std::int32_t g : this->Range)
   {
     const Face& other = this->Faces[g];
-    if (g != f && distToSegment(ideal, this->Points[other.A], this->Points[other.B]) < 0.5 * clearance)
+    if (g != f && distToSegment(ideal, this->Points[other.A], this->Points[other.B]) < faceClearance)
     {
       return useFallback();
     }

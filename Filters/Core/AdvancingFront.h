@@ -23,14 +23,23 @@ struct FrontOptions
   /// and the vector from that edge's origin to q exceeds -SineTolerance.
   double SineTolerance = 0.1;
   /// Candidates farther than this (relative to the local size) from the ideal
-  /// point are not tried on a first attempt: the acceptable deviation. The
-  /// ideal point is not made when a front point is closer than this. 0.7
+  /// point are not tried on a first attempt: the acceptable deviation. 0.7
   /// rather than 0.6 lets the front take a neighbouring point where a new one
   /// would make a row of short edges: on the graded contraction at 39,000
   /// triangles mean quality 0.974 -> 0.979 (front alone 0.948 -> 0.958, min
   /// angle 8 -> 22 degrees); 0.75 and more leave too few points on the small
   /// graded shapes.
   double MaxDeviation = 0.7;
+  /// The ideal point is not made when a front point lies closer to it than
+  /// PointClearance times the triangle's side, or a front face closer than
+  /// FaceClearance times it; an existing point is taken instead. The mesher
+  /// raises them to 0.8 and 0.5 when the front alone makes the mesh (see
+  /// MesherOptions::OptimizePasses): fewer new points crowd a front that is
+  /// closing, which lifts the front's own smallest angles by 3-8 degrees on
+  /// most test shapes, but the post-pass makes a better mean from the closer
+  /// points (graded contraction at 36,000 triangles: 0.9844 against 0.9827).
+  double PointClearance = 0.7;
+  double FaceClearance = 0.35;
   /// An existing front point is taken as apex at once when the triangle's
   /// smallest angle is at least this (degrees); below it the ideal point is
   /// preferred.

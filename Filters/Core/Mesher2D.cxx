@@ -19,6 +19,14 @@ namespace
 // puts a floor under the field next to it (see generateMesh).
 constexpr double KeptEdgeFloorRatio = 1.5;
 
+// The front's clearances when it makes the mesh alone (see
+// FrontOptions::PointClearance): on the test shapes its smallest angles went
+// from 17-31 to 21-30 degrees with 0.8 and 0.5 (0.7 and 0.35 with the
+// post-pass); 0.9 reached 32.5 on some shapes but coarsened the graded ones
+// (840 -> 740 triangles on the contraction at size 0.5).
+constexpr double AlonePointClearance = 0.8;
+constexpr double AloneFaceClearance = 0.5;
+
 // Narrow gaps (see addGapSources): a node's size becomes the width of the gap
 // it faces when that is below GapShrink times its size, and not below
 // MinGapFraction of it (narrower gaps are left to the front); a point nearer
@@ -1197,6 +1205,13 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   };
   FrontOptions frontOptions = options.Front;
   frontOptions.Progress = progressPart(0.0, frontShare);
+  if (options.OptimizePasses == 0)
+  {
+    // The front alone: new points farther from a closing front (see
+    // FrontOptions::PointClearance).
+    frontOptions.PointClearance = std::max(frontOptions.PointClearance, AlonePointClearance);
+    frontOptions.FaceClearance = std::max(frontOptions.FaceClearance, AloneFaceClearance);
+  }
   // Sharp corners (apex, next, previous) in the front's order: domain on the left.
   std::vector<std::array<std::int32_t, 3>> corners;
   for (const SharpCornerAt& c : sharpCorners)

@@ -248,6 +248,28 @@ TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
   }
 }
 
+// A constraint that doubles back on itself at a 1.3 degree bend, meshed by
+// the front alone (found by fuzzing). The front once took, at its third
+// failure of a face, a triangle whose side ran along the constraint over one
+// of its split nodes (outside only by the rounding of where the split put
+// it), which left three nodes of one straight constraint edge as a cavity
+// that only a triangle flat to rounding could fill; it filled it, and the
+// constraint edge was covered twice.
+TEST(Mesher, NodesOfOneStraightEdgeNeverMakeATriangle)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 0.76231380235608104, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } };
+  s.Constraints = { { { 0.76231380235608104, 0 }, { 0.89358286287397803, 0.080874914675127155 },
+    { 0.77232443029782005, 0.080972730469082016 }, { 0.94595925325509622, 0.084817846542677294 },
+    { 0.69178050520055834, 0.18067779077260598 } } };
+  for (const int passes : { 0, 2 })
+  {
+    arm::MesherOptions o = withSize(0.0677063);
+    o.OptimizePasses = passes;
+    EXPECT_EQ(armtest::meshAndCheck(s, o).Validity, "") << passes << " passes";
+  }
+}
+
 // A channel 200 times narrower than the size is left to the front (resolving
 // it would take 200 times as many boundary nodes as asked there): the mesh is
 // valid, and the warning names the gap.
@@ -424,9 +446,10 @@ TEST(Mesher, ContractionGradedBySizesAndControlPoints)
 
 // A strip whose bottom wall asks 0.02 and whose field grows 2.5 times within
 // 0.12 of it. Without SpreadRatio every row keeps the wall's spacing and the
-// growth only stretches the triangles (measured on the raw front: mean quality
-// 0.957, mean |ln(length / size)| 0.058); with it the rows widen (0.969 and
-// 0.039).
+// growth only stretches the triangles (measured with the default post-pass:
+// mean quality 0.972, mean |ln(length / size)| 0.066); with it the rows widen
+// (0.982 and 0.044). The front alone, with its wider clearances, gains less
+// (0.961 -> 0.967).
 TEST(Mesher, RowsWidenWhereTheSizesGrow)
 {
   Shape s;
@@ -434,7 +457,6 @@ TEST(Mesher, RowsWidenWhereTheSizesGrow)
   s.Sizes = { { 0.02, 0.02, 0.05, 0.05 } };
   auto run = [&](double spread, double& deviation) {
     arm::MesherOptions o = withSize(0.1);
-    o.OptimizePasses = 0;
     o.Front.SpreadRatio = spread;
     const armtest::Report r = armtest::meshAndCheck(s, o);
     EXPECT_EQ(r.Validity, "") << "SpreadRatio " << spread;
