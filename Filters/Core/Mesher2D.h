@@ -45,9 +45,10 @@ struct MesherOptions
   bool KeepBoundaryVertices = false;
   /// Rounds of collapses, flips, guarded smoothing and compass search after the
   /// front closes (0: none). On by default: the front alone leaves triangles
-  /// near 15-27 degrees where fronts of different sizes meet and rows of short
+  /// near 21-30 degrees where fronts of different sizes meet and rows of short
   /// edges in graded regions; two rounds lift every Data shape above 32 degrees
-  /// with 98% of edges in range (see README).
+  /// with 98% of edges in range (see README). With 0 the front keeps its new
+  /// points farther from a closing front (FrontOptions::PointClearance).
   int OptimizePasses = 2;
   FrontOptions Front;
 };
