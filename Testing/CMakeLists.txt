@@ -8,6 +8,7 @@ target_include_directories(MeshChecker PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
 add_executable(CoreTests
   Cxx/TestGeometry.cxx
   Cxx/TestFrontTree.cxx
+  Cxx/TestFaceHeap.cxx
   Cxx/TestSizeField.cxx
   Cxx/TestMesher.cxx
   Cxx/TestPatchRemesher.cxx
