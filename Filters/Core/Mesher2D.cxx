@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -36,6 +37,12 @@ constexpr double GapShrink = 0.8;
 constexpr double MinGapFraction = 1e-2;
 constexpr double SameFeatureArc = 3.0;
 constexpr int GapRounds = 6;
+// A wall is split at the half-way crossings (staggered against the wall it
+// faces) only with at least this many nodes facing that wall: the shift puts
+// a half-length edge at each end of the wall, which on a polygon of short
+// edges (a thin ring of 200-gons, 3 nodes an edge) halved every edge (mean
+// quality 0.939 -> 0.909).
+constexpr int StaggerMinNodes = 8;
 // A corner sharper than this inside the domain is guarded (see
 // guardSharpCorners): below it, points on the corner's two sides are farther
 // apart along the boundary than SameFeatureArc times their distance, so the
@@ -60,6 +67,8 @@ struct Segment
   // of a sharp corner (see guardSharpCorners).
   double GuardU = 0.0;
   double GuardV = 0.0;
+  // Split at the half-way crossings (see staggerFacingWalls).
+  bool HalfShift = false;
 };
 
 // Whether the domain lies left of loop l's edges in their input order: an
@@ -211,7 +220,7 @@ class SegmentSplitter
 public:
   /// Fills Params (in (0, 1)) and Sizes of the split points of a-b. False when
   /// that would take more than 10 million nodes.
-  bool split(Vec2 a, Vec2 b, double ha, double hb, const SizeField& field)
+  bool split(Vec2 a, Vec2 b, double ha, double hb, const SizeField& field, bool halfShift = false)
   {
     this->Params.clear();
     this->Sizes.clear();
@@ -234,10 +243,11 @@ public:
     }
     const double total = this->Cumulative.back();
     const auto n = static_cast<std::size_t>(std::max(1.0, std::round(total)));
+    const bool shifted = halfShift && n >= 2;
     std::size_t j = 0;
-    for (std::size_t i = 1; i < n; ++i)
+    for (std::size_t i = 1; i < n + (shifted ? 1 : 0); ++i)
     {
-      const double target = total * static_cast<double>(i) / static_cast<double>(n);
+      const double target = total * (static_cast<double>(i) - (shifted ? 0.5 : 0.0)) / static_cast<double>(n);
       while (this->Cumulative[j + 1] < target)
       {
         ++j;
@@ -256,7 +266,7 @@ public:
   {
     if (sg.GuardU <= 0.0 && sg.GuardV <= 0.0)
     {
-      return this->split(a, b, ha, hb, field);
+      return this->split(a, b, ha, hb, field, sg.HalfShift);
     }
     const double len = dist(a, b);
     const double t0 = sg.GuardU / len;
@@ -446,7 +456,7 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
 // narrower than MinGapFraction of askedField are left to the front, whatever
 // the rounds made of the sizes, and a node near one gets no source either. `unresolvedGap` and `unresolvedAt` get the
 // narrowest gap left to the front. Returns an error, or an empty string.
-std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segment>& segs,
+std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& segs,
   std::int32_t nLoops, std::size_t nConstraints, const std::vector<double>& area,
   const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize,
   const SizeField& askedField, std::vector<Vec2>& sourcePoints, std::vector<double>& sourceSizes,
@@ -534,6 +544,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
   std::vector<double> boxes;
   SegmentSplitter splitter;
   std::vector<double> gaps;
+  std::vector<std::int32_t> partner; // each node's nearest facing segment
   std::unique_ptr<SizeField> grown; // the field with the sources added so far
   for (int round = 0; round < GapRounds; ++round)
   {
@@ -590,6 +601,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
     // would be split ever finer toward a slit the front must then close
     // with faces far shorter than ever before.
     gaps.assign(nodes.size(), HUGE_VAL);
+    partner.assign(nodes.size(), -1);
     std::vector<double> unresolvedBoxes;
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
@@ -659,6 +671,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
           return; // across the outside of the domain
         }
         gap = d;
+        partner[i] = static_cast<std::int32_t>(m);
       });
       const double asked = askedField(n.P);
       if (gap < MinGapFraction * asked)
@@ -699,6 +712,47 @@ std::string addGapSources(const std::vector<Vec2>& pts, const std::vector<Segmen
     if (added == 0)
     {
       break;
+    }
+  }
+  // Two walls that face each other across a gap about as wide as their
+  // sizes, each mostly facing the other, are split alike (the same sizes
+  // from both sides), so their nodes face each other in pairs and the gap
+  // fills with right triangles (quality 0.83). One of them is split at the
+  // half-way crossings instead, so its nodes sit between the other's.
+  {
+    std::vector<std::int32_t> inner(nSegs, 0);
+    std::vector<std::map<std::int32_t, std::int32_t>> facing(nSegs);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const Node& n = nodes[i];
+      if (n.T <= 0.0 || n.T >= 1.0)
+      {
+        continue;
+      }
+      ++inner[n.Seg];
+      if (partner[i] >= 0 && gaps[i] <= 1.5 * n.H)
+      {
+        ++facing[n.Seg][partner[i]];
+      }
+    }
+    std::vector<std::int32_t> mostly(nSegs, -1);
+    for (std::size_t k = 0; k < nSegs; ++k)
+    {
+      for (const auto& entry : facing[k])
+      {
+        if (entry.second >= StaggerMinNodes && 2 * entry.second >= inner[k])
+        {
+          mostly[k] = entry.first;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < nSegs; ++k)
+    {
+      const std::int32_t m = mostly[k];
+      if (m >= 0 && static_cast<std::size_t>(m) < k && mostly[m] == static_cast<std::int32_t>(k))
+      {
+        segs[k].HalfShift = true;
+      }
     }
   }
   return {};

@@ -270,6 +270,23 @@ TEST(Mesher, NodesOfOneStraightEdgeNeverMakeATriangle)
   }
 }
 
+// A strip whose walls are a gap apart along their whole length: both walls
+// are split alike, so before their nodes faced each other in pairs and the
+// strip filled with right triangles (mean quality 0.828, under the bar); one
+// wall is now split half a step shifted, and the triangles are nearly
+// equilateral. Tilted, so that no axis helps.
+TEST(Mesher, StripAGapWideGetsStaggeredWalls)
+{
+  const double c = std::cos(0.3);
+  const double s = std::sin(0.3);
+  const double w = 0.005;
+  Shape strip;
+  strip.Loops = { { { 0, 0 }, { c, s }, { c - w * s, s + w * c }, { -w * s, w * c } } };
+  expectGoodMesh(strip, withSize(0.05));
+  const armtest::Report r = armtest::meshAndCheck(strip, withSize(0.05));
+  EXPECT_GE(r.Quality.MeanQuality, 0.95);
+}
+
 // A channel 200 times narrower than the size is left to the front (resolving
 // it would take 200 times as many boundary nodes as asked there): the mesh is
 // valid, and the warning names the gap.
