@@ -86,7 +86,8 @@ public:
   /// node moves kept only when they raise it, and a compass search around the
   /// worst triangles; then flips that even out node valences and moves that
   /// raise the mean quality. Input vertices and boundary edges never change. 0
-  /// gives the advancing front's mesh as it is. Default 2.
+  /// gives the advancing front's mesh as it is, made with new points kept a
+  /// little farther from a closing front (higher smallest angles). Default 2.
   vtkSetClampMacro(OptimizationPasses, int, 0, 100);
   vtkGetMacro(OptimizationPasses, int);
   ///@}

@@ -121,7 +121,8 @@
           that moves the nodes of the worst triangles; after them, flips that
           even out node valences and moves that raise the mean quality. Input
           vertices and boundary edges never change. 0 keeps the advancing
-          front's mesh as it is.
+          front's mesh as it is; the front then keeps its new points a little
+          farther from a closing front, which raises its own smallest angles.
         </Documentation>
       </IntVectorProperty>
       <Hints>
