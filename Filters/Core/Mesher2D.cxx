@@ -67,7 +67,8 @@ struct Segment
   // of a sharp corner (see guardSharpCorners).
   double GuardU = 0.0;
   double GuardV = 0.0;
-  // Split at the half-way crossings (see staggerFacingWalls).
+  // Split at the half-way crossings, staggered against the wall it faces
+  // across a gap (set at the end of addGapSources).
   bool HalfShift = false;
 };
 
@@ -77,6 +78,16 @@ struct Segment
 bool domainLeftOf(const std::vector<double>& area, const std::vector<int>& depth, std::int32_t l)
 {
   return (area[l] > 0.0) == (depth[l] % 2 == 0);
+}
+
+// Writes the bounding box of segment a-b (x min, x max, y min, y max) to box,
+// as SegmentTree<2> reads its boxes.
+void segmentBox(Vec2 a, Vec2 b, double* box)
+{
+  box[0] = std::min(a.x, b.x);
+  box[1] = std::max(a.x, b.x);
+  box[2] = std::min(a.y, b.y);
+  box[3] = std::max(a.y, b.y);
 }
 
 std::string where(Vec2 p)
@@ -375,11 +386,7 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
   std::vector<double> boxes(4 * segs.size());
   for (std::size_t k = 0; k < segs.size(); ++k)
   {
-    const Vec2 a = pts[segs[k].U];
-    const Vec2 b = pts[segs[k].V];
-    const double box[4] = { std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y),
-      std::max(a.y, b.y) };
-    std::copy(box, box + 4, boxes.begin() + 4 * k);
+    segmentBox(pts[segs[k].U], pts[segs[k].V], &boxes[4 * k]);
   }
   SegmentTree<2> segmentBoxes;
   segmentBoxes.build(boxes.data(), static_cast<std::int32_t>(segs.size()), 0.0);
@@ -414,6 +421,13 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
       const Segment& b = segs[in.Seg];
       const double guard = std::min({ inputSize(v), 0.5 * dist(pts[a.U], pts[a.V]),
         0.5 * dist(pts[b.U], pts[b.V]) });
+      // A both-sided corner whose sides are shorter than twice its size is one
+      // feature of the size: guarding it only split its sides finer (twice the
+      // triangles in fuzzed cases, and the same smallest angle).
+      if (bothSides && guard < inputSize(v))
+      {
+        continue;
+      }
       // Only a corner with no other segment within twice the guard: the
       // guards then stay at least as far from the rest of the boundary as they
       // are long. Shorter guards next to another feature left the front faces
@@ -428,11 +442,7 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
         clear = clear && (other.U == v || other.V == v ||
           !(distToSegment(c, pts[other.U], pts[other.V]) < 2.0 * guard));
       });
-      // A both-sided corner whose sides are shorter than twice its size is one
-      // feature of the size: guarding it only split its sides finer (twice the
-      // triangles in fuzzed cases, and the same smallest angle).
-      const bool shortSides = bothSides && guard < inputSize(v);
-      if (!clear || shortSides)
+      if (!clear)
       {
         continue;
       }
@@ -455,7 +465,9 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
 // split the walls finer, so this repeats, at most GapRounds times. Gaps
 // narrower than MinGapFraction of askedField are left to the front, whatever
 // the rounds made of the sizes, and a node near one gets no source either. `unresolvedGap` and `unresolvedAt` get the
-// narrowest gap left to the front. Returns an error, or an empty string.
+// narrowest gap left to the front. Last, two walls that face each other
+// across the gap along most of their length get Segment::HalfShift on one of
+// them. Returns an error, or an empty string.
 std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& segs,
   std::int32_t nLoops, std::size_t nConstraints, const std::vector<double>& area,
   const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize,
@@ -586,12 +598,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& se
     boxes.resize(4 * edges.size());
     for (std::size_t e = 0; e < edges.size(); ++e)
     {
-      const Vec2 a = nodes[edges[e][0]].P;
-      const Vec2 b = nodes[edges[e][1]].P;
-      boxes[4 * e] = std::min(a.x, b.x);
-      boxes[4 * e + 1] = std::max(a.x, b.x);
-      boxes[4 * e + 2] = std::min(a.y, b.y);
-      boxes[4 * e + 3] = std::max(a.y, b.y);
+      segmentBox(nodes[edges[e][0]].P, nodes[edges[e][1]].P, &boxes[4 * e]);
     }
     SegmentTree<2> tree;
     tree.build(boxes.data(), static_cast<std::int32_t>(edges.size()), 0.0);

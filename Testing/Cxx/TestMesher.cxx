@@ -16,10 +16,14 @@ namespace
 // The quality bars: smallest angle 30 degrees (half the corner at input
 // corners sharper than 60), mean quality 0.90, 95% of edges within a factor
 // sqrt 2 of the target size at their mid-point.
-void expectGoodMesh(const Shape& shape, const arm::MesherOptions& options)
+armtest::Report expectGoodMesh(const Shape& shape, const arm::MesherOptions& options)
 {
   const armtest::Report r = armtest::meshAndCheck(shape, options);
-  ASSERT_EQ(r.Validity, "");
+  EXPECT_EQ(r.Validity, "");
+  if (!r.Validity.empty())
+  {
+    return r;
+  }
   std::printf("  measured: %zu triangles, min angle %.2f, mean quality %.4f, edges in range %.3f\n",
     r.Triangles, r.Quality.MinAngle, r.Quality.MeanQuality, r.EdgeFractionInRange);
   EXPECT_LE(r.AngleShortfall, 0.0)
@@ -33,6 +37,7 @@ void expectGoodMesh(const Shape& shape, const arm::MesherOptions& options)
   EXPECT_EQ(front.Validity, "");
   std::printf("  front alone: %zu triangles, min angle %.2f, mean quality %.4f, edges in range %.3f\n",
     front.Triangles, front.Quality.MinAngle, front.Quality.MeanQuality, front.EdgeFractionInRange);
+  return r;
 }
 
 arm::MesherOptions withSize(double h)
@@ -282,9 +287,7 @@ TEST(Mesher, StripAGapWideGetsStaggeredWalls)
   const double w = 0.005;
   Shape strip;
   strip.Loops = { { { 0, 0 }, { c, s }, { c - w * s, s + w * c }, { -w * s, w * c } } };
-  expectGoodMesh(strip, withSize(0.05));
-  const armtest::Report r = armtest::meshAndCheck(strip, withSize(0.05));
-  EXPECT_GE(r.Quality.MeanQuality, 0.95);
+  EXPECT_GE(expectGoodMesh(strip, withSize(0.05)).Quality.MeanQuality, 0.95);
 }
 
 // A channel 200 times narrower than the size is left to the front (resolving
