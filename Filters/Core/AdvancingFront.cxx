@@ -17,6 +17,9 @@ namespace
 {
 
 constexpr int MaxLevel = 5; // a face that fails this many times stops the run
+// A point moved by moveCrowdingPoint keeps this share of the ideal point's
+// clearances from the front points and faces around it.
+constexpr double MoveGap = 0.7;
 
 struct Face
 {
@@ -74,6 +77,10 @@ private:
   Vec2 spreadIdealPoint(const Face& face, double len, Vec2 ideal, double side) const;
   void activateHoles(const double lo[2], const double hi[2]);
   bool closeSmallLoop(std::int32_t f, double h, double minimumAngle);
+  bool closeCavity(std::int32_t f);
+  bool moveCrowdingPoint(std::int32_t f, std::int32_t ip, Vec2 ideal, double reach, double tol,
+    double toBeat, double pointGap, double faceGap);
+  void addTriangle(std::int32_t a, std::int32_t b, std::int32_t c);
   bool triangleIsValid(std::int32_t ia, std::int32_t ib, std::int32_t ic, Vec2 c, double tol) const;
   bool edgeConflicts(std::int32_t ip, std::int32_t iq, Vec2 p, Vec2 q) const;
   void closeOrAdd(std::int32_t from, std::int32_t to);
@@ -175,6 +182,11 @@ private:
   FaceHeap Queue;
   double keyOf(std::int32_t f) const;
   std::vector<std::array<std::int32_t, 3>> Triangles;
+  // The triangles at each point the front made, for moveCrowdingPoint: the
+  // first corner (3 t + k) at the point and, per corner, the next (-1 ends).
+  std::vector<std::int32_t> FirstCorner;
+  std::vector<std::int32_t> NextCorner;
+  std::vector<std::int32_t> Fan;
   std::int64_t ActiveCount = 0;
   // Scratch space of one attempt.
   std::vector<std::int32_t> Range;
@@ -459,6 +471,8 @@ bool Front::triangleIsValid(
 // cavity: greedy triangles would close it with whatever angles are left, so it
 // is triangulated at once in the way that maximises the smallest angle, with or
 // without one new point at its centroid. Faces of the loop must be in Range.
+// With h = HUGE_VAL (closeCavity's last resort) a loop of any size and of at
+// least three faces is triangulated, without a new point.
 bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
 {
   constexpr int MaxLoop = 8;
@@ -496,9 +510,10 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
     }
     cur = next;
   }
-  if (!closed || n < 4)
+  // A triangle closes by itself, except for the last resort (see closeCavity).
+  if (!closed || n < (h == HUGE_VAL ? 3 : 4))
   {
-    return false; // the loop is long, or a triangle that closes by itself
+    return false;
   }
   Vec2 p[MaxLoop];
   double longest = 0.0;
@@ -630,7 +645,7 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
     this->Sizes.push_back(this->Field(centroid));
     for (int i = 0; i < n; ++i)
     {
-      this->Triangles.push_back({ loop[i], loop[(i + 1) % n], ic });
+      this->addTriangle(loop[i], loop[(i + 1) % n], ic);
     }
     return true;
   }
@@ -646,7 +661,7 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
       continue;
     }
     const int k = split[i][j];
-    this->Triangles.push_back({ loop[i], loop[k], loop[j] });
+    this->addTriangle(loop[i], loop[k], loop[j]);
     stack[top++] = { i, k };
     stack[top++] = { k, j };
   }
@@ -774,11 +789,317 @@ bool Front::fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previo
   {
     return false;
   }
-  this->Triangles.push_back({ apex, next, previous });
+  this->addTriangle(apex, next, previous);
   this->removeFace(f);
   this->closeOrAdd(apex, previous);
   this->closeOrAdd(previous, next);
   return true;
+}
+
+void Front::addTriangle(std::int32_t a, std::int32_t b, std::int32_t c)
+{
+  const auto t = static_cast<std::int32_t>(this->Triangles.size());
+  this->Triangles.push_back({ a, b, c });
+  if (!this->Options.MoveCrowdingPoints)
+  {
+    return;
+  }
+  if (this->FirstCorner.size() < this->Points.size())
+  {
+    this->FirstCorner.resize(this->Points.capacity(), -1);
+  }
+  const std::int32_t corners[3] = { a, b, c };
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::int32_t v = corners[k];
+    std::int32_t next = -1;
+    if (static_cast<std::size_t>(v) >= this->InputField.size())
+    {
+      next = this->FirstCorner[v];
+      this->FirstCorner[v] = 3 * t + k;
+    }
+    this->NextCorner.push_back(next);
+  }
+}
+
+// The ideal point of face f was refused and ip is the front point nearest to
+// it. When the front made ip (input points never move) and ip's triangles form
+// one fan between its two front faces, ip may move toward the ideal point and
+// become the apex of f's triangle: the two points merge, and ip's fan and
+// faces follow it. The position is the one, of four on the way to the ideal
+// point and a compass search from the best of them, whose triangles (f's and
+// the fan) have the largest smallest angle. It is taken when that angle beats
+// `toBeat` and everything stays valid: the fan counter-clockwise and no worse
+// than before (or than AcceptAngle), f's triangle valid, the moved faces
+// crossing no face and sweeping over no front point, and ip keeps pointGap
+// from the front's points and faceGap from its faces. Returns whether ip moved.
+bool Front::moveCrowdingPoint(std::int32_t f, std::int32_t ip, Vec2 ideal, double reach,
+  double tol, double toBeat, double pointGap, double faceGap)
+{
+  if (static_cast<std::size_t>(ip) < this->InputField.size())
+  {
+    return false;
+  }
+  // The fan as a chain of its outer nodes L0 ... Lk: triangle i is (ip, Li, Li+1).
+  constexpr std::size_t MaxFan = 12;
+  std::int32_t from[MaxFan];
+  std::int32_t to[MaxFan];
+  std::size_t k = 0;
+  for (std::int32_t c = this->FirstCorner[ip]; c >= 0; c = this->NextCorner[c])
+  {
+    if (k == MaxFan)
+    {
+      return false;
+    }
+    const auto& t = this->Triangles[c / 3];
+    from[k] = t[(c % 3 + 1) % 3];
+    to[k] = t[(c % 3 + 2) % 3];
+    ++k;
+  }
+  this->Fan.clear();
+  for (std::size_t i = 0; i < k; ++i)
+  {
+    if (std::find(to, to + k, from[i]) == to + k)
+    {
+      if (!this->Fan.empty())
+      {
+        return false; // two chains: ip is a pinch point of the front
+      }
+      this->Fan.push_back(from[i]);
+    }
+  }
+  while (!this->Fan.empty() && this->Fan.size() <= k)
+  {
+    const auto i = static_cast<std::size_t>(std::find(from, from + k, this->Fan.back()) - from);
+    if (i == k)
+    {
+      break;
+    }
+    this->Fan.push_back(to[i]);
+  }
+  if (this->Fan.size() != k + 1)
+  {
+    return false;
+  }
+  const std::int32_t first = this->Fan.front();
+  const std::int32_t last = this->Fan.back();
+  const auto in = this->Edges.find(edgeKey(first, ip));
+  const auto out = this->Edges.find(edgeKey(ip, last));
+  if (in == this->Edges.end() || out == this->Edges.end())
+  {
+    return false;
+  }
+  const Face face = this->Faces[f];
+  const Vec2 a = this->Points[face.A];
+  const Vec2 b = this->Points[face.B];
+  const Vec2 old = this->Points[ip];
+  // The moved faces reach beyond the triangle: the range grows to hold every
+  // face that could cross them (a superset of the last range).
+  if (dist(this->Points[first], ideal) > reach || dist(this->Points[last], ideal) > reach)
+  {
+    double lo[2] = { ideal.x, ideal.y };
+    double hi[2] = { ideal.x, ideal.y };
+    for (const Vec2 p : { old, this->Points[first], this->Points[last] })
+    {
+      lo[0] = std::min(lo[0], p.x);
+      lo[1] = std::min(lo[1], p.y);
+      hi[0] = std::max(hi[0], p.x);
+      hi[1] = std::max(hi[1], p.y);
+    }
+    const double margin = this->Options.RangeFactor * reach;
+    lo[0] -= margin;
+    lo[1] -= margin;
+    hi[0] += margin;
+    hi[1] += margin;
+    this->gatherRange(lo, hi);
+  }
+  // When f's triangle closes the fan (f runs from its last node to its first),
+  // ip ends inside: the angles around it add up to a full turn.
+  const bool closes = first == face.B && last == face.A;
+  // Whether q lies in the closed triangle u v w of either orientation.
+  auto inside = [](Vec2 u, Vec2 v, Vec2 w, Vec2 q) {
+    const int s = orient(u, v, w) >= 0 ? 1 : -1;
+    return s * orient(u, v, q) >= 0 && s * orient(v, w, q) >= 0 && s * orient(w, u, q) >= 0;
+  };
+  auto valid = [&](Vec2 x) {
+    this->Points[ip] = x;
+    bool ok = this->triangleIsValid(face.A, face.B, ip, x, tol) &&
+      !this->edgeConflicts(first, ip, this->Points[first], x) &&
+      !this->edgeConflicts(ip, last, x, this->Points[last]);
+    for (std::int32_t iq : this->RangePoints)
+    {
+      if (!ok)
+      {
+        break;
+      }
+      const Vec2 q = this->Points[iq];
+      ok = iq == ip || ((iq == first || !inside(old, x, this->Points[first], q)) &&
+                         (iq == last || !inside(old, x, this->Points[last], q)));
+      // Clear of the front points that are not its neighbours, as the ideal point.
+      ok = ok && (iq == ip || iq == face.A || iq == face.B ||
+                   std::find(this->Fan.begin(), this->Fan.end(), iq) != this->Fan.end() ||
+                   dist(q, x) >= pointGap);
+    }
+    for (std::size_t i = 0; ok && i < this->Range.size(); ++i)
+    {
+      const Face& other = this->Faces[this->Range[i]];
+      ok = !other.Active || other.A == ip || other.B == ip || this->Range[i] == f ||
+        distToSegment(x, this->Points[other.A], this->Points[other.B]) >= faceGap;
+    }
+    this->Points[ip] = old;
+    return ok;
+  };
+  // The fan's triangles keep their smallest angle, or AcceptAngle: a move that
+  // only passes a bad angle on to them gains nothing.
+  double keep = this->Options.AcceptAngle;
+  for (std::size_t i = 0; i < k; ++i)
+  {
+    keep = std::min(keep, minAngleDeg(old, this->Points[this->Fan[i]], this->Points[this->Fan[i + 1]]));
+  }
+  // The smallest angle of f's triangle and the fan with ip at x; -1 where a
+  // triangle turns, goes flat or the fan loses its angles.
+  auto score = [&](Vec2 x) {
+    if (orient(a, b, x) <= 0 || flat(a, b, x))
+    {
+      return -1.0;
+    }
+    double angle = minAngleDeg(a, b, x);
+    double around = std::atan2(std::fabs(cross(a - x, b - x)), dot(a - x, b - x));
+    for (std::size_t i = 0; i < k; ++i)
+    {
+      const Vec2 u = this->Points[this->Fan[i]];
+      const Vec2 v = this->Points[this->Fan[i + 1]];
+      const double fanAngle = minAngleDeg(x, u, v);
+      if (orient(x, u, v) <= 0 || flat(x, u, v) || fanAngle < keep)
+      {
+        return -1.0;
+      }
+      angle = std::min(angle, fanAngle);
+      around += std::atan2(cross(u - x, v - x), dot(u - x, v - x));
+    }
+    return closes || around < 2.0 * M_PI - 1e-6 ? angle : -1.0;
+  };
+  // Four positions on the way to the ideal point, then a compass search from
+  // the best of them; the first valid position in order of score is taken.
+  std::pair<double, Vec2> tried[5];
+  int n = 0;
+  for (double t : { 1.0, 0.75, 0.5, 0.25 })
+  {
+    const Vec2 x = old + t * (ideal - old);
+    tried[n++] = { score(x), x };
+  }
+  std::sort(tried, tried + n, [](const auto& l, const auto& r) { return l.first > r.first; });
+  if (tried[0].first > toBeat)
+  {
+    Vec2 x = tried[0].second;
+    double value = tried[0].first;
+    double step = 0.25 * dist(old, ideal);
+    for (int iteration = 0; iteration < 12 && step > 0.02 * dist(old, ideal); ++iteration)
+    {
+      bool moved = false;
+      for (const Vec2 d : { Vec2{ step, 0.0 }, Vec2{ -step, 0.0 }, Vec2{ 0.0, step }, Vec2{ 0.0, -step } })
+      {
+        const double v = score(x + d);
+        if (v > value)
+        {
+          value = v;
+          x = x + d;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved)
+      {
+        step *= 0.5;
+      }
+    }
+    if (value > tried[0].first)
+    {
+      tried[n++] = { value, x };
+      std::rotate(tried, tried + n - 1, tried + n);
+    }
+  }
+  double bestAngle = toBeat;
+  Vec2 best{ 0.0, 0.0 };
+  for (int i = 0; i < n && tried[i].first > toBeat; ++i)
+  {
+    if (valid(tried[i].second))
+    {
+      bestAngle = tried[i].first;
+      best = tried[i].second;
+      break;
+    }
+  }
+  if (!(bestAngle > toBeat))
+  {
+    return false;
+  }
+  this->Points[ip] = best;
+  this->Sizes[ip] = this->Field(best);
+  this->removeFace(in->second);
+  this->removeFace(out->second);
+  this->addFace(first, ip);
+  this->addFace(ip, last);
+  return true;
+}
+
+// The last resort for a face that failed twice: the closed loop of at most
+// MaxLoop front faces through it, whatever their lengths, triangulated as in
+// closeSmallLoop when nothing of the front lies inside. The front's own
+// candidates reach only as far as the local size, so a cavity of faces far
+// longer than that (left where the sizes shrink fast, next to a gap) stayed
+// open (found by fuzzing: a triangle 0.0016 wide and 0.05 long, and a
+// quadrilateral of faces 0.03-0.05 long where the size was 0.001, both next
+// to constraints).
+bool Front::closeCavity(std::int32_t f)
+{
+  constexpr int MaxLoop = 8;
+  double lo[2] = { HUGE_VAL, HUGE_VAL };
+  double hi[2] = { -HUGE_VAL, -HUGE_VAL };
+  double longest = 0.0;
+  std::int32_t cur = f;
+  for (int n = 0; n < MaxLoop; ++n)
+  {
+    const Vec2 from = this->Points[this->Faces[cur].A];
+    const Vec2 tip = this->Points[this->Faces[cur].B];
+    lo[0] = std::min(lo[0], tip.x);
+    lo[1] = std::min(lo[1], tip.y);
+    hi[0] = std::max(hi[0], tip.x);
+    hi[1] = std::max(hi[1], tip.y);
+    longest = std::max(longest, dist(from, tip));
+    if (this->Faces[cur].B == this->Faces[f].A)
+    {
+      // The loop is closed: gather every face around it, then triangulate it.
+      const double margin = this->Options.RangeFactor * longest;
+      const double rangeLo[2] = { lo[0] - margin, lo[1] - margin };
+      const double rangeHi[2] = { hi[0] + margin, hi[1] + margin };
+      this->gatherRange(rangeLo, rangeHi);
+      return this->closeSmallLoop(f, HUGE_VAL, 0.0);
+    }
+    // The face leaving the tip: within twice the size there, or a long face.
+    const double around = 2.0 * std::max(dist(from, tip), this->Field(tip));
+    const double nearLo[2] = { tip.x - around, tip.y - around };
+    const double nearHi[2] = { tip.x + around, tip.y + around };
+    this->gatherRange(nearLo, nearHi);
+    std::int32_t next = -1;
+    for (std::int32_t g : this->Range)
+    {
+      if (this->Faces[g].Active && this->Faces[g].A == this->Faces[cur].B)
+      {
+        if (next >= 0)
+        {
+          return false; // a pinch point
+        }
+        next = g;
+      }
+    }
+    if (next < 0)
+    {
+      return false;
+    }
+    cur = next;
+  }
+  return false;
 }
 
 bool Front::tryFace(std::int32_t f)
@@ -837,6 +1158,7 @@ bool Front::tryFace(std::int32_t f)
   const double candidateReach = halfWidth / this->Options.RangeFactor;
   this->Candidates.clear();
   double nearest = HUGE_VAL;
+  std::int32_t nearestPoint = -1;
   for (std::int32_t iq : this->RangePoints)
   {
     if (iq == face.A || iq == face.B)
@@ -845,7 +1167,11 @@ bool Front::tryFace(std::int32_t f)
     }
     const Vec2 q = this->Points[iq];
     const double d = dist(q, ideal);
-    nearest = std::min(nearest, d);
+    if (d < nearest)
+    {
+      nearest = d;
+      nearestPoint = iq;
+    }
     if (orient(a, b, q) > 0 && d <= (level > 0 ? candidateReach : this->Options.MaxDeviation * side))
     {
       this->Candidates.emplace_back(d, iq);
@@ -857,7 +1183,7 @@ bool Front::tryFace(std::int32_t f)
   // inside (it would leave a cavity flat to rounding, which nothing can fill).
   const double tol = level >= 2 ? RoundingSine : this->Options.SineTolerance;
   auto accept = [&](std::int32_t ic) {
-    this->Triangles.push_back({ face.A, face.B, ic });
+    this->addTriangle(face.A, face.B, ic);
     this->removeFace(f);
     this->closeOrAdd(face.A, ic);
     this->closeOrAdd(ic, face.B);
@@ -872,7 +1198,15 @@ bool Front::tryFace(std::int32_t f)
   {
     const std::int32_t ic = candidate.second;
     const Vec2 c = this->Points[ic];
-    const double angle = minAngleDeg(a, b, c);
+    double angle = minAngleDeg(a, b, c);
+    const double longest = this->Options.AcceptLength;
+    if (longest > 0.0 && angle >= this->Options.AcceptAngle &&
+      (dist(a, c) > longest * 0.5 * (this->Sizes[face.A] + this->Sizes[ic]) ||
+        dist(b, c) > longest * 0.5 * (this->Sizes[face.B] + this->Sizes[ic])))
+    {
+      // A fallback, ahead of every worse-shaped one.
+      angle = std::nextafter(this->Options.AcceptAngle, 0.0);
+    }
     if (angle <= fallbackAngle && angle < this->Options.AcceptAngle)
     {
       continue;
@@ -889,11 +1223,7 @@ bool Front::tryFace(std::int32_t f)
   }
   // Below the accept angle, an existing point is still taken when the ideal
   // point cannot be, and more readily after each failure of this face.
-  auto useFallback = [&]() {
-    return fallback >= 0 && fallbackAngle > fallbackFloor[level] ? accept(fallback) : false;
-  };
-
-  // The ideal point last, unless it would crowd an existing front point or face.
+  // The ideal point is made last, unless it would crowd an existing front point or face.
   // Each failure eases the clearances: after one, to at most the deviation
   // (and half of it for faces), after two to 0.3 and 0.15.
   const double pointFactor = level == 0 ? this->Options.PointClearance
@@ -902,26 +1232,45 @@ bool Front::tryFace(std::int32_t f)
     : level == 1 ? std::min(this->Options.FaceClearance, 0.5 * this->Options.MaxDeviation) : 0.15;
   const double pointClearance = pointFactor * side;
   const double faceClearance = faceFactor * side;
+  // Where the ideal point is refused, the front point nearest to it may move
+  // there first (see moveCrowdingPoint) when that beats the fallback.
+  auto useFallback = [&](int why) {
+    if (this->Options.MoveCrowdingPoints && level <= 1 && nearestPoint >= 0 &&
+      orient(a, b, this->Points[nearestPoint]) > 0 &&
+      this->moveCrowdingPoint(f, nearestPoint, ideal, candidateReach, tol,
+        std::max(fallback >= 0 ? fallbackAngle : -1.0, fallbackFloor[level]),
+        MoveGap * pointClearance, MoveGap * faceClearance))
+    {
+      return accept(nearestPoint);
+    }
+    if (this->Options.DeferPoorFallbacks && level == 0 &&
+      fallbackAngle < std::nextafter(this->Options.AcceptAngle, 0.0))
+    {
+      return false; // the face waits for the front around it to move
+    }
+    return fallback >= 0 && fallbackAngle > fallbackFloor[level] ? accept(fallback) : false;
+  };
+
   if (nearest < pointClearance)
   {
-    return useFallback();
+    return useFallback(0);
   }
   for (std::int32_t g : this->Range)
   {
     const Face& other = this->Faces[g];
     if (g != f && distToSegment(ideal, this->Points[other.A], this->Points[other.B]) < faceClearance)
     {
-      return useFallback();
+      return useFallback(1);
     }
   }
   if (!this->triangleIsValid(face.A, face.B, -1, ideal, tol))
   {
-    return useFallback();
+    return useFallback(2);
   }
   const auto ic = static_cast<std::int32_t>(this->Points.size());
   this->Points.push_back(ideal);
   this->Sizes.push_back(this->Field(ideal));
-  this->Triangles.push_back({ face.A, face.B, ic });
+  this->addTriangle(face.A, face.B, ic);
   this->removeFace(f);
   this->addFace(face.A, ic);
   this->addFace(ic, face.B);
@@ -1062,7 +1411,9 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       }
       f = this->Queue.top();
     }
-    if (this->tryFace(f))
+    // After two failures, the small loop of the front through the face is
+    // closed whatever its size, if nothing else was found (see closeCavity).
+    if (this->tryFace(f) || (this->Faces[f].Level >= 2 && this->closeCavity(f)))
     {
 #ifdef ARM_FRONT_CHECKS
       this->checkInvariants(domainArea, f);

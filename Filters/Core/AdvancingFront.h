@@ -54,6 +54,27 @@ struct FrontOptions
   /// quality 0.979 -> 0.985, front alone 0.958 -> 0.973; 0.8 and 0.9 gain less.
   /// 0 turns it off.
   double SpreadRatio = 0.85;
+  /// Three rules for the front alone, which the mesher turns on when it runs
+  /// no post-pass (MesherOptions::OptimizePasses = 0). With them the front's
+  /// own smallest angle on the test shapes went from 21-30 to 30-45 degrees
+  /// and its share of edges within sqrt 2 of their size from 0.90-0.99 to
+  /// 0.94-1.0; random constraints that miss the angle bar went from 460 to
+  /// 302 of 1000. The post-pass gains nothing from them (122 of the 1000
+  /// either way) and its meshes change, so they are off otherwise.
+  ///
+  /// Where the ideal point is refused and only a triangle below AcceptAngle
+  /// is left, the front point nearest to the ideal point may move there, with
+  /// its triangles, and become the apex (the two points merge). Most of the
+  /// front's triangles below 30 degrees had come from such fallbacks.
+  bool MoveCrowdingPoints = false;
+  /// An existing point is taken at once only when the triangle's new sides are
+  /// at most this times the mean size at their ends; a longer one is kept as a
+  /// fallback (ahead of worse-shaped ones), so the ideal point is tried. 0
+  /// turns it off. Edges longer than sqrt 2 had been 4-10% on graded shapes.
+  double AcceptLength = 0.0;
+  /// A face whose only triangle has an angle below AcceptAngle fails its
+  /// first attempt instead, and is tried again once the front around it moved.
+  bool DeferPoorFallbacks = false;
   /// Half-width of the search range around the ideal point, relative to the local size.
   double RangeFactor = 1.5;
   /// The next face is taken from the last range (the paper's spiral) while it

@@ -27,6 +27,9 @@ constexpr double KeptEdgeFloorRatio = 1.5;
 // (840 -> 740 triangles on the contraction at size 0.5).
 constexpr double AlonePointClearance = 0.8;
 constexpr double AloneFaceClearance = 0.5;
+// With the three rules of the front alone (see FrontOptions::MoveCrowdingPoints):
+// existing points are taken at once only up to the edge bar, sqrt 2.
+constexpr double AloneAcceptLength = 1.41;
 
 // Narrow gaps (see addGapSources): a node's size becomes the width of the gap
 // it faces when that is below GapShrink times its size, and not below
@@ -254,9 +257,12 @@ public:
     }
     const double total = this->Cumulative.back();
     const auto n = static_cast<std::size_t>(std::max(1.0, std::round(total)));
-    const bool shifted = halfShift && n >= 2;
+    // Shifted by half an edge, the nodes sit at 1.5, 2.5, ... n - 1.5 edges:
+    // end edges of half a step would make 27-degree triangles with the
+    // facing wall's end node, edges of one and a half make 45-degree ones.
+    const bool shifted = halfShift && n >= 3;
     std::size_t j = 0;
-    for (std::size_t i = 1; i < n + (shifted ? 1 : 0); ++i)
+    for (std::size_t i = shifted ? 2 : 1; i < n; ++i)
     {
       const double target = total * (static_cast<double>(i) - (shifted ? 0.5 : 0.0)) / static_cast<double>(n);
       while (this->Cumulative[j + 1] < target)
@@ -1269,9 +1275,12 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   if (options.OptimizePasses == 0)
   {
     // The front alone: new points farther from a closing front (see
-    // FrontOptions::PointClearance).
+    // FrontOptions::PointClearance), and its three rules for the front alone.
     frontOptions.PointClearance = std::max(frontOptions.PointClearance, AlonePointClearance);
     frontOptions.FaceClearance = std::max(frontOptions.FaceClearance, AloneFaceClearance);
+    frontOptions.MoveCrowdingPoints = true;
+    frontOptions.AcceptLength = AloneAcceptLength;
+    frontOptions.DeferPoorFallbacks = true;
   }
   // Sharp corners (apex, next, previous) in the front's order: domain on the left.
   std::vector<std::array<std::int32_t, 3>> corners;

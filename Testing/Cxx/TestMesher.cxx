@@ -30,13 +30,18 @@ armtest::Report expectGoodMesh(const Shape& shape, const arm::MesherOptions& opt
     << "min angle " << r.Quality.MinAngle << " over " << r.Triangles << " triangles";
   EXPECT_GE(r.Quality.MeanQuality, 0.90);
   EXPECT_GE(r.EdgeFractionInRange, 0.95);
-  // For the README's Quality table: the same shape with the front alone.
+  // The same shape with the front alone (no post-pass) meets the angle and
+  // mean bars too. Its edges reach 0.95 on every shape but the comb (0.943),
+  // as the README's limits say.
   arm::MesherOptions raw = options;
   raw.OptimizePasses = 0;
   const armtest::Report front = armtest::meshAndCheck(shape, raw);
   EXPECT_EQ(front.Validity, "");
   std::printf("  front alone: %zu triangles, min angle %.2f, mean quality %.4f, edges in range %.3f\n",
     front.Triangles, front.Quality.MinAngle, front.Quality.MeanQuality, front.EdgeFractionInRange);
+  EXPECT_LE(front.AngleShortfall, 0.0) << "front alone: min angle " << front.Quality.MinAngle;
+  EXPECT_GE(front.Quality.MeanQuality, 0.90) << "front alone";
+  EXPECT_GE(front.EdgeFractionInRange, 0.94) << "front alone";
   return r;
 }
 
@@ -243,12 +248,20 @@ TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
     const Shape* shapes[] = { &bend, &wall, &hole };
     for (int k = 0; k < 3; ++k)
     {
-      const armtest::Report r = armtest::meshAndCheck(*shapes[k], withSize(0.05));
-      ASSERT_EQ(r.Validity, "") << names[k] << ", " << degrees << " degrees";
-      std::printf("  %s, %g degrees: %zu triangles, min angle %.2f, mean quality %.4f\n", names[k],
-        degrees, r.Triangles, r.Quality.MinAngle, r.Quality.MeanQuality);
-      EXPECT_LE(r.AngleShortfall, 0.0) << names[k] << ", " << degrees << " degrees";
-      EXPECT_GE(r.Quality.MeanQuality, 0.90) << names[k] << ", " << degrees << " degrees";
+      for (const int passes : { 0, 2 })
+      {
+        arm::MesherOptions o = withSize(0.05);
+        o.OptimizePasses = passes;
+        const armtest::Report r = armtest::meshAndCheck(*shapes[k], o);
+        ASSERT_EQ(r.Validity, "") << names[k] << ", " << degrees << " degrees";
+        std::printf("  %s, %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), mean quality %.4f\n",
+          names[k], degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
+        if (passes > 0) // the front alone: see the README's limits
+        {
+          EXPECT_LE(r.AngleShortfall, 0.0) << names[k] << ", " << degrees << " degrees";
+          EXPECT_GE(r.Quality.MeanQuality, 0.90) << names[k] << ", " << degrees << " degrees";
+        }
+      }
     }
   }
 }
@@ -280,6 +293,31 @@ TEST(Mesher, NodesOfOneStraightEdgeNeverMakeATriangle)
 // strip filled with right triangles (mean quality 0.828, under the bar); one
 // wall is now split half a step shifted, and the triangles are nearly
 // equilateral. Tilted, so that no axis helps.
+// Two random constraints (found by fuzzing the front alone) whose bends leave
+// a gap where the size falls to 0.001 next to faces 0.03-0.05 long: the last
+// cavities there, a triangle and a quadrilateral, lay beyond the reach of the
+// front's candidates and the front stopped. They are closed as a last resort.
+TEST(Mesher, CavitiesOfFacesFarLongerThanTheSizeClose)
+{
+  Shape first;
+  first.Loops = { { { 0, 0 }, { 0.14620372510511687, 0 }, { 0.51118486155852227, 0 }, { 1, 0 }, { 1, 1 },
+    { 0, 1 } } };
+  first.Constraints = { { { 0.35845158198473459, 0.48247359047889815 },
+    { 0.36454785401014983, 0.63443673809332612 }, { 0.35622042435756446, 0.30555126804561672 } } };
+  Shape second;
+  second.Loops = { { { 0, 0 }, { 0.6439736664478195, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } };
+  second.Constraints = { { { 0.2275707562133954, 0.28103524202797031 },
+    { 0.084085121775830995, 0.56965887275329297 }, { 0.31634699091161239, 0.35617010318940945 },
+    { 0.21978555062379623, 0.44736482628639379 } } };
+  const std::pair<const Shape*, double> cases[] = { { &first, 0.0532886 }, { &second, 0.054973 } };
+  for (const auto& [shape, h] : cases)
+  {
+    arm::MesherOptions o = withSize(h);
+    o.OptimizePasses = 0;
+    EXPECT_EQ(armtest::meshAndCheck(*shape, o).Validity, "") << "size " << h;
+  }
+}
+
 TEST(Mesher, StripAGapWideGetsStaggeredWalls)
 {
   const double c = std::cos(0.3);
