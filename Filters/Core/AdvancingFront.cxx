@@ -1204,7 +1204,7 @@ bool Front::tryFace(std::int32_t f)
       (dist(a, c) > longest * 0.5 * (this->Sizes[face.A] + this->Sizes[ic]) ||
         dist(b, c) > longest * 0.5 * (this->Sizes[face.B] + this->Sizes[ic])))
     {
-      // A fallback, ahead of every worse-shaped one.
+      // A fallback, ahead of every worse-shaped one (see `poor` below).
       angle = std::nextafter(this->Options.AcceptAngle, 0.0);
     }
     if (angle <= fallbackAngle && angle < this->Options.AcceptAngle)
@@ -1234,38 +1234,42 @@ bool Front::tryFace(std::int32_t f)
   const double faceClearance = faceFactor * side;
   // Where the ideal point is refused, the front point nearest to it may move
   // there first (see moveCrowdingPoint) when that beats the fallback.
-  auto useFallback = [&](int why) {
+  // A poor triangle on a first attempt (DeferPoorFallbacks): the face waits
+  // for the front around it to move, unless a merge gives AcceptAngle.
+  const double poor = std::nextafter(this->Options.AcceptAngle, 0.0);
+  const bool defer = this->Options.DeferPoorFallbacks && level == 0;
+  auto useFallback = [&]() {
+    const double toBeat =
+      std::max({ fallback >= 0 ? fallbackAngle : -1.0, fallbackFloor[level], defer ? poor : -1.0 });
     if (this->Options.MoveCrowdingPoints && level <= 1 && nearestPoint >= 0 &&
       orient(a, b, this->Points[nearestPoint]) > 0 &&
-      this->moveCrowdingPoint(f, nearestPoint, ideal, candidateReach, tol,
-        std::max(fallback >= 0 ? fallbackAngle : -1.0, fallbackFloor[level]),
+      this->moveCrowdingPoint(f, nearestPoint, ideal, candidateReach, tol, toBeat,
         MoveGap * pointClearance, MoveGap * faceClearance))
     {
       return accept(nearestPoint);
     }
-    if (this->Options.DeferPoorFallbacks && level == 0 &&
-      fallbackAngle < std::nextafter(this->Options.AcceptAngle, 0.0))
+    if (defer && fallbackAngle < poor)
     {
-      return false; // the face waits for the front around it to move
+      return false;
     }
     return fallback >= 0 && fallbackAngle > fallbackFloor[level] ? accept(fallback) : false;
   };
 
   if (nearest < pointClearance)
   {
-    return useFallback(0);
+    return useFallback();
   }
   for (std::int32_t g : this->Range)
   {
     const Face& other = this->Faces[g];
     if (g != f && distToSegment(ideal, this->Points[other.A], this->Points[other.B]) < faceClearance)
     {
-      return useFallback(1);
+      return useFallback();
     }
   }
   if (!this->triangleIsValid(face.A, face.B, -1, ideal, tol))
   {
-    return useFallback(2);
+    return useFallback();
   }
   const auto ic = static_cast<std::int32_t>(this->Points.size());
   this->Points.push_back(ideal);

@@ -196,12 +196,20 @@ TEST(Mesher, SharpWedgesMeetTheAngleBars)
     const double t = std::tan(0.5 * degrees * M_PI / 180.0);
     Shape s;
     s.Loops = { { { 0, 0 }, { 1, -t }, { 1.5, -t }, { 1.5, t }, { 1, t } } };
-    const armtest::Report r = armtest::meshAndCheck(s, withSize(0.05));
-    ASSERT_EQ(r.Validity, "") << degrees << " degrees";
-    std::printf("  %g degrees: %zu triangles, min angle %.2f, mean quality %.4f\n", degrees,
-      r.Triangles, r.Quality.MinAngle, r.Quality.MeanQuality);
-    EXPECT_LE(r.AngleShortfall, 0.0) << degrees << " degrees";
-    EXPECT_GE(r.Quality.MeanQuality, 0.90) << degrees << " degrees";
+    for (const int passes : { 2, 0 })
+    {
+      arm::MesherOptions o = withSize(0.05);
+      o.OptimizePasses = passes;
+      const armtest::Report r = armtest::meshAndCheck(s, o);
+      ASSERT_EQ(r.Validity, "") << degrees << " degrees";
+      std::printf("  %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), mean quality %.4f\n",
+        degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
+      if (passes > 0) // the front alone misses them at 5 and 2 degrees: see the README's limits
+      {
+        EXPECT_LE(r.AngleShortfall, 0.0) << degrees << " degrees";
+        EXPECT_GE(r.Quality.MeanQuality, 0.90) << degrees << " degrees";
+      }
+    }
   }
 }
 
@@ -217,10 +225,17 @@ TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
   std::reverse(hole.begin(), hole.end());
   Shape s;
   s.Loops = { rectLoop(0, 0, 1, 1, false), hole };
-  const armtest::Report r = armtest::meshAndCheck(s, withSize(0.05));
-  ASSERT_EQ(r.Validity, "");
-  EXPECT_LT(r.AngleShortfall, -1.0) << "min angle " << r.Quality.MinAngle;
-  EXPECT_GE(r.Quality.MeanQuality, 0.90);
+  for (const int passes : { 2, 0 })
+  {
+    arm::MesherOptions o = withSize(0.05);
+    o.OptimizePasses = passes;
+    const armtest::Report r = armtest::meshAndCheck(s, o);
+    ASSERT_EQ(r.Validity, "");
+    std::printf("  %d passes: min angle %.2f (shortfall %.2f), mean quality %.4f\n", passes,
+      r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
+    EXPECT_LT(r.AngleShortfall, -1.0) << passes << " passes, min angle " << r.Quality.MinAngle;
+    EXPECT_GE(r.Quality.MeanQuality, 0.90) << passes << " passes";
+  }
 }
 
 // Constraints have the domain on both sides, and their corners are guarded
