@@ -87,7 +87,9 @@ public:
   /// worst triangles; then flips that even out node valences and moves that
   /// raise the mean quality. Input vertices and boundary edges never change. 0
   /// gives the advancing front's mesh as it is, made with new points kept a
-  /// little farther from a closing front (higher smallest angles). Default 2.
+  /// little farther from a closing front and crowding points of its own moved
+  /// where a new one would go (30 degrees on the test shapes; sharp wedges and
+  /// constraint corners still need the passes). Default 2.
   vtkSetClampMacro(OptimizationPasses, int, 0, 100);
   vtkGetMacro(OptimizationPasses, int);
   ///@}

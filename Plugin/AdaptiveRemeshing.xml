@@ -122,7 +122,10 @@
           even out node valences and moves that raise the mean quality. Input
           vertices and boundary edges never change. 0 keeps the advancing
           front's mesh as it is; the front then keeps its new points a little
-          farther from a closing front, which raises its own smallest angles.
+          farther from a closing front and may move a crowding point of its own
+          to where a new one would go, which brings its own smallest angles to
+          30 degrees on the test shapes (sharp wedges and constraint corners
+          still need the passes).
         </Documentation>
       </IntVectorProperty>
       <Hints>

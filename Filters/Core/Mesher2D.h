@@ -44,11 +44,13 @@ struct MesherOptions
   /// it; without it, the boundary's own narrow gaps cap the sizes.
   bool KeepBoundaryVertices = false;
   /// Rounds of collapses, flips, guarded smoothing and compass search after the
-  /// front closes (0: none). On by default: the front alone leaves triangles
-  /// near 21-30 degrees where fronts of different sizes meet and rows of short
-  /// edges in graded regions; two rounds lift every Data shape above 32 degrees
-  /// with 98% of edges in range (see README). With 0 the front keeps its new
-  /// points farther from a closing front (FrontOptions::PointClearance).
+  /// front closes (0: none). With 0 the front keeps its new points farther from
+  /// a closing front (FrontOptions::PointClearance) and uses its three rules for
+  /// the front alone (FrontOptions::MoveCrowdingPoints): it meets 30 degrees on
+  /// every test shape, with mean qualities of 0.92-0.997. On by default, since
+  /// the front alone still misses the bars at very sharp wedges and constraint
+  /// corners and keeps 94-99% of edges within sqrt 2 where two rounds keep
+  /// 98.7-100% and lift every Data shape above 35 degrees (see README).
   int OptimizePasses = 2;
   FrontOptions Front;
 };
