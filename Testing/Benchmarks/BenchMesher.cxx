@@ -271,10 +271,12 @@ arm::BoundaryInput boundaryOf(const Shape& shape)
 
 arm::SizeField frontField(const Shape& shape);
 
-Result runFront(const Shape& shape)
+// The mesher at its defaults, or the front alone (no post-pass) with `alone`.
+Result runFront(const Shape& shape, bool alone = false)
 {
   const arm::BoundaryInput in = boundaryOf(shape);
   arm::MesherOptions options;
+  options.OptimizePasses = alone ? 0 : options.OptimizePasses;
   g_peak = g_current.load();
   const std::size_t base = g_current.load();
   const auto start = std::chrono::steady_clock::now();
@@ -445,6 +447,16 @@ void BM_Square_AdvancingFront(benchmark::State& state)
   }
 }
 
+void BM_Square_FrontAlone(benchmark::State& state)
+{
+  const double n = static_cast<double>(state.range(0));
+  for (auto _ : state)
+  {
+    report(state, "square/" + std::to_string(state.range(0)) + "/front alone",
+      runFront(unitSquare(sizeFor(n)), true));
+  }
+}
+
 void BM_Square_GmshDelaunay(benchmark::State& state)
 {
   const double n = static_cast<double>(state.range(0));
@@ -471,6 +483,14 @@ void BM_Contraction_AdvancingFront(benchmark::State& state)
   }
 }
 
+void BM_Contraction_FrontAlone(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    report(state, "contraction/front alone", runFront(contraction(0.1), true));
+  }
+}
+
 void BM_Contraction_GmshDelaunay(benchmark::State& state)
 {
   for (auto _ : state)
@@ -489,6 +509,7 @@ void BM_Contraction_GmshFrontal(benchmark::State& state)
 
 #define SQUARE_SIZES ->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)
 BENCHMARK(BM_Square_AdvancingFront) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Square_FrontAlone)->Arg(100000)->Arg(1000000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Square_GmshDelaunay) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Square_GmshFrontal) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 void BM_Perforated_AdvancingFront(benchmark::State& state)
@@ -496,6 +517,14 @@ void BM_Perforated_AdvancingFront(benchmark::State& state)
   for (auto _ : state)
   {
     report(state, "perforated 20x20/front", runFront(perforated(20, 0.008)));
+  }
+}
+
+void BM_Perforated_FrontAlone(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    report(state, "perforated 20x20/front alone", runFront(perforated(20, 0.008), true));
   }
 }
 
@@ -516,9 +545,11 @@ void BM_Perforated_GmshFrontal(benchmark::State& state)
 }
 
 BENCHMARK(BM_Perforated_AdvancingFront)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Perforated_FrontAlone)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Perforated_GmshDelaunay)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Perforated_GmshFrontal)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Contraction_AdvancingFront)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Contraction_FrontAlone)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Contraction_GmshDelaunay)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Contraction_GmshFrontal)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 
