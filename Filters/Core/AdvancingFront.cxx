@@ -1336,6 +1336,11 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   this->Tree.reserve(static_cast<std::size_t>(1.6 * atLargest));
   this->Points.reserve(this->Points.size() + static_cast<std::size_t>(0.55 * atLargest));
   this->Sizes.reserve(this->Points.capacity());
+  if (this->Options.MoveCrowdingPoints)
+  {
+    this->NextCorner.reserve(3 * this->Triangles.capacity());
+    this->FirstCorner.assign(this->Points.capacity(), -1);
+  }
   this->Queue.reserveFaces(static_cast<std::size_t>(1.6 * atLargest));
   for (const auto& e : initial)
   {
