@@ -954,7 +954,8 @@ bool Front::moveCrowdingPoint(std::int32_t f, std::int32_t ip, Vec2 ideal, doubl
   double keep = this->Options.AcceptAngle;
   for (std::size_t i = 0; i < k; ++i)
   {
-    keep = std::min(keep, minAngleDeg(old, this->Points[this->Fan[i]], this->Points[this->Fan[i + 1]]));
+    keep =
+      std::min(keep, minAngleDeg(old, this->Points[this->Fan[i]], this->Points[this->Fan[i + 1]]));
   }
   // The smallest angle of f's triangle and the fan with ip at x; -1 where a
   // triangle turns, goes flat or the fan loses its angles.
@@ -997,7 +998,8 @@ bool Front::moveCrowdingPoint(std::int32_t f, std::int32_t ip, Vec2 ideal, doubl
     for (int iteration = 0; iteration < 12 && step > 0.02 * dist(old, ideal); ++iteration)
     {
       bool moved = false;
-      for (const Vec2 d : { Vec2{ step, 0.0 }, Vec2{ -step, 0.0 }, Vec2{ 0.0, step }, Vec2{ 0.0, -step } })
+      const Vec2 moves[4] = { { step, 0.0 }, { -step, 0.0 }, { 0.0, step }, { 0.0, -step } };
+      for (const Vec2 d : moves)
       {
         const double v = score(x + d);
         if (v > value)

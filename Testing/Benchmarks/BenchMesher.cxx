@@ -509,7 +509,8 @@ void BM_Contraction_GmshFrontal(benchmark::State& state)
 
 #define SQUARE_SIZES ->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)
 BENCHMARK(BM_Square_AdvancingFront) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_Square_FrontAlone)->Arg(100000)->Arg(1000000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Square_FrontAlone)->Arg(100000)->Arg(1000000)->UseManualTime()
+  ->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Square_GmshDelaunay) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Square_GmshFrontal) SQUARE_SIZES->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 void BM_Perforated_AdvancingFront(benchmark::State& state)

@@ -202,7 +202,8 @@ TEST(Mesher, SharpWedgesMeetTheAngleBars)
       o.OptimizePasses = passes;
       const armtest::Report r = armtest::meshAndCheck(s, o);
       ASSERT_EQ(r.Validity, "") << degrees << " degrees";
-      std::printf("  %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), mean quality %.4f\n",
+      std::printf("  %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), "
+                  "mean quality %.4f\n",
         degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
       if (passes > 0) // the front alone misses them at 5 and 2 degrees: see the README's limits
       {
@@ -269,8 +270,10 @@ TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
         o.OptimizePasses = passes;
         const armtest::Report r = armtest::meshAndCheck(*shapes[k], o);
         ASSERT_EQ(r.Validity, "") << names[k] << ", " << degrees << " degrees";
-        std::printf("  %s, %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), mean quality %.4f\n",
-          names[k], degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
+        std::printf("  %s, %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), "
+                    "mean quality %.4f\n",
+          names[k], degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall,
+          r.Quality.MeanQuality);
         if (passes > 0) // the front alone: see the README's limits
         {
           EXPECT_LE(r.AngleShortfall, 0.0) << names[k] << ", " << degrees << " degrees";
@@ -303,11 +306,6 @@ TEST(Mesher, NodesOfOneStraightEdgeNeverMakeATriangle)
   }
 }
 
-// A strip whose walls are a gap apart along their whole length: both walls
-// are split alike, so before their nodes faced each other in pairs and the
-// strip filled with right triangles (mean quality 0.828, under the bar); one
-// wall is now split half a step shifted, and the triangles are nearly
-// equilateral. Tilted, so that no axis helps.
 // Two random constraints (found by fuzzing the front alone) whose bends leave
 // a gap where the size falls to 0.001 next to faces 0.03-0.05 long: the last
 // cavities there, a triangle and a quadrilateral, lay beyond the reach of the
@@ -315,8 +313,8 @@ TEST(Mesher, NodesOfOneStraightEdgeNeverMakeATriangle)
 TEST(Mesher, CavitiesOfFacesFarLongerThanTheSizeClose)
 {
   Shape first;
-  first.Loops = { { { 0, 0 }, { 0.14620372510511687, 0 }, { 0.51118486155852227, 0 }, { 1, 0 }, { 1, 1 },
-    { 0, 1 } } };
+  first.Loops = { { { 0, 0 }, { 0.14620372510511687, 0 }, { 0.51118486155852227, 0 }, { 1, 0 },
+    { 1, 1 }, { 0, 1 } } };
   first.Constraints = { { { 0.35845158198473459, 0.48247359047889815 },
     { 0.36454785401014983, 0.63443673809332612 }, { 0.35622042435756446, 0.30555126804561672 } } };
   Shape second;
@@ -333,6 +331,13 @@ TEST(Mesher, CavitiesOfFacesFarLongerThanTheSizeClose)
   }
 }
 
+// A strip whose walls are a gap apart along their whole length: both walls
+// are split alike, so before their nodes faced each other in pairs and the
+// strip filled with right triangles (mean quality 0.828, under the bar); one
+// wall is now split half a step shifted, and the triangles are nearly
+// equilateral. Its end edges are one and a half steps long: with half steps
+// the front alone made 26.6-degree triangles at the strip's ends (now 45).
+// Tilted, so that no axis helps.
 TEST(Mesher, StripAGapWideGetsStaggeredWalls)
 {
   const double c = std::cos(0.3);
