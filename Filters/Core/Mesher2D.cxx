@@ -300,7 +300,7 @@ public:
     if (t1 - t0 > 1e-9)
     {
       const Vec2 a0 = a + t0 * (b - a);
-      if (!this->split(a0, a + t1 * (b - a), h0, h1, field))
+      if (!this->split(a0, a + t1 * (b - a), h0, h1, field, sg.HalfShift))
       {
         return false;
       }

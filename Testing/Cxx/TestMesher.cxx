@@ -205,7 +205,10 @@ TEST(Mesher, SharpWedgesMeetTheAngleBars)
       std::printf("  %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), "
                   "mean quality %.4f\n",
         degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
-      if (passes > 0) // the front alone misses them at 5 and 2 degrees: see the README's limits
+      // The front alone misses them at 5 degrees (see the README's limits).
+      // At 2 degrees its mean quality was 0.82 while the wedge's sides were
+      // staggered only outside their guards; staggered whole, 0.96.
+      if (passes > 0 || degrees != 5.0)
       {
         EXPECT_LE(r.AngleShortfall, 0.0) << degrees << " degrees";
         EXPECT_GE(r.Quality.MeanQuality, 0.90) << degrees << " degrees";
