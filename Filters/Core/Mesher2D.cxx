@@ -743,7 +743,9 @@ std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& se
         continue;
       }
       ++inner[n.Seg];
-      if (partner[i] >= 0 && gaps[i] <= 1.5 * n.H)
+      // A gap too narrow to resolve keeps the walls' sizes (see above): it is
+      // left to the front, which closes it with slivers whatever the nodes.
+      if (partner[i] >= 0 && gaps[i] <= 1.5 * n.H && gaps[i] >= MinGapFraction * askedField(n.P))
       {
         ++facing[n.Seg][partner[i]];
       }

@@ -199,26 +199,33 @@ armtest::Shape degenerateShape(std::mt19937& rng, arm::MesherOptions& o)
 }
 } // namespace
 
+// With the post-pass and with the front alone. The front alone once put a
+// point 6e-13 from a constraint 1.2e-12 above a wall (seed 91), where the two
+// were staggered across that unresolvable gap.
 TEST(MesherRandom, NearDegenerateInputMeshesOrStopsAtAFace)
 {
-  int meshed = 0;
-  int stopped = 0;
-  for (unsigned seed = 1; seed <= 150; ++seed)
+  for (const int passes : { 2, 0 })
   {
-    std::mt19937 rng(seed);
-    arm::MesherOptions o;
-    const armtest::Shape s = degenerateShape(rng, o);
-    const armtest::Report r = armtest::meshAndCheck(s, o);
-    if (r.Validity.empty())
+    int meshed = 0;
+    int stopped = 0;
+    for (unsigned seed = 1; seed <= 150; ++seed)
     {
-      ++meshed;
-      continue;
+      std::mt19937 rng(seed);
+      arm::MesherOptions o;
+      const armtest::Shape s = degenerateShape(rng, o);
+      o.OptimizePasses = passes;
+      const armtest::Report r = armtest::meshAndCheck(s, o);
+      if (r.Validity.empty())
+      {
+        ++meshed;
+        continue;
+      }
+      ++stopped;
+      EXPECT_NE(r.Validity.find("the mesher failed: the front cannot close at the face ("),
+        std::string::npos)
+        << "seed " << seed << ", " << passes << " passes: " << r.Validity;
     }
-    ++stopped;
-    EXPECT_NE(r.Validity.find("the mesher failed: the front cannot close at the face ("),
-      std::string::npos)
-      << "seed " << seed << ": " << r.Validity;
+    std::printf("  %d passes: %d meshed, %d stopped at a face\n", passes, meshed, stopped);
+    EXPECT_GT(meshed, 100);
   }
-  std::printf("  %d meshed, %d stopped at a face\n", meshed, stopped);
-  EXPECT_GT(meshed, 100);
 }
