@@ -74,9 +74,10 @@ private:
   bool tryFace(std::int32_t f);
   bool fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previous);
   void gatherRange(const double lo[2], const double hi[2]);
+  void gatherRange(const double lo[2], const double hi[2], double margin);
   Vec2 spreadIdealPoint(const Face& face, double len, Vec2 ideal, double side) const;
   void activateHoles(const double lo[2], const double hi[2]);
-  bool closeSmallLoop(std::int32_t f, double h, double minimumAngle);
+  bool closeSmallLoop(std::int32_t f, double h, double minimumAngle, bool anySize = false);
   bool closeCavity(std::int32_t f);
   bool moveCrowdingPoint(std::int32_t f, std::int32_t ip, Vec2 ideal, double reach, double tol,
     double toBeat, double pointGap, double faceGap);
@@ -471,9 +472,9 @@ bool Front::triangleIsValid(
 // cavity: greedy triangles would close it with whatever angles are left, so it
 // is triangulated at once in the way that maximises the smallest angle, with or
 // without one new point at its centroid. Faces of the loop must be in Range.
-// With h = HUGE_VAL (closeCavity's last resort) a loop of any size and of at
-// least three faces is triangulated, without a new point.
-bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
+// With anySize (closeCavity's last resort) a loop of any size and of at least
+// three faces is triangulated, without a new point.
+bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle, bool anySize)
 {
   constexpr int MaxLoop = 8;
   std::int32_t loop[MaxLoop];
@@ -511,7 +512,7 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
     cur = next;
   }
   // A triangle closes by itself, except for the last resort (see closeCavity).
-  if (!closed || n < (h == HUGE_VAL ? 3 : 4))
+  if (!closed || n < (anySize ? 3 : 4))
   {
     return false;
   }
@@ -531,7 +532,7 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
     twiceArea += cross(p[i], p[(i + 1) % n]);
   }
   // A clockwise loop surrounds a hole, not a cavity of the domain.
-  if (longest > 1.5 * h || twiceArea <= 0.0)
+  if ((!anySize && longest > 1.5 * h) || twiceArea <= 0.0)
   {
     return false;
   }
@@ -619,7 +620,7 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle)
   {
     shortestSpoke = std::min(shortestSpoke, dist(centroid, p[i]));
   }
-  if (shortestSpoke > 0.6 * h)
+  if (!anySize && shortestSpoke > 0.6 * h)
   {
     withPoint = 180.0;
     for (int i = 0; i < n && withPoint > 0.0; ++i)
@@ -760,6 +761,14 @@ void Front::gatherRange(const double lo[2], const double hi[2])
   std::sort(this->RangePoints.begin(), this->RangePoints.end());
   this->RangePoints.erase(
     std::unique(this->RangePoints.begin(), this->RangePoints.end()), this->RangePoints.end());
+}
+
+// gatherRange for the box [lo, hi] grown by margin on every side.
+void Front::gatherRange(const double lo[2], const double hi[2], double margin)
+{
+  const double grownLo[2] = { lo[0] - margin, lo[1] - margin };
+  const double grownHi[2] = { hi[0] + margin, hi[1] + margin };
+  this->gatherRange(grownLo, grownHi);
 }
 
 // A sharp input corner: the triangle of its apex and the first nodes on its
@@ -906,12 +915,7 @@ bool Front::moveCrowdingPoint(std::int32_t f, std::int32_t ip, Vec2 ideal, doubl
       hi[0] = std::max(hi[0], p.x);
       hi[1] = std::max(hi[1], p.y);
     }
-    const double margin = this->Options.RangeFactor * reach;
-    lo[0] -= margin;
-    lo[1] -= margin;
-    hi[0] += margin;
-    hi[1] += margin;
-    this->gatherRange(lo, hi);
+    this->gatherRange(lo, hi, this->Options.RangeFactor * reach);
   }
   // When f's triangle closes the fan (f runs from its last node to its first),
   // ip ends inside: the angles around it add up to a full turn.
@@ -1072,17 +1076,12 @@ bool Front::closeCavity(std::int32_t f)
     if (this->Faces[cur].B == this->Faces[f].A)
     {
       // The loop is closed: gather every face around it, then triangulate it.
-      const double margin = this->Options.RangeFactor * longest;
-      const double rangeLo[2] = { lo[0] - margin, lo[1] - margin };
-      const double rangeHi[2] = { hi[0] + margin, hi[1] + margin };
-      this->gatherRange(rangeLo, rangeHi);
-      return this->closeSmallLoop(f, HUGE_VAL, 0.0);
+      this->gatherRange(lo, hi, this->Options.RangeFactor * longest);
+      return this->closeSmallLoop(f, 0.0, 0.0, true);
     }
     // The face leaving the tip: within twice the size there, or a long face.
-    const double around = 2.0 * std::max(dist(from, tip), this->Field(tip));
-    const double nearLo[2] = { tip.x - around, tip.y - around };
-    const double nearHi[2] = { tip.x + around, tip.y + around };
-    this->gatherRange(nearLo, nearHi);
+    const double at[2] = { tip.x, tip.y };
+    this->gatherRange(at, at, 2.0 * std::max(dist(from, tip), this->Field(tip)));
     std::int32_t next = -1;
     for (std::int32_t g : this->Range)
     {
@@ -1223,21 +1222,21 @@ bool Front::tryFace(std::int32_t f)
       fallbackAngle = angle;
     }
   }
-  // Below the accept angle, an existing point is still taken when the ideal
-  // point cannot be, and more readily after each failure of this face.
-  // The ideal point is made last, unless it would crowd an existing front point or face.
-  // Each failure eases the clearances: after one, to at most the deviation
-  // (and half of it for faces), after two to 0.3 and 0.15.
+  // The ideal point is made last, unless it would crowd an existing front
+  // point or face. Each failure eases the clearances: after one, to at most
+  // the deviation (and half of it for faces), after two to 0.3 and 0.15.
   const double pointFactor = level == 0 ? this->Options.PointClearance
     : level == 1 ? std::min(this->Options.PointClearance, this->Options.MaxDeviation) : 0.3;
   const double faceFactor = level == 0 ? this->Options.FaceClearance
     : level == 1 ? std::min(this->Options.FaceClearance, 0.5 * this->Options.MaxDeviation) : 0.15;
   const double pointClearance = pointFactor * side;
   const double faceClearance = faceFactor * side;
-  // Where the ideal point is refused, the front point nearest to it may move
-  // there first (see moveCrowdingPoint) when that beats the fallback.
-  // A poor triangle on a first attempt (DeferPoorFallbacks): the face waits
-  // for the front around it to move, unless a merge gives AcceptAngle.
+  // Where the ideal point is refused, an existing point is taken below the
+  // accept angle, more readily after each failure of this face. Before that,
+  // the front point nearest to the ideal point may move there (see
+  // moveCrowdingPoint) when that beats the fallback. A poor triangle on a
+  // first attempt (DeferPoorFallbacks) is not made: the face waits for the
+  // front around it to move, unless a merge gives AcceptAngle.
   const double poor = std::nextafter(this->Options.AcceptAngle, 0.0);
   const bool defer = this->Options.DeferPoorFallbacks && level == 0;
   auto useFallback = [&]() {

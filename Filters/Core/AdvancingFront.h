@@ -58,8 +58,8 @@ struct FrontOptions
   /// no post-pass (MesherOptions::OptimizePasses = 0). With them the front's
   /// own smallest angle on the test shapes went from 21-30 to 30-45 degrees
   /// and its share of edges within sqrt 2 of their size from 0.90-0.99 to
-  /// 0.94-1.0; random constraints that miss the angle bar went from 460 to
-  /// 302 of 1000. The post-pass gains nothing from them (122 of the 1000
+  /// 0.94-1.0; fuzzed constraints that miss the angle bar went from 939 to
+  /// 591 of 2000. The post-pass gains nothing from them (122 of 1000 miss it
   /// either way) and its meshes change, so they are off otherwise.
   ///
   /// Where the ideal point is refused and only a triangle below AcceptAngle

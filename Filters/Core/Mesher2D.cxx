@@ -563,6 +563,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& se
   SegmentSplitter splitter;
   std::vector<double> gaps;
   std::vector<std::int32_t> partner; // each node's nearest facing segment
+  std::vector<char> tooNarrow;       // its gap is below MinGapFraction of the size asked
   std::unique_ptr<SizeField> grown; // the field with the sources added so far
   for (int round = 0; round < GapRounds; ++round)
   {
@@ -615,6 +616,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& se
     // with faces far shorter than ever before.
     gaps.assign(nodes.size(), HUGE_VAL);
     partner.assign(nodes.size(), -1);
+    tooNarrow.assign(nodes.size(), 0);
     std::vector<double> unresolvedBoxes;
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
@@ -690,6 +692,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& se
       if (gap < MinGapFraction * asked)
       {
         // Too narrow to resolve: left to the front, and reported.
+        tooNarrow[i] = 1;
         if (gap < unresolvedGap)
         {
           unresolvedGap = gap;
@@ -705,7 +708,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& se
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
       const Node& n = nodes[i];
-      if (!(gaps[i] < GapShrink * n.H) || gaps[i] < MinGapFraction * askedField(n.P))
+      if (!(gaps[i] < GapShrink * n.H) || tooNarrow[i])
       {
         continue;
       }
@@ -745,7 +748,7 @@ std::string addGapSources(const std::vector<Vec2>& pts, std::vector<Segment>& se
       ++inner[n.Seg];
       // A gap too narrow to resolve keeps the walls' sizes (see above): it is
       // left to the front, which closes it with slivers whatever the nodes.
-      if (partner[i] >= 0 && gaps[i] <= 1.5 * n.H && gaps[i] >= MinGapFraction * askedField(n.P))
+      if (partner[i] >= 0 && gaps[i] <= 1.5 * n.H && !tooNarrow[i])
       {
         ++facing[n.Seg][partner[i]];
       }
