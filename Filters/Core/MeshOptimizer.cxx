@@ -45,6 +45,9 @@ const double NearEquilateralSine = std::sin(55.0 * M_PI / 180.0);
 // target than this factor either way (or than it already was).
 const double MaxSpread = 1.15;
 
+// At most this many passes of relaxed valence flips (relaxedFlipPass).
+const int ValenceRounds = 8;
+
 class Optimizer
 {
 public:
@@ -67,7 +70,7 @@ public:
 
   std::int64_t collapsePass(const std::function<double(Vec2)>& sizeAt);
   std::int64_t flipPass();
-  std::int64_t valenceFlipPass();
+  std::int64_t relaxedFlipPass(std::vector<char>& touched);
   void flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, double qu);
   std::int64_t smoothPass();
   std::int64_t searchPass(double angle);
@@ -715,17 +718,34 @@ void Optimizer::flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, d
   set(u, 2, t, 0);
 }
 
-// Interior nodes of valence 4 and 8 (and 5 next to 7) are where the
-// triangles are worst once every angle is above the bar: four triangles at a
-// node cannot all be near equilateral. A flip of a-b to c-d takes one edge from
-// a and b and gives one to c and d; it is made when that lowers the sum of
-// (valence - 6)^2 over the four interior nodes, both new triangles keep 30
-// degrees and the new edge is at most 1.4 times its target. Every flip lowers that non-negative integer sum, and a pass visits
-// each edge once.
-std::int64_t Optimizer::valenceFlipPass()
+// Interior nodes of valence 4, 5, 7 and 8 are where the triangles are worst
+// once every angle is above the bar: five triangles at a node cannot all be
+// near equilateral. A flip of a-b to c-d takes one edge from a and b and gives
+// one to c and d. It is tried where one of the four interior nodes is off
+// valence 6 and the flip does not raise the sum of (valence - 6)^2 over them,
+// so a defect may also move (a 5-7 pair walks, and two meet and cancel). Fresh
+// from a flip the quadrilateral is far from its best shape, so each flip is
+// judged after the four nodes are relaxed: two sweeps that move each of them to
+// the centroid of its neighbours (kept where its triangles stay positive). The
+// flip and the moves stay when the triangles around the four nodes then have a
+// larger sum of radius ratios, a smallest angle not below the smaller of
+// theirs before and 35 degrees, and edges at the moved nodes no farther from
+// their targets than sqrt 2 (or than before); otherwise everything is put back.
+// (Judged without the relaxation, 30 degrees and 1.4 times the target for the
+// new edge, the flips left the contraction at mean quality 0.9844; relaxed,
+// 0.9862.) The nodes around a change are locked for the rest of the pass, so
+// every decision reads an unchanged neighbourhood, and the incidence is
+// rebuilt at the end. `touched`: when not empty, only edges at a node it marks
+// are tried (the nodes the previous pass changed); on return it marks the
+// nodes this pass changed. A pass visits each edge once.
+std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
 {
-  const double floorSine = std::sin(30.0 * M_PI / 180.0);
-  const double longEdge = 1.4; // the new edge stays below the bar, sqrt 2
+  const double floorSine = std::sin(35.0 * M_PI / 180.0);
+  // A flip whose new triangles start below 20 degrees was kept after the
+  // relaxation about once in 450 tries (contraction and perforated plate).
+  const double startSine = std::sin(20.0 * M_PI / 180.0);
+  const int sweeps = 2;
+  const bool everywhere = touched.empty();
   std::vector<int> valence(this->P.size(), 0);
   for (const auto& tri : this->T)
   {
@@ -737,6 +757,33 @@ std::int64_t Optimizer::valenceFlipPass()
   auto deviation = [&](std::int32_t v, int change) {
     const int x = valence[v] + change - 6;
     return this->FixedNodes[v] ? 0 : x * x;
+  };
+  std::vector<char> locked(this->P.size(), 0);
+  std::vector<std::int32_t> region; // the triangles around the four nodes
+  std::vector<std::int32_t> stars[4];
+  // Over the region: the smallest-angle sine, the sum of radius ratios and the
+  // largest deviation (either way) of an edge at one of `nodes` from its target.
+  auto measure = [&](const std::int32_t nodes[4], double& worst, double& sum, double& spread) {
+    worst = 1.0;
+    sum = 0.0;
+    spread = 1.0;
+    for (auto r : region)
+    {
+      const auto& tr = this->T[r];
+      worst = std::min(worst, minAngleSine(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]]));
+      sum += radiusRatio(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]]);
+      for (int e = 0; e < 3; ++e)
+      {
+        const std::int32_t v = tr[e];
+        const std::int32_t w = tr[(e + 1) % 3];
+        if (v == nodes[0] || v == nodes[1] || v == nodes[2] || v == nodes[3] || w == nodes[0] ||
+          w == nodes[1] || w == nodes[2] || w == nodes[3])
+        {
+          const double r = dist(this->P[v], this->P[w]) / (0.5 * (this->Sizes[v] + this->Sizes[w]));
+          spread = std::max({ spread, r, 1.0 / r });
+        }
+      }
+    }
   };
   std::int64_t flips = 0;
   const auto nt = static_cast<std::int32_t>(this->T.size());
@@ -754,30 +801,125 @@ std::int64_t Optimizer::valenceFlipPass()
       const std::int32_t c = this->T[t][(k + 2) % 3];
       const int ku = this->edgeIndex(u, b, a);
       const std::int32_t d = this->T[u][(ku + 2) % 3];
+      if (locked[a] || locked[b] || locked[c] || locked[d] ||
+        (!everywhere && !touched[a] && !touched[b] && !touched[c] && !touched[d]))
+      {
+        continue;
+      }
       const int before = deviation(a, 0) + deviation(b, 0) + deviation(c, 0) + deviation(d, 0);
       const int after = deviation(a, -1) + deviation(b, -1) + deviation(c, 1) + deviation(d, 1);
-      if (after >= before)
+      if (before == 0 || after > before ||
+        std::min(minAngleSine(this->P[c], this->P[a], this->P[d]),
+          minAngleSine(this->P[d], this->P[b], this->P[c])) < startSine)
       {
+        continue; // minAngleSine is negative for a clockwise triangle
+      }
+      const std::int32_t nodes[4] = { a, b, c, d };
+      region.clear();
+      for (const std::int32_t v : nodes)
+      {
+        region.insert(region.end(), this->Incident.begin() + this->Start[v],
+          this->Incident.begin() + this->Start[v + 1]);
+      }
+      std::sort(region.begin(), region.end());
+      region.erase(std::unique(region.begin(), region.end()), region.end());
+      double worst0 = 0.0;
+      double sum0 = 0.0;
+      double spread0 = 0.0;
+      measure(nodes, worst0, sum0, spread0);
+      const Vec2 saved[4] = { this->P[a], this->P[b], this->P[c], this->P[d] };
+      const std::array<std::int32_t, 3> oldT = this->T[t];
+      const std::array<std::int32_t, 3> oldU = this->T[u];
+      this->T[t] = { c, a, d };
+      this->T[u] = { d, b, c };
+      for (int i = 0; i < 4; ++i)
+      {
+        stars[i].clear();
+        for (auto r : region)
+        {
+          const auto& tr = this->T[r];
+          if (tr[0] == nodes[i] || tr[1] == nodes[i] || tr[2] == nodes[i])
+          {
+            stars[i].push_back(r);
+          }
+        }
+      }
+      for (int sweep = 0; sweep < sweeps; ++sweep)
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          const std::int32_t v = nodes[i];
+          if (this->FixedNodes[v])
+          {
+            continue;
+          }
+          Vec2 sum{ 0.0, 0.0 };
+          int count = 0;
+          for (auto r : stars[i])
+          {
+            for (auto w : this->T[r])
+            {
+              if (w != v)
+              {
+                sum = sum + this->P[w];
+                ++count;
+              }
+            }
+          }
+          const Vec2 target = (1.0 / count) * sum;
+          bool positive = true;
+          for (auto r : stars[i])
+          {
+            const auto& tr = this->T[r];
+            const int s = tr[0] == v ? 0 : (tr[1] == v ? 1 : 2);
+            positive = positive && orient(target, this->P[tr[(s + 1) % 3]], this->P[tr[(s + 2) % 3]]) > 0;
+          }
+          if (positive)
+          {
+            this->P[v] = target;
+          }
+        }
+      }
+      double worst1 = 0.0;
+      double sum1 = 0.0;
+      double spread1 = 0.0;
+      measure(nodes, worst1, sum1, spread1);
+      bool positive = true;
+      for (auto r : region)
+      {
+        const auto& tr = this->T[r];
+        positive = positive && orient(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]]) > 0;
+      }
+      this->T[t] = oldT;
+      this->T[u] = oldU;
+      if (!positive || worst1 < std::min(worst0, floorSine) || !(sum1 > sum0 + 1e-9) ||
+        spread1 > std::max(spread0, M_SQRT2))
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          this->P[nodes[i]] = saved[i];
+        }
         continue;
       }
-      const double qt = minAngleSine(this->P[c], this->P[a], this->P[d]);
-      const double qu = minAngleSine(this->P[d], this->P[b], this->P[c]);
-      if (std::min(qt, qu) < floorSine ||
-        dist(this->P[c], this->P[d]) > longEdge * 0.5 * (this->Sizes[c] + this->Sizes[d]) ||
-        orient(this->P[c], this->P[a], this->P[d]) <= 0 ||
-        orient(this->P[d], this->P[b], this->P[c]) <= 0)
+      this->flip(t, k, u, ku, 0.0, 0.0);
+      for (auto r : region)
       {
-        continue;
+        this->Q[r] = this->quality(r);
+        for (auto w : this->T[r])
+        {
+          locked[w] = 1;
+        }
       }
-      this->flip(t, k, u, ku, qt, qu);
       --valence[a];
       --valence[b];
       ++valence[c];
       ++valence[d];
       ++flips;
-      break;
+      break; // triangle t changed: go on with the next one
     }
   }
+  this->buildIncidence();
+  touched.swap(locked);
   return flips;
 }
 
@@ -884,8 +1026,8 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
 {
   Optimizer optimizer(points, triangles, fixedNodes, fixedEdges, slide, sizes);
   OptimizeStats stats;
-  // Steps: the rounds, the last search, three valence rounds, the mean pass.
-  const double steps = passes + 5.0;
+  // Steps: the rounds, the last search, the valence rounds, the mean pass.
+  const double steps = passes + 2.0 + ValenceRounds;
   double done = 0.0;
   auto carryOn = [&](double step) {
     done += step;
@@ -916,14 +1058,16 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
     // smallest angle and lifts it by 2-4 degrees on uniform squares, at the price
     // of about 0.003 in mean quality on graded meshes (measured on Data shapes).
     stats.Moves += optimizer.searchPass(45.0);
-    // Valence flips, each followed by smoothing and the search below 35
-    // degrees, while they still find work (on the 1e6 square: 95, 9 and 4
-    // flips). A search below 45 degrees here lifts the smallest angle on the
-    // graded contraction by 4 more degrees but costs as much as the front's
-    // whole post-pass did before.
-    for (int round = 0; round < 3 && carryOn(1.0); ++round)
+    // Relaxed valence flips, each pass followed by smoothing and the search
+    // below 35 degrees, while they still find work (on the graded
+    // contraction: 176, 118, 82, 37, 6 and 3 flips; the later passes try only
+    // edges next to the earlier flips). A search below 45 degrees here lifts
+    // the smallest angle on the graded contraction by 4 more degrees but costs
+    // as much as the front's whole post-pass did before.
+    std::vector<char> touched;
+    for (int round = 0; round < ValenceRounds && carryOn(1.0); ++round)
     {
-      const std::int64_t flips = optimizer.valenceFlipPass();
+      const std::int64_t flips = optimizer.relaxedFlipPass(touched);
       stats.Flips += flips;
       stats.Moves += optimizer.smoothPass() + optimizer.searchPass(35.0);
       if (flips * 10000 < static_cast<std::int64_t>(triangles.size()))
@@ -931,7 +1075,7 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
         break;
       }
     }
-    done = passes + 3.0;
+    done = passes + 1.0 + ValenceRounds;
     if (carryOn(1.0))
     {
       stats.Moves += optimizer.odtPass();
