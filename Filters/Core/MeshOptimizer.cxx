@@ -720,10 +720,14 @@ void Optimizer::flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, d
 
 // Interior nodes of valence 4, 5, 7 and 8 are where the triangles are worst
 // once every angle is above the bar: five triangles at a node cannot all be
-// near equilateral. A flip of a-b to c-d takes one edge from a and b and gives
-// one to c and d. It is tried where one of the four interior nodes is off
-// valence 6 and the flip does not raise the sum of (valence - 6)^2 over them,
-// so a defect may also move (a 5-7 pair walks, and two meet and cancel). Fresh
+// near equilateral. A flip of a-b to c-d takes one triangle from a and b and
+// gives one to c and d. It is tried where one of the four nodes is off its
+// ideal count of triangles (6 inside; on the boundary, the domain's angle over
+// 60 degrees, rounded) and the flip does not raise the sum of the squared
+// differences over the four, so a defect may also move (a 5-7 pair walks, and
+// two meet and cancel). Counting the boundary nodes too raised the perforated
+// plate from mean quality 0.9677 to 0.9693 and its smallest angle from 37.3 to
+// 37.9 degrees; the contraction and the squares did not change. Fresh
 // from a flip the quadrilateral is far from its best shape, so each flip is
 // judged after the four nodes are relaxed: two sweeps that move each of them to
 // the centroid of its neighbours (kept where its triangles stay positive). The
@@ -754,9 +758,27 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       ++valence[v];
     }
   }
+  // A node on the boundary wants as many triangles as 60-degree angles fit
+  // into the domain's angle there (3 on a straight wall; 6 on a constraint).
+  std::vector<double> angle(this->P.size(), 0.0);
+  for (const auto& tri : this->T)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      if (this->FixedNodes[tri[e]])
+      {
+        const Vec2 p = this->P[tri[e]];
+        const Vec2 q = this->P[tri[(e + 1) % 3]] - p;
+        const Vec2 r = this->P[tri[(e + 2) % 3]] - p;
+        angle[tri[e]] += std::atan2(cross(q, r), dot(q, r));
+      }
+    }
+  }
   auto deviation = [&](std::int32_t v, int change) {
-    const int x = valence[v] + change - 6;
-    return this->FixedNodes[v] ? 0 : x * x;
+    const int ideal =
+      this->FixedNodes[v] ? std::max(1, static_cast<int>(std::lround(angle[v] * 3.0 / M_PI))) : 6;
+    const int x = valence[v] + change - ideal;
+    return x * x;
   };
   std::vector<char> locked(this->P.size(), 0);
   std::vector<std::int32_t> region; // the triangles around the four nodes

@@ -555,6 +555,51 @@ TEST(Mesher, RowsWidenWhereTheSizesGrow)
   EXPECT_LE(rowsWiden, 0.8 * rowsKept);
 }
 
+// Interior nodes of valence 4 or 8 and more carry the worst triangles once
+// every angle is above the bar. On the contraction at a fifth of its sizes the
+// front leaves 58 of them among 4,673 interior nodes; the post-pass's relaxed
+// valence flips leave 1 of 4,793, where without them it left 22 (flips judged
+// before relaxing, or none).
+TEST(Mesher, PostPassRemovesValenceFourAndEightNodes)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } } };
+  s.Sizes = { { 0.1, 0.06, 0.06, 0.01, 0.08, 0.12 } };
+  auto strongDefects = [&](int passes, std::size_t& interior) {
+    arm::MesherOptions o = withSize(0.5);
+    o.OptimizePasses = passes;
+    arm::MeshResult mesh;
+    const armtest::Report r = armtest::meshAndCheck(s, o, &mesh);
+    EXPECT_EQ(r.Validity, "") << passes << " passes";
+    std::vector<int> valence(mesh.Points.size(), 0);
+    for (const auto& t : mesh.Triangles)
+    {
+      for (const auto v : t)
+      {
+        ++valence[v];
+      }
+    }
+    std::size_t count = 0;
+    interior = 0;
+    for (std::size_t v = 0; v < valence.size(); ++v)
+    {
+      if (mesh.Markers[v] < 0)
+      {
+        ++interior;
+        count += valence[v] <= 4 || valence[v] >= 8;
+      }
+    }
+    std::printf("  %d passes: %zu of %zu interior nodes of valence 4 or 8+, mean quality %.4f\n",
+      passes, count, interior, r.Quality.MeanQuality);
+    return count;
+  };
+  std::size_t interior = 0;
+  const std::size_t raw = strongDefects(0, interior);
+  EXPECT_GE(raw, interior / 200); // the front does leave them
+  const std::size_t optimized = strongDefects(2, interior);
+  EXPECT_LE(optimized, interior / 500);
+}
+
 TEST(Mesher, NacaAirfoilInFarField)
 {
   std::vector<arm::Vec2> foil;
