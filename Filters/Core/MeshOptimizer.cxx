@@ -807,10 +807,27 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       }
     }
   };
-  std::int64_t flips = 0;
-  const auto nt = static_cast<std::int32_t>(this->T.size());
-  for (std::int32_t t = 0; t < nt; ++t)
+  // The triangles to visit: all, or those at a touched node (an edge with a
+  // touched node among its four is seen from one of them), in the same order.
+  std::vector<std::int32_t> visit;
+  if (!everywhere)
   {
+    for (std::size_t v = 0; v < touched.size(); ++v)
+    {
+      if (touched[v])
+      {
+        visit.insert(visit.end(), this->Incident.begin() + this->Start[v],
+          this->Incident.begin() + this->Start[v + 1]);
+      }
+    }
+    std::sort(visit.begin(), visit.end());
+    visit.erase(std::unique(visit.begin(), visit.end()), visit.end());
+  }
+  std::int64_t flips = 0;
+  const auto count = static_cast<std::int32_t>(everywhere ? this->T.size() : visit.size());
+  for (std::int32_t i = 0; i < count; ++i)
+  {
+    const std::int32_t t = everywhere ? i : visit[i];
     for (int k = 0; k < 3; ++k)
     {
       const std::int32_t u = this->Across[3 * t + k];
