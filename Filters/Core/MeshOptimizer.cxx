@@ -729,15 +729,17 @@ void Optimizer::flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, d
 // plate from mean quality 0.9677 to 0.9693 and its smallest angle from 37.3 to
 // 37.9 degrees; the contraction and the squares did not change. Fresh
 // from a flip the quadrilateral is far from its best shape, so each flip is
-// judged after the four nodes are relaxed: two sweeps that move each of them to
-// the centroid of its neighbours (kept where its triangles stay positive). The
-// flip and the moves stay when the triangles around the four nodes then have a
-// larger sum of radius ratios, a smallest angle not below the smaller of
-// theirs before and 35 degrees, and edges at the moved nodes no farther from
-// their targets than sqrt 2 (or than before); otherwise everything is put back.
-// (Judged without the relaxation, 30 degrees and 1.4 times the target for the
-// new edge, the flips left the contraction at mean quality 0.9844; relaxed,
-// 0.9862.) The nodes around a change are locked for the rest of the pass, so
+// judged after the four nodes and their free neighbours relax: two sweeps that
+// move each of them to the centroid of its neighbours (kept where its
+// triangles stay positive). The flip and the moves stay when the triangles
+// around the moved nodes then have a larger sum of radius ratios, a smallest
+// angle not below the smaller of theirs before and 35 degrees, and edges at
+// the four nodes no farther from their targets than sqrt 2 (or than before);
+// otherwise everything is put back. (Judged without the relaxation, 30
+// degrees and 1.4 times the target for the new edge, the flips left the
+// contraction at mean quality 0.9844; relaxing the four nodes alone gave
+// 0.9862, with their neighbours 0.9874, for 20-40% more post-pass time than
+// the four alone.) The nodes around a change are locked for the rest of the pass, so
 // every decision reads an unchanged neighbourhood, and the incidence is
 // rebuilt at the end. `touched`: when not empty, only edges at a node it marks
 // are tried (the nodes the previous pass changed); on return it marks the
@@ -781,8 +783,10 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
     return x * x;
   };
   std::vector<char> locked(this->P.size(), 0);
-  std::vector<std::int32_t> region; // the triangles around the four nodes
-  std::vector<std::int32_t> stars[4];
+  std::vector<std::int32_t> region; // the triangles around the nodes that relax
+  std::vector<std::int32_t> movable;  // the nodes that relax (the four first)
+  std::vector<Vec2> saved;            // their positions before
+  std::vector<std::vector<std::int32_t>> stars; // their triangles after the flip
   // Over the region: the smallest-angle sine, the sum of radius ratios and the
   // largest deviation (either way) of an edge at one of `nodes` from its target.
   auto measure = [&](const std::int32_t nodes[4], double& worst, double& sum, double& spread) {
@@ -854,11 +858,34 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
         continue; // minAngleSine is negative for a clockwise triangle
       }
       const std::int32_t nodes[4] = { a, b, c, d };
+      // The nodes that relax: the four, and their free neighbours (whose
+      // incidence is still the pass's own: they are not locked, and the flip
+      // changes no triangle of theirs).
+      auto starOf = [this](std::int32_t v) {
+        return std::make_pair(
+          this->Incident.begin() + this->Start[v], this->Incident.begin() + this->Start[v + 1]);
+      };
+      movable.assign(nodes, nodes + 4);
       region.clear();
       for (const std::int32_t v : nodes)
       {
-        region.insert(region.end(), this->Incident.begin() + this->Start[v],
-          this->Incident.begin() + this->Start[v + 1]);
+        region.insert(region.end(), starOf(v).first, starOf(v).second);
+      }
+      for (std::size_t j = 0, inner = region.size(); j < inner; ++j)
+      {
+        for (const auto w : this->T[region[j]])
+        {
+          if (w != a && w != b && w != c && w != d && !this->FixedNodes[w] && !locked[w])
+          {
+            movable.push_back(w);
+          }
+        }
+      }
+      std::sort(movable.begin() + 4, movable.end());
+      movable.erase(std::unique(movable.begin() + 4, movable.end()), movable.end());
+      for (std::size_t i = 4; i < movable.size(); ++i)
+      {
+        region.insert(region.end(), starOf(movable[i]).first, starOf(movable[i]).second);
       }
       std::sort(region.begin(), region.end());
       region.erase(std::unique(region.begin(), region.end()), region.end());
@@ -866,14 +893,27 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       double sum0 = 0.0;
       double spread0 = 0.0;
       measure(nodes, worst0, sum0, spread0);
-      const Vec2 saved[4] = { this->P[a], this->P[b], this->P[c], this->P[d] };
+      saved.clear();
+      for (const auto v : movable)
+      {
+        saved.push_back(this->P[v]);
+      }
       const std::array<std::int32_t, 3> oldT = this->T[t];
       const std::array<std::int32_t, 3> oldU = this->T[u];
       this->T[t] = { c, a, d };
       this->T[u] = { d, b, c };
-      for (int i = 0; i < 4; ++i)
+      if (stars.size() < movable.size())
+      {
+        stars.resize(movable.size());
+      }
+      for (std::size_t i = 0; i < movable.size(); ++i)
       {
         stars[i].clear();
+        if (i >= 4)
+        {
+          stars[i].assign(starOf(movable[i]).first, starOf(movable[i]).second);
+          continue;
+        }
         for (auto r : region)
         {
           const auto& tr = this->T[r];
@@ -885,9 +925,9 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       }
       for (int sweep = 0; sweep < sweeps; ++sweep)
       {
-        for (int i = 0; i < 4; ++i)
+        for (std::size_t i = 0; i < movable.size(); ++i)
         {
-          const std::int32_t v = nodes[i];
+          const std::int32_t v = movable[i];
           if (this->FixedNodes[v])
           {
             continue;
@@ -934,9 +974,9 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       if (!positive || worst1 < std::min(worst0, floorSine) || !(sum1 > sum0 + 1e-9) ||
         spread1 > std::max(spread0, M_SQRT2))
       {
-        for (int i = 0; i < 4; ++i)
+        for (std::size_t i = 0; i < movable.size(); ++i)
         {
-          this->P[nodes[i]] = saved[i];
+          this->P[movable[i]] = saved[i];
         }
         continue;
       }

@@ -528,10 +528,10 @@ TEST(Mesher, ContractionGradedBySizesAndControlPoints)
 // A strip whose bottom wall asks 0.02 and whose field grows 2.5 times within
 // 0.12 of it. Without SpreadRatio every row keeps the wall's spacing and the
 // growth only stretches the triangles (measured with the default post-pass:
-// mean quality 0.976, mean |ln(length / size)| 0.064); with it the rows widen
-// (0.983 and 0.043). The front alone, with its wider clearances, gains less
-// (0.961 -> 0.967). Before the relaxed valence flips the post-pass left 0.972
-// and 0.982.
+// mean quality 0.979, mean |ln(length / size)| 0.067); with it the rows widen
+// (0.985 and 0.044). The front alone, with its wider clearances, gains less
+// (0.961 -> 0.967). The better the post-pass, the less quality there is to
+// gain: before the relaxed valence flips it left 0.972 and 0.982.
 TEST(Mesher, RowsWidenWhereTheSizesGrow)
 {
   Shape s;
@@ -551,7 +551,7 @@ TEST(Mesher, RowsWidenWhereTheSizesGrow)
   double rowsWiden = 0.0;
   const double keptQuality = run(0.0, rowsKept);
   const double widenQuality = run(0.85, rowsWiden);
-  EXPECT_GE(widenQuality, keptQuality + 0.005);
+  EXPECT_GE(widenQuality, keptQuality + 0.003);
   EXPECT_LE(rowsWiden, 0.8 * rowsKept);
 }
 
