@@ -135,6 +135,7 @@ private:
   const std::vector<Vec2>& Slide;
   std::vector<double>& Sizes;
   std::vector<char> Removed;
+  std::vector<int> IdealCount; // triangles a node wants around it (relaxedFlipPass)
   std::unordered_set<std::uint64_t> FixedSet;
   std::vector<double> Q; // cached quality (smallest-angle sine) of each triangle
   std::vector<std::int32_t> Across;
@@ -762,28 +763,42 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
   }
   // A node on the boundary wants as many triangles as 60-degree angles fit
   // into the domain's angle there (3 on a straight wall; 6 on a constraint).
-  std::vector<double> angle(this->P.size(), 0.0);
-  for (const auto& tri : this->T)
+  // That angle does not change: boundary nodes stay or slide along straight
+  // edges, and no collapse runs between these passes.
+  if (this->IdealCount.size() != this->P.size())
   {
-    for (int e = 0; e < 3; ++e)
+    std::vector<double> angle(this->P.size(), 0.0);
+    for (const auto& tri : this->T)
     {
-      if (this->FixedNodes[tri[e]])
+      for (int e = 0; e < 3; ++e)
       {
-        const Vec2 p = this->P[tri[e]];
-        const Vec2 q = this->P[tri[(e + 1) % 3]] - p;
-        const Vec2 r = this->P[tri[(e + 2) % 3]] - p;
-        angle[tri[e]] += std::atan2(cross(q, r), dot(q, r));
+        if (this->FixedNodes[tri[e]])
+        {
+          const Vec2 p = this->P[tri[e]];
+          const Vec2 q = this->P[tri[(e + 1) % 3]] - p;
+          const Vec2 r = this->P[tri[(e + 2) % 3]] - p;
+          angle[tri[e]] += std::atan2(cross(q, r), dot(q, r));
+        }
+      }
+    }
+    this->IdealCount.assign(this->P.size(), 6);
+    for (std::size_t v = 0; v < this->P.size(); ++v)
+    {
+      if (this->FixedNodes[v])
+      {
+        this->IdealCount[v] = std::max(1, static_cast<int>(std::lround(angle[v] * 3.0 / M_PI)));
       }
     }
   }
   auto deviation = [&](std::int32_t v, int change) {
-    const int ideal =
-      this->FixedNodes[v] ? std::max(1, static_cast<int>(std::lround(angle[v] * 3.0 / M_PI))) : 6;
-    const int x = valence[v] + change - ideal;
+    const int x = valence[v] + change - this->IdealCount[v];
     return x * x;
   };
   std::vector<char> locked(this->P.size(), 0);
   std::vector<std::int32_t> region; // the triangles around the nodes that relax
+  std::vector<std::uint32_t> nodeStamp(this->P.size(), 0);
+  std::vector<std::uint32_t> triangleStamp(this->T.size(), 0);
+  std::uint32_t stamp = 0;
   std::vector<std::int32_t> movable;  // the nodes that relax (the four first)
   std::vector<Vec2> saved;            // their positions before
   std::vector<std::vector<std::int32_t>> stars; // their triangles after the flip
@@ -865,30 +880,40 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
         return std::make_pair(
           this->Incident.begin() + this->Start[v], this->Incident.begin() + this->Start[v + 1]);
       };
+      // Stamps keep each node and triangle once, in the order first met.
+      ++stamp;
+      auto addStar = [&](std::int32_t v) {
+        for (auto it = starOf(v).first; it != starOf(v).second; ++it)
+        {
+          if (triangleStamp[*it] != stamp)
+          {
+            triangleStamp[*it] = stamp;
+            region.push_back(*it);
+          }
+        }
+      };
       movable.assign(nodes, nodes + 4);
       region.clear();
       for (const std::int32_t v : nodes)
       {
-        region.insert(region.end(), starOf(v).first, starOf(v).second);
+        nodeStamp[v] = stamp;
+        addStar(v);
       }
       for (std::size_t j = 0, inner = region.size(); j < inner; ++j)
       {
         for (const auto w : this->T[region[j]])
         {
-          if (w != a && w != b && w != c && w != d && !this->FixedNodes[w] && !locked[w])
+          if (nodeStamp[w] != stamp && !this->FixedNodes[w] && !locked[w])
           {
+            nodeStamp[w] = stamp;
             movable.push_back(w);
           }
         }
       }
-      std::sort(movable.begin() + 4, movable.end());
-      movable.erase(std::unique(movable.begin() + 4, movable.end()), movable.end());
       for (std::size_t i = 4; i < movable.size(); ++i)
       {
-        region.insert(region.end(), starOf(movable[i]).first, starOf(movable[i]).second);
+        addStar(movable[i]);
       }
-      std::sort(region.begin(), region.end());
-      region.erase(std::unique(region.begin(), region.end()), region.end());
       double worst0 = 0.0;
       double sum0 = 0.0;
       double spread0 = 0.0;
