@@ -976,7 +976,8 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
           {
             const auto& tr = this->T[r];
             const int s = tr[0] == v ? 0 : (tr[1] == v ? 1 : 2);
-            positive = positive && orient(target, this->P[tr[(s + 1) % 3]], this->P[tr[(s + 2) % 3]]) > 0;
+            positive =
+              positive && orient(target, this->P[tr[(s + 1) % 3]], this->P[tr[(s + 2) % 3]]) > 0;
           }
           if (positive)
           {

@@ -2,8 +2,10 @@
 // of interior edges far below their target size, edge flips that raise the
 // smallest angle of the two triangles sharing an edge, node moves toward the
 // centroid of their neighbours kept only when the smallest angle around the
-// node gets larger, and a compass search that moves the nodes of the worst
-// triangles. Boundary and constraint edges are never flipped, and nodes on them
+// node gets larger, a compass search that moves the nodes of the worst
+// triangles, then flips that even out the nodes' valences (each judged after
+// relaxing the nodes around it) and moves that raise the mean radius ratio.
+// Boundary and constraint edges are never flipped, and nodes on them
 // never go and only slide along straight input edges, so the mesh still
 // conforms.
 #pragma once
