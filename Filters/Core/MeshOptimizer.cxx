@@ -60,6 +60,8 @@ public:
     , Slide(slide)
     , Sizes(sizes)
     , Removed(points.size(), 0)
+    , Anchor(points.begin(),
+        points.begin() + static_cast<std::ptrdiff_t>(std::min(slide.size(), points.size())))
   {
     for (const auto& e : fixedEdges)
     {
@@ -101,6 +103,16 @@ private:
     return this->FixedNodes[v] && static_cast<std::size_t>(v) < this->Slide.size() &&
       (this->Slide[v].x != 0.0 || this->Slide[v].y != 0.0);
   }
+  /// The point of a sliding node's line nearest x, measured from where the
+  /// node started: every position is one rounding away from the line. (Moves
+  /// added to the last position drifted: a node moved thousands of times by
+  /// steps of 1e-5 ended 3.6e-12 off its constraint, more than the checker's
+  /// tolerance of 1e-12 of the constraint's length.)
+  Vec2 onSlide(std::int32_t v, Vec2 x) const
+  {
+    const Vec2 a = this->Anchor[v];
+    return a + dot(x - a, this->Slide[v]) * this->Slide[v];
+  }
   double starRatio(std::int32_t v, Vec2 x, double& worst, double& spread) const;
   double starScore(std::int32_t v, Vec2 x, double floor, double spreadLimit) const;
   template <class Score>
@@ -135,6 +147,7 @@ private:
   const std::vector<Vec2>& Slide;
   std::vector<double>& Sizes;
   std::vector<char> Removed;
+  std::vector<Vec2> Anchor; // where each node that may slide started
   std::vector<int> IdealCount; // triangles a node wants around it (relaxedFlipPass)
   std::unordered_set<std::uint64_t> FixedSet;
   std::vector<double> Q; // cached quality (smallest-angle sine) of each triangle
@@ -440,7 +453,8 @@ bool Optimizer::compassSearch(
     bool improved = false;
     for (int d = 0; d < count && trial < trials; ++d, ++trial)
     {
-      const Vec2 x = this->P[v] + step * directions[d];
+      const Vec2 trialPoint = this->P[v] + step * directions[d];
+      const Vec2 x = slides ? this->onSlide(v, trialPoint) : trialPoint;
       const double q = score(x);
       if (q > current * (1.0 + 1e-12))
       {
@@ -1099,16 +1113,12 @@ std::int64_t Optimizer::smoothPass()
     }
     const Vec2 old = this->P[v];
     Vec2 target = (1.0 / count) * sum;
-    if (slides)
-    {
-      // Along its input edge only: the boundary stays where it was.
-      const Vec2 d = this->Slide[v];
-      target = old + dot(target - old, d) * d;
-    }
-    // Try the centroid of the neighbours, then half way to it.
+    // Try the centroid of the neighbours, then half way to it; a node on an
+    // input edge moves along it only, so the boundary stays where it was.
     for (double w : { 1.0, 0.5 })
     {
-      const Vec2 candidate = old + w * (target - old);
+      const Vec2 step = old + w * (target - old);
+      const Vec2 candidate = slides ? this->onSlide(v, step) : step;
       // starWorst is -1 when a triangle would turn, below any worst (> 0).
       if (this->starWorst(v, candidate) > worst * (1.0 + 1e-12))
       {

@@ -413,6 +413,25 @@ TEST(Mesher, ConstraintAlmostOnAWallGivesAValidMesh)
   EXPECT_EQ(r.Validity, "");
 }
 
+// A constraint that folds back on itself at 1.8 degrees (found by fuzzing):
+// next to the fold the post-pass slid a node on the constraint thousands of
+// times by steps of 1e-5, and adding each step to the last position left it
+// 3.6e-12 off the line, so the checker no longer counted its edges as the
+// constraint's. Slides are now measured from where the node started.
+TEST(Mesher, NodesSlidingOnAConstraintStayOnIt)
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false), rectLoop(0.55, 0.55, 0.8, 0.8, true) };
+  s.Constraints = { { { 0.49944782253249054, 0.49249309021778381 },
+    { 0.23585039513432643, 0.61085567142134378 }, { 0.45999712131256487, 0.51163765938397421 },
+    { 0.38597587088878621, 0.54670203289707464 } } };
+  for (const double h : { 0.05, 0.03 })
+  {
+    const armtest::Report r = armtest::meshAndCheck(s, withSize(h));
+    EXPECT_EQ(r.Validity, "") << "size " << h;
+  }
+}
+
 // 400 holes join the front only as it reaches them; every one must be in the
 // mesh as a boundary, and the mesh must tile the square minus the holes.
 TEST(Mesher, ManyHolesJoinTheFrontAsItReachesThem)
