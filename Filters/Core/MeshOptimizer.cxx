@@ -749,9 +749,13 @@ void Optimizer::flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, d
 // move each of them to the centroid of its neighbours (kept where its
 // triangles stay positive). The flip and the moves stay when the triangles
 // around the moved nodes then have a larger sum of radius ratios, a smallest
-// angle not below the smaller of theirs before and 35 degrees, and edges at
-// the four nodes no farther from their targets than sqrt 2 (or than before);
-// otherwise everything is put back. (Judged without the relaxation, 30
+// angle not below the smaller of theirs before and 35 degrees, no more of
+// them below 35 degrees than before (a sharp input corner's triangle is the
+// smallest of its region, and the floor alone let its neighbours fall to its
+// angle: 0.5 degrees above the bar next to a 10-degree constraint bend, where
+// the margin had been 5), and edges at the four nodes no farther from their
+// targets than sqrt 2 (or than before); otherwise everything is put back.
+// (Judged without the relaxation, 30
 // degrees and 1.4 times the target for the new edge, the flips left the
 // contraction at mean quality 0.9844; relaxing the four nodes alone gave
 // 0.9862, with their neighbours 0.9874, for 20-40% more post-pass time than
@@ -817,16 +821,21 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
   std::vector<std::int32_t> movable;  // the nodes that relax (the four first)
   std::vector<Vec2> saved;            // their positions before
   std::vector<std::vector<std::int32_t>> stars; // their triangles after the flip
-  // Over the region: the smallest-angle sine, the sum of radius ratios and the
-  // largest deviation (either way) of an edge at one of `nodes` from its target.
-  auto measure = [&](const std::int32_t nodes[4], double& worst, double& sum, double& spread) {
+  // Over the region: the smallest-angle sine, the number of triangles below
+  // the floor, the sum of radius ratios and the largest deviation (either
+  // way) of an edge at one of `nodes` from its target.
+  auto measure = [&](const std::int32_t nodes[4], double& worst, int& below, double& sum,
+                   double& spread) {
     worst = 1.0;
+    below = 0;
     sum = 0.0;
     spread = 1.0;
     for (auto r : region)
     {
       const auto& tr = this->T[r];
-      worst = std::min(worst, minAngleSine(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]]));
+      const double sine = minAngleSine(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]]);
+      worst = std::min(worst, sine);
+      below += sine < floorSine;
       sum += radiusRatio(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]]);
       for (int e = 0; e < 3; ++e)
       {
@@ -932,7 +941,8 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       double worst0 = 0.0;
       double sum0 = 0.0;
       double spread0 = 0.0;
-      measure(nodes, worst0, sum0, spread0);
+      int below0 = 0;
+      measure(nodes, worst0, below0, sum0, spread0);
       saved.clear();
       for (const auto v : movable)
       {
@@ -1003,7 +1013,8 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       double worst1 = 0.0;
       double sum1 = 0.0;
       double spread1 = 0.0;
-      measure(nodes, worst1, sum1, spread1);
+      int below1 = 0;
+      measure(nodes, worst1, below1, sum1, spread1);
       bool positive = true;
       for (auto r : region)
       {
@@ -1012,7 +1023,8 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       }
       this->T[t] = oldT;
       this->T[u] = oldU;
-      if (!positive || worst1 < std::min(worst0, floorSine) || !(sum1 > sum0 + 1e-9) ||
+      if (!positive || worst1 < std::min(worst0, floorSine) || below1 > below0 ||
+        !(sum1 > sum0 + 1e-9) ||
         spread1 > std::max(spread0, M_SQRT2))
       {
         for (std::size_t i = 0; i < movable.size(); ++i)
