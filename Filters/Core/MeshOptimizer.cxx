@@ -114,6 +114,25 @@ private:
     const Vec2 a = this->Anchor[v];
     return a + dot(x - a, this->Slide[v]) * this->Slide[v];
   }
+  /// The mean of the other corners of the triangles [first, last) around v.
+  template <class Iterator>
+  Vec2 ringCentroid(std::int32_t v, Iterator first, Iterator last) const
+  {
+    Vec2 sum{ 0.0, 0.0 };
+    int corners = 0;
+    for (; first != last; ++first)
+    {
+      for (const auto w : this->T[*first])
+      {
+        if (w != v)
+        {
+          sum = sum + this->P[w];
+          ++corners;
+        }
+      }
+    }
+    return (1.0 / corners) * sum;
+  }
   double starRatio(std::int32_t v, Vec2 x, double& worst, double& spread) const;
   double starScore(std::int32_t v, Vec2 x, double floor, double spreadLimit) const;
   template <class Score>
@@ -755,15 +774,15 @@ void Optimizer::flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, d
 // angle: 0.5 degrees above the bar next to a 10-degree constraint bend, where
 // the margin had been 5), and edges at the four nodes no farther from their
 // targets than sqrt 2 (or than before); otherwise everything is put back.
-// (Judged without the relaxation, 30
-// degrees and 1.4 times the target for the new edge, the flips left the
-// contraction at mean quality 0.9844; relaxing the four nodes alone gave
-// 0.9862, with their neighbours 0.9874, for 20-40% more post-pass time than
-// the four alone.) The nodes around a change are locked for the rest of the pass, so
-// every decision reads an unchanged neighbourhood, and the incidence is
-// rebuilt at the end. `touched`: when not empty, only edges at a node it marks
-// are tried (the nodes the previous pass changed); on return it marks the
-// nodes this pass changed. A pass visits each edge once.
+// (Judged without the relaxation, 30 degrees and 1.4 times the target for
+// the new edge, the flips left the contraction at mean quality 0.9844;
+// relaxing the four nodes alone gave 0.9862, with their neighbours 0.9874,
+// for 20-40% more post-pass time than the four alone.) The nodes around a
+// change are locked for the rest of the pass, so every decision reads an
+// unchanged neighbourhood; as after flipPass, smoothPass rebuilds the
+// incidence. `touched`: when not empty, only the triangles at a node it marks
+// are visited (the nodes the previous pass changed); on return it marks the
+// nodes this pass changed. A pass visits each edge at most twice.
 std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
 {
   const double floorSine = std::sin(35.0 * M_PI / 180.0);
@@ -883,8 +902,7 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       const std::int32_t c = this->T[t][(k + 2) % 3];
       const int ku = this->edgeIndex(u, b, a);
       const std::int32_t d = this->T[u][(ku + 2) % 3];
-      if (locked[a] || locked[b] || locked[c] || locked[d] ||
-        (!everywhere && !touched[a] && !touched[b] && !touched[c] && !touched[d]))
+      if (locked[a] || locked[b] || locked[c] || locked[d])
       {
         continue;
       }
@@ -982,20 +1000,7 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
           {
             continue;
           }
-          Vec2 sum{ 0.0, 0.0 };
-          int count = 0;
-          for (auto r : stars[i])
-          {
-            for (auto w : this->T[r])
-            {
-              if (w != v)
-              {
-                sum = sum + this->P[w];
-                ++count;
-              }
-            }
-          }
-          const Vec2 target = (1.0 / count) * sum;
+          const Vec2 target = this->ringCentroid(v, stars[i].begin(), stars[i].end());
           bool positive = true;
           for (auto r : stars[i])
           {
@@ -1050,7 +1055,6 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       break; // triangle t changed: go on with the next one
     }
   }
-  this->buildIncidence();
   touched.swap(locked);
   return flips;
 }
@@ -1104,28 +1108,14 @@ std::int64_t Optimizer::smoothPass()
     {
       continue;
     }
-    Vec2 sum{ 0.0, 0.0 };
-    double worst = 1.0;
-    int count = 0;
-    for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
-    {
-      const auto& t = this->T[this->Incident[j]];
-      for (auto w : t)
-      {
-        if (w != v)
-        {
-          sum = sum + this->P[w];
-          ++count;
-        }
-      }
-      worst = std::min(worst, this->Q[this->Incident[j]]);
-    }
+    const double worst = this->cachedStarWorst(v);
     if (worst >= GoodStarSine)
     {
       continue; // every angle around v is within a few degrees of 60 already
     }
     const Vec2 old = this->P[v];
-    Vec2 target = (1.0 / count) * sum;
+    const Vec2 target = this->ringCentroid(v, this->Incident.begin() + this->Start[v],
+      this->Incident.begin() + this->Start[v + 1]);
     // Try the centroid of the neighbours, then half way to it; a node on an
     // input edge moves along it only, so the boundary stays where it was.
     for (double w : { 1.0, 0.5 })
