@@ -29,6 +29,7 @@ struct Face
   double MidY;
   std::uint8_t Level; // failed attempts so far
   bool Active;
+  bool Boundary; // an input edge: of an outer loop, a hole or a constraint
 };
 
 // Counter-clockwise by the exact test, but flat to the rounding of its nodes:
@@ -200,7 +201,7 @@ std::int32_t Front::addFace(std::int32_t a, std::int32_t b)
   const Vec2 pa = this->Points[a];
   const Vec2 pb = this->Points[b];
   const auto id = static_cast<std::int32_t>(this->Faces.size());
-  this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true });
+  this->Faces.push_back({ a, b, 0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y), 0, true, false });
   // The field at the mid-point only where the field at the ends leaves the
   // face in doubt: it changes by at most (g - 1) |x - y|, so a face with
   // len <= LongRatio h_end / (1 + LongRatio (g - 1) / 2) is not long.
@@ -691,7 +692,7 @@ void Front::activateHoles(const double lo[2], const double hi[2])
     --this->InactiveHoles;
     for (const auto& e : *this->Holes[g])
     {
-      this->addFace(e[0], e[1]);
+      this->Faces[this->addFace(e[0], e[1])].Boundary = true;
     }
     corners.insert(corners.end(), this->HoleCorners[g].begin(), this->HoleCorners[g].end());
   }
@@ -1139,7 +1140,8 @@ bool Front::tryFace(std::int32_t f)
   const double rangeHi[2] = { ideal.x + halfWidth, ideal.y + halfWidth };
   this->gatherRange(rangeLo, rangeHi);
 
-  if (level == 0 && !this->Field.uniform() && len < this->Options.SpreadRatio * side)
+  if (level == 0 && !this->Field.uniform() && len < this->Options.SpreadRatio * side &&
+    (this->Options.SpreadBoundaryFaces || !face.Boundary))
   {
     ideal = this->spreadIdealPoint(face, len, ideal, side);
   }
@@ -1352,7 +1354,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       result.Error = msg.str();
       return result;
     }
-    this->addFace(e[0], e[1]);
+    this->Faces[this->addFace(e[0], e[1])].Boundary = true;
   }
   // Sharp corners: those of holes are filled when their hole joins the front.
   {

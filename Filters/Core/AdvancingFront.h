@@ -54,6 +54,18 @@ struct FrontOptions
   /// quality 0.979 -> 0.985, front alone 0.958 -> 0.973; 0.8 and 0.9 gain less.
   /// 0 turns it off.
   double SpreadRatio = 0.85;
+  /// Whether the boundary's own faces are spread too. With the post-pass they
+  /// are not: the first row then keeps the wall's spacing, as an equilateral
+  /// row, and the second row drops the points the growing sizes ask for, where
+  /// the post-pass's valence flips mend them. Spread, the first row dropped
+  /// them itself, as two wall faces with one apex (right-angled triangles of
+  /// quality 0.75-0.83 every third face, which no flip undid). On the graded
+  /// contraction at 37,000 triangles: mean quality 0.9874 -> 0.9884; comb
+  /// 0.957 -> 0.964, NACA 0.970 -> 0.972, but the coarse Data contraction
+  /// 0.963 -> 0.962 (0.965 -> 0.963 with its control points). The front alone
+  /// has no flips: it spreads them (the mesher turns this on with its rules;
+  /// without, its smallest angle on the comb fell from 30.2 to 21.9 degrees).
+  bool SpreadBoundaryFaces = false;
   /// Three rules for the front alone, which the mesher turns on when it runs
   /// no post-pass (MesherOptions::OptimizePasses = 0). With them the front's
   /// own smallest angle on the test shapes went from 21-30 to 30-45 degrees

@@ -1280,12 +1280,14 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   if (options.OptimizePasses == 0)
   {
     // The front alone: new points farther from a closing front (see
-    // FrontOptions::PointClearance), and its three rules for the front alone.
+    // FrontOptions::PointClearance), its three rules for the front alone, and
+    // its first row spread where the sizes grow (no flips will mend it).
     frontOptions.PointClearance = std::max(frontOptions.PointClearance, AlonePointClearance);
     frontOptions.FaceClearance = std::max(frontOptions.FaceClearance, AloneFaceClearance);
     frontOptions.MoveCrowdingPoints = true;
     frontOptions.AcceptLength = AloneAcceptLength;
     frontOptions.DeferPoorFallbacks = true;
+    frontOptions.SpreadBoundaryFaces = true;
   }
   // Sharp corners (apex, next, previous) in the front's order: domain on the left.
   std::vector<std::array<std::int32_t, 3>> corners;

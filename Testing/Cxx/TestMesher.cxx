@@ -547,10 +547,11 @@ TEST(Mesher, ContractionGradedBySizesAndControlPoints)
 // A strip whose bottom wall asks 0.02 and whose field grows 2.5 times within
 // 0.12 of it. Without SpreadRatio every row keeps the wall's spacing and the
 // growth only stretches the triangles (measured with the default post-pass:
-// mean quality 0.979, mean |ln(length / size)| 0.067); with it the rows widen
-// (0.985 and 0.044). The front alone, with its wider clearances, gains less
-// (0.961 -> 0.967). The better the post-pass, the less quality there is to
-// gain: before the relaxed valence flips it left 0.972 and 0.982.
+// mean quality 0.979, mean |ln(length / size)| 0.066); with it the rows widen
+// (0.986 and 0.046; the first row keeps the wall's spacing, as the test below
+// asks). The front alone, with its wider clearances, gains less (0.961 ->
+// 0.967). The better the post-pass, the less quality there is to gain: before
+// the relaxed valence flips it left 0.972 and 0.982.
 TEST(Mesher, RowsWidenWhereTheSizesGrow)
 {
   Shape s;
@@ -574,11 +575,60 @@ TEST(Mesher, RowsWidenWhereTheSizesGrow)
   EXPECT_LE(rowsWiden, 0.8 * rowsKept);
 }
 
+// Where the sizes grow away from a wall, the boundary's own faces are not
+// spread (FrontOptions::SpreadBoundaryFaces): the first row keeps the wall's
+// spacing and the second drops points, where the post-pass's flips mend it.
+// Spread, the first row drops them itself: two wall faces share one apex, and
+// the wall node between them keeps two right-angled triangles.
+TEST(Mesher, FirstRowKeepsTheWallSpacingWhereTheSizesGrow)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } } };
+  s.Sizes = { { 0.1, 0.06, 0.06, 0.01, 0.08, 0.12 } };
+  auto run = [&](bool spreadBoundary, std::size_t& wallNodes) {
+    arm::MesherOptions o = withSize(0.5);
+    o.Front.SpreadBoundaryFaces = spreadBoundary;
+    arm::MeshResult mesh;
+    const armtest::Report r = armtest::meshAndCheck(s, o, &mesh);
+    EXPECT_EQ(r.Validity, "") << "SpreadBoundaryFaces " << spreadBoundary;
+    std::vector<int> valence(mesh.Points.size(), 0);
+    for (const auto& t : mesh.Triangles)
+    {
+      for (const auto v : t)
+      {
+        ++valence[v];
+      }
+    }
+    // Boundary nodes inside the walls (not the input's corners) with two triangles.
+    std::size_t pairs = 0;
+    wallNodes = 0;
+    for (std::size_t v = 0; v < valence.size(); ++v)
+    {
+      const bool corner = std::any_of(s.Loops[0].begin(), s.Loops[0].end(),
+        [&](const arm::Vec2& c) { return arm::dist(c, mesh.Points[v]) == 0.0; });
+      if (mesh.Markers[v] >= 0 && !corner)
+      {
+        ++wallNodes;
+        pairs += valence[v] == 2;
+      }
+    }
+    std::printf("  SpreadBoundaryFaces %d: %zu of %zu wall nodes with two triangles, mean quality %.4f\n",
+      spreadBoundary, pairs, wallNodes, r.Quality.MeanQuality);
+    return std::make_pair(pairs, r.Quality.MeanQuality);
+  };
+  std::size_t wallNodes = 0;
+  const auto spread = run(true, wallNodes);
+  EXPECT_GE(spread.first, wallNodes / 20); // the defect this guards against
+  const auto kept = run(false, wallNodes);
+  EXPECT_LE(kept.first, wallNodes / 200);
+  EXPECT_GT(kept.second, spread.second);
+}
+
 // Interior nodes of valence 4 or 8 and more carry the worst triangles once
 // every angle is above the bar. On the contraction at a fifth of its sizes the
 // front leaves 58 of them among 4,673 interior nodes; the post-pass's relaxed
-// valence flips leave 1 of 4,793, where without them it left 22 (flips judged
-// before relaxing, or none).
+// valence flips leave 2 of 5,021, where without them it left 22 (flips judged
+// before relaxing, or none; 1 of 4,793 when the first row was spread).
 TEST(Mesher, PostPassRemovesValenceFourAndEightNodes)
 {
   Shape s;
