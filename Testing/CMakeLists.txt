@@ -65,6 +65,20 @@ if (ADAPTIVE_REMESHING_PARAVIEW)
   set_tests_properties(pvpython.AdaptiveLoop PROPERTIES TIMEOUT 300)
 endif ()
 
+# The command-line mesher (Examples/Cxx/arm_mesh.cxx, added after this folder):
+# its usage, and clear one-line errors for a missing file and a bad option value.
+add_test(NAME arm_mesh.Help COMMAND arm_mesh --help)
+set_tests_properties(arm_mesh.Help PROPERTIES PASS_REGULAR_EXPRESSION "usage: .*--size h")
+add_test(NAME arm_mesh.MissingInput COMMAND arm_mesh "${CMAKE_CURRENT_BINARY_DIR}/no-such-file.vtp")
+set_tests_properties(arm_mesh.MissingInput PROPERTIES
+  PASS_REGULAR_EXPRESSION "cannot read .*no-such-file.vtp" FAIL_REGULAR_EXPRESSION "vtkXMLReader")
+add_test(NAME arm_mesh.BadSize COMMAND arm_mesh "${PROJECT_SOURCE_DIR}/Data/square.vtp" --size abc)
+set_tests_properties(arm_mesh.BadSize PROPERTIES PASS_REGULAR_EXPRESSION "--size needs a number above 0")
+add_test(NAME arm_mesh.MeshesTheSquare COMMAND arm_mesh "${PROJECT_SOURCE_DIR}/Data/square.vtp"
+  "${CMAKE_CURRENT_BINARY_DIR}/square_cli.vtu" --size 0.1)
+set_tests_properties(arm_mesh.MeshesTheSquare PROPERTIES
+  PASS_REGULAR_EXPRESSION "square.vtp: [0-9]+ triangles.*-> .*square_cli.vtu")
+
 # The Filters module on its own, with find_package(VTK) against ParaView's VTK,
 # as a plain VTK C++ project would build it.
 if (ADAPTIVE_REMESHING_PARAVIEW AND DEFINED VTK_DIR)

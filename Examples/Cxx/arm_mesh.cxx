@@ -13,36 +13,100 @@
 #include "vtkXMLUnstructuredGridWriter.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
+
+namespace
+{
+void usage(const char* program, std::FILE* to)
+{
+  std::fprintf(to,
+    "usage: %s <boundary.vtp|.poly> [output.vtu] [--size h] [--gradation g]\n"
+    "  Meshes the closed loops (and open constraint lines) of a boundary file and\n"
+    "  writes the triangle mesh (default: <input name>_mesh.vtu in this folder).\n"
+    "  --size h       target edge length where the input has no MeshSize array\n"
+    "  --gradation g  largest ratio between neighbouring sizes (> 1)\n",
+    program);
+}
+
+// The number after an option, or NaN when there is none or it is not a number.
+double numberAfter(int& i, int argc, char* argv[])
+{
+  if (i + 1 >= argc)
+  {
+    return std::nan("");
+  }
+  const char* text = argv[++i];
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  return end != text && *end == '\0' ? value : std::nan("");
+}
+} // namespace
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2)
-  {
-    std::fprintf(stderr,
-      "usage: %s <boundary.vtp|.poly> [output.vtu] [--size h] [--gradation g]\n", argv[0]);
-    return 2;
-  }
-  std::string input = argv[1];
+  std::string input;
   std::string output;
   vtkNew<vtkAdvancingFrontMesher> mesher;
-  for (int i = 2; i < argc; ++i)
+  for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if (arg == "--size" && i + 1 < argc)
+    if (arg == "--help" || arg == "-h")
     {
-      mesher->SetTargetSize(std::atof(argv[++i]));
+      usage(argv[0], stdout);
+      return 0;
     }
-    else if (arg == "--gradation" && i + 1 < argc)
+    if (arg == "--size" || arg == "--gradation")
     {
-      mesher->SetGradation(std::atof(argv[++i]));
+      const double value = numberAfter(i, argc, argv);
+      if (!(value > (arg == "--size" ? 0.0 : 1.0)) || !std::isfinite(value))
+      {
+        std::fprintf(stderr, "%s: %s needs a number %s\n", argv[0], arg.c_str(),
+          arg == "--size" ? "above 0" : "above 1");
+        return 2;
+      }
+      if (arg == "--size")
+      {
+        mesher->SetTargetSize(value);
+      }
+      else
+      {
+        mesher->SetGradation(value);
+      }
     }
-    else
+    else if (arg.size() > 1 && arg[0] == '-')
+    {
+      std::fprintf(stderr, "%s: unknown option %s\n", argv[0], arg.c_str());
+      usage(argv[0], stderr);
+      return 2;
+    }
+    else if (input.empty())
+    {
+      input = arg;
+    }
+    else if (output.empty())
     {
       output = arg;
     }
+    else
+    {
+      std::fprintf(stderr, "%s: one input and one output only (%s is a third file)\n", argv[0],
+        arg.c_str());
+      return 2;
+    }
+  }
+  if (input.empty())
+  {
+    usage(argv[0], stderr);
+    return 2;
+  }
+  if (!std::ifstream(input).good())
+  {
+    std::fprintf(stderr, "%s: cannot read %s\n", argv[0], input.c_str());
+    return 1;
   }
   if (output.empty())
   {
