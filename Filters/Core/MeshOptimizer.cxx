@@ -32,6 +32,43 @@ inline double minAngleSine(Vec2 a, Vec2 b, Vec2 c)
   return product > 0.0 ? twiceArea / std::sqrt(product) : -1.0;
 }
 
+// The smallest-angle sine of (p[0], p[1], p[2]) over the angles whose bit is
+// not set in `frozen`: an angle between two input edges (a sharp corner's own
+// triangle) belongs to the input, and no move or flip changes it. The
+// smallest of the other two is below 90 degrees, so the sines order them as
+// the angles do. Negative when the triangle is clockwise.
+inline double freeMinSine(Vec2 a, Vec2 b, Vec2 c, int frozen)
+{
+  if (frozen == 0 || frozen == 7)
+  {
+    return minAngleSine(a, b, c);
+  }
+  const double twiceArea = cross(b - a, c - a);
+  const double ab = dist(a, b);
+  const double bc = dist(b, c);
+  const double ca = dist(c, a);
+  double sine = 1.0;
+  if (!(frozen & 1))
+  {
+    sine = std::min(sine, twiceArea / (ab * ca));
+  }
+  if (!(frozen & 2))
+  {
+    sine = std::min(sine, twiceArea / (ab * bc));
+  }
+  if (!(frozen & 4))
+  {
+    sine = std::min(sine, twiceArea / (bc * ca));
+  }
+  return twiceArea > 0.0 && std::isfinite(sine) ? sine : -1.0;
+}
+
+// `frozen` of a triangle seen from its corner s: bit i for its corner s + i.
+inline int rotateMask(int frozen, int s)
+{
+  return s == 0 ? frozen : (((frozen >> s) | (frozen << (3 - s))) & 7);
+}
+
 // Nodes whose every angle is above 50 degrees are not smoothed: moving them
 // changes the smallest angle of no mesh in Data/ and costs a third of the pass
 // on uniform meshes (measured at 1e6 triangles; 45 and 55 were tried too).
@@ -138,9 +175,30 @@ private:
   template <class Score>
   bool compassSearch(
     std::int32_t v, bool slides, double stepShare, int trials, double current, Score&& score);
+  /// Bit k: the angle at corner k of t lies between two fixed edges (the
+  /// edges into and out of that corner), an input corner's own angle.
+  int frozenMask(std::int32_t t) const
+  {
+    const char* f = &this->Fixed[3 * static_cast<std::size_t>(t)];
+    return (f[2] && f[0] ? 1 : 0) | (f[0] && f[1] ? 2 : 0) | (f[1] && f[2] ? 4 : 0);
+  }
+  /// frozenMask of the two triangles (c, a, d) and (d, b, c) that flipping
+  /// edge k of t (a -> b, edge ku of u) would make: only a's angle in the
+  /// first and b's in the second can lie between two fixed edges.
+  void flippedMasks(std::int32_t t, int k, std::int32_t u, int ku, int& ft, int& fu) const
+  {
+    const char fBC = this->Fixed[3 * t + (k + 1) % 3];
+    const char fCA = this->Fixed[3 * t + (k + 2) % 3];
+    const char fAD = this->Fixed[3 * u + (ku + 1) % 3];
+    const char fDB = this->Fixed[3 * u + (ku + 2) % 3];
+    ft = fCA && fAD ? 2 : 0;
+    fu = fDB && fBC ? 2 : 0;
+  }
+  /// The smallest-angle sine of t, leaving out input corners' own angles.
   double quality(std::int32_t t) const
   {
-    return minAngleSine(this->P[this->T[t][0]], this->P[this->T[t][1]], this->P[this->T[t][2]]);
+    return freeMinSine(this->P[this->T[t][0]], this->P[this->T[t][1]], this->P[this->T[t][2]],
+      this->frozenMask(t));
   }
   /// The smallest cached quality (smallest-angle sine) of the triangles around v.
   double cachedStarWorst(std::int32_t v) const
@@ -441,7 +499,7 @@ double Optimizer::starWorst(std::int32_t v, Vec2 x) const
     {
       return -1.0;
     }
-    worst = std::min(worst, minAngleSine(x, b, c));
+    worst = std::min(worst, freeMinSine(x, b, c, rotateMask(this->frozenMask(this->Incident[j]), s)));
   }
   return worst;
 }
@@ -557,7 +615,7 @@ double Optimizer::starRatio(std::int32_t v, Vec2 x, double& worst, double& sprea
       return -1.0;
     }
     sum += radiusRatio(x, b, c);
-    worst = std::min(worst, minAngleSine(x, b, c));
+    worst = std::min(worst, freeMinSine(x, b, c, rotateMask(this->frozenMask(this->Incident[j]), s)));
     const double r = dist(x, b) / (0.5 * (this->Sizes[v] + this->Sizes[ib]));
     spread = std::max({ spread, r, 1.0 / r });
   }
@@ -769,10 +827,10 @@ void Optimizer::flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, d
 // triangles stay positive). The flip and the moves stay when the triangles
 // around the moved nodes then have a larger sum of radius ratios, a smallest
 // angle not below the smaller of theirs before and 35 degrees, no more of
-// them below 35 degrees than before (a sharp input corner's triangle is the
-// smallest of its region, and the floor alone let its neighbours fall to its
-// angle: 0.5 degrees above the bar next to a 10-degree constraint bend, where
-// the margin had been 5), and edges at the four nodes no farther from their
+// them below 35 degrees or below the 30-degree bar than before (next to a
+// sharp input corner the floor alone let the triangles fall toward the
+// corner's angle: 0.5 degrees above the bar next to a 10-degree constraint
+// bend, where the margin had been 5), and edges at the four nodes no farther from their
 // targets than sqrt 2 (or than before); otherwise everything is put back.
 // (Judged without the relaxation, 30 degrees and 1.4 times the target for
 // the new edge, the flips left the contraction at mean quality 0.9844;
@@ -786,6 +844,10 @@ void Optimizer::flip(std::int32_t t, int k, std::int32_t u, int ku, double qt, d
 std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
 {
   const double floorSine = std::sin(35.0 * M_PI / 180.0);
+  // The 30-degree bar: a flip next to a sharp input corner, whose own
+  // triangle is below the floor, could otherwise trade a triangle above the
+  // bar for one below it and keep the count below the floor.
+  const double barSine = std::sin(30.0 * M_PI / 180.0);
   // A flip whose new triangles start below 20 degrees was kept after the
   // relaxation about once in 450 tries (contraction and perforated plate).
   const double startSine = std::sin(20.0 * M_PI / 180.0);
@@ -840,21 +902,31 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
   std::vector<std::int32_t> movable;  // the nodes that relax (the four first)
   std::vector<Vec2> saved;            // their positions before
   std::vector<std::vector<std::int32_t>> stars; // their triangles after the flip
-  // Over the region: the smallest-angle sine, the number of triangles below
-  // the floor, the sum of radius ratios and the largest deviation (either
-  // way) of an edge at one of `nodes` from its target.
-  auto measure = [&](const std::int32_t nodes[4], double& worst, int& below, double& sum,
-                   double& spread) {
+  // Over the region: the smallest-angle sine, the numbers of triangles below
+  // the floor and below the bar, the sum of radius ratios and the largest
+  // deviation (either way) of an edge at one of `nodes` from its target.
+  // While a flip is tried, its two triangles' frozen angles (see freeMinSine)
+  // are read from flipT and flipU, whose Fixed flags still describe the edge
+  // before the flip.
+  std::int32_t flipT = -1;
+  std::int32_t flipU = -1;
+  int maskT = 0;
+  int maskU = 0;
+  auto measure = [&](const std::int32_t nodes[4], double& worst, int& below, int& belowBar,
+                   double& sum, double& spread) {
     worst = 1.0;
     below = 0;
+    belowBar = 0;
     sum = 0.0;
     spread = 1.0;
     for (auto r : region)
     {
       const auto& tr = this->T[r];
-      const double sine = minAngleSine(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]]);
+      const int frozen = r == flipT ? maskT : (r == flipU ? maskU : this->frozenMask(r));
+      const double sine = freeMinSine(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]], frozen);
       worst = std::min(worst, sine);
       below += sine < floorSine;
+      belowBar += sine < barSine;
       sum += radiusRatio(this->P[tr[0]], this->P[tr[1]], this->P[tr[2]]);
       for (int e = 0; e < 3; ++e)
       {
@@ -908,11 +980,14 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       }
       const int before = deviation(a, 0) + deviation(b, 0) + deviation(c, 0) + deviation(d, 0);
       const int after = deviation(a, -1) + deviation(b, -1) + deviation(c, 1) + deviation(d, 1);
+      int newT = 0;
+      int newU = 0;
+      this->flippedMasks(t, k, u, ku, newT, newU);
       if (before == 0 || after > before ||
-        std::min(minAngleSine(this->P[c], this->P[a], this->P[d]),
-          minAngleSine(this->P[d], this->P[b], this->P[c])) < startSine)
+        std::min(freeMinSine(this->P[c], this->P[a], this->P[d], newT),
+          freeMinSine(this->P[d], this->P[b], this->P[c], newU)) < startSine)
       {
-        continue; // minAngleSine is negative for a clockwise triangle
+        continue; // freeMinSine is negative for a clockwise triangle
       }
       const std::int32_t nodes[4] = { a, b, c, d };
       // The nodes that relax: the four, and their free neighbours (whose
@@ -960,7 +1035,8 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       double sum0 = 0.0;
       double spread0 = 0.0;
       int below0 = 0;
-      measure(nodes, worst0, below0, sum0, spread0);
+      int belowBar0 = 0;
+      measure(nodes, worst0, below0, belowBar0, sum0, spread0);
       saved.clear();
       for (const auto v : movable)
       {
@@ -970,6 +1046,10 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       const std::array<std::int32_t, 3> oldU = this->T[u];
       this->T[t] = { c, a, d };
       this->T[u] = { d, b, c };
+      flipT = t;
+      flipU = u;
+      maskT = newT;
+      maskU = newU;
       if (stars.size() < movable.size())
       {
         stars.resize(movable.size());
@@ -1019,7 +1099,8 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       double sum1 = 0.0;
       double spread1 = 0.0;
       int below1 = 0;
-      measure(nodes, worst1, below1, sum1, spread1);
+      int belowBar1 = 0;
+      measure(nodes, worst1, below1, belowBar1, sum1, spread1);
       bool positive = true;
       for (auto r : region)
       {
@@ -1028,7 +1109,10 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
       }
       this->T[t] = oldT;
       this->T[u] = oldU;
+      flipT = -1;
+      flipU = -1;
       if (!positive || worst1 < std::min(worst0, floorSine) || below1 > below0 ||
+        belowBar1 > belowBar0 ||
         !(sum1 > sum0 + 1e-9) ||
         spread1 > std::max(spread0, M_SQRT2))
       {
@@ -1080,8 +1164,11 @@ std::int64_t Optimizer::flipPass()
       // Flip a-b to c-d when that raises the worse of the two smallest angles;
       // triangles (c, a, d) and (d, b, c) must stay positive (exact test).
       const double before = std::min(this->Q[t], this->Q[u]);
-      const double qt = minAngleSine(this->P[c], this->P[a], this->P[d]);
-      const double qu = minAngleSine(this->P[d], this->P[b], this->P[c]);
+      int frozenT = 0;
+      int frozenU = 0;
+      this->flippedMasks(t, k, u, ku, frozenT, frozenU);
+      const double qt = freeMinSine(this->P[c], this->P[a], this->P[d], frozenT);
+      const double qu = freeMinSine(this->P[d], this->P[b], this->P[c], frozenU);
       if (std::min(qt, qu) <= before * (1.0 + 1e-12) ||
         orient(this->P[c], this->P[a], this->P[d]) <= 0 ||
         orient(this->P[d], this->P[b], this->P[c]) <= 0)

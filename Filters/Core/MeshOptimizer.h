@@ -7,7 +7,11 @@
 // relaxing the nodes around it) and moves that raise the mean radius ratio.
 // Boundary and constraint edges are never flipped, and nodes on them
 // never go and only slide along straight input edges, so the mesh still
-// conforms.
+// conforms. Every "smallest angle" here leaves out an angle between two input
+// edges (a sharp corner's own triangle): nothing can change it, and counting
+// it stopped every move around the corner (next to an 8-degree corner where a
+// constraint meets a wall, the smallest other angle went from 30.6 to 35.3
+// degrees when it was left out).
 #pragma once
 
 #include "Geometry.h"

@@ -247,7 +247,10 @@ TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
 // corner, each at 8 and 10 degrees. Unguarded, the sides kept the size asked
 // until they were far closer together than that (25.7 degrees next to the 8
 // degree bend, 26.7 next to the 8 degree wall corner, 30.0 next to the 8
-// degree hole corner when that corner was not filled with its hole).
+// degree hole corner when that corner was not filled with its hole). With the
+// post-pass every triangle off the corners keeps 33 degrees: its smallest
+// angles leave out the corners' own (see MeshOptimizer.h); counting them, the
+// 8 and 10 degree wall corners kept 30.5.
 TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
 {
   for (const double degrees : { 10.0, 8.0 })
@@ -279,7 +282,7 @@ TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
           r.Quality.MeanQuality);
         if (passes > 0) // the front alone: see the README's limits
         {
-          EXPECT_LE(r.AngleShortfall, 0.0) << names[k] << ", " << degrees << " degrees";
+          EXPECT_LE(r.AngleShortfall, -3.0) << names[k] << ", " << degrees << " degrees";
           EXPECT_GE(r.Quality.MeanQuality, 0.90) << names[k] << ", " << degrees << " degrees";
         }
       }
