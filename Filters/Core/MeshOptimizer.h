@@ -50,4 +50,31 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
   const std::vector<std::array<std::int32_t, 2>>& fixedEdges, int passes,
   const std::vector<Vec2>& slide = {}, const std::function<bool(double)>& progress = {});
 
+/// Gives two triangles to each corner of the boundary that has one, with an
+/// angle of at least CornerSplitAngle: the edge across from the corner is split
+/// at its mid-point, with the triangle beyond it, before the post-pass smooths
+/// the new node. One triangle at a right-angled corner has angles 45-45-90
+/// (radius ratio 0.83); two have 45 degrees at the corner and, once smoothed,
+/// radius ratios of about 0.92 (the two are level at about 82 degrees). Only
+/// where the corner's sides have about the size asked (at most 1.5 times it)
+/// and the edge across is at least CornerSplitLength times it (sides of 0.85
+/// of the size, as graded corners of the contraction and the comb's teeth
+/// have, gained nothing), and only where one of the two nodes at the sides'
+/// other ends has more than the three triangles of a straight wall: with
+/// three each, the corner's region lost (comb: shortfall 1 - quality summed
+/// around three such corners up by 0.66-0.85 each, down by 0.06-0.24 around
+/// the other three). Not at a corner
+/// with a side in `keptEdges` (edges kept whole), nor across an edge in
+/// `fixedEdges` (a constraint) or on the boundary. `boundaryNodes` are the
+/// first nodes; new nodes are appended to `points` and `sizes` (at
+/// `sizeAt`), new triangles to `triangles`, all counter-clockwise by the
+/// exact test. Returns the number of corners split.
+constexpr double CornerSplitAngle = 85.0;
+constexpr double CornerSplitLength = 1.3;
+std::int64_t splitCornerTriangles(std::vector<Vec2>& points,
+  std::vector<std::array<std::int32_t, 3>>& triangles, std::vector<double>& sizes,
+  const std::function<double(Vec2)>& sizeAt, std::size_t boundaryNodes,
+  const std::vector<std::array<std::int32_t, 2>>& fixedEdges,
+  const std::vector<std::array<std::int32_t, 2>>& keptEdges);
+
 } // namespace arm

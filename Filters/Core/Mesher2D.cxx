@@ -1322,6 +1322,19 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   result.Markers.resize(result.Points.size(), -1);
   if (options.OptimizePasses > 0)
   {
+    // Right-angled corners get two triangles (see splitCornerTriangles), but
+    // not where a side is an edge kept whole.
+    std::vector<std::array<std::int32_t, 2>> keptEdges;
+    for (std::size_t k = 0; k < segs.size(); ++k)
+    {
+      if (chains[k].size() == 2 && (options.KeepBoundaryVertices || segs[k].Keep))
+      {
+        keptEdges.push_back({ chains[k][0], chains[k][1] });
+      }
+    }
+    splitCornerTriangles(result.Points, result.Triangles, result.Sizes,
+      [&field](Vec2 x) { return field(x); }, boundaryNodes, faces, keptEdges);
+    result.Markers.resize(result.Points.size(), -1);
     std::vector<char> fixedNodes(result.Points.size(), 0);
     std::fill(fixedNodes.begin(), fixedNodes.begin() + static_cast<std::ptrdiff_t>(boundaryNodes), 1);
     // Nodes that split an input edge may slide along it; input vertices stay.

@@ -70,6 +70,39 @@ TEST(Mesher, UnitSquareFine)
   expectGoodMesh(square(), withSize(0.01));
 }
 
+// The front fills a right-angled corner with one 45-45-90 triangle (radius
+// ratio 0.83); the post-pass splits the edge across it where a side's other
+// end has a spare triangle (splitCornerTriangles), so the corner gets two,
+// as Gmsh's Frontal-Delaunay meshes have (mean quality at about 1,000
+// triangles: 0.9923 -> 0.9933, Gmsh 0.9934).
+TEST(Mesher, RightAngledCornersGetTwoTriangles)
+{
+  for (const double h : { 0.05, 0.0481, 0.02 })
+  {
+    arm::MeshResult m;
+    const armtest::Report r = armtest::meshAndCheck(square(), withSize(h), &m);
+    ASSERT_EQ(r.Validity, "") << "h = " << h;
+    for (const arm::Vec2 corner : std::vector<arm::Vec2>{ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } })
+    {
+      int count = 0;
+      double worst = 1.0;
+      for (const auto& t : m.Triangles)
+      {
+        for (const auto v : t)
+        {
+          if (m.Points[v].x == corner.x && m.Points[v].y == corner.y)
+          {
+            ++count;
+            worst = std::min(worst, arm::radiusRatio(m.Points[t[0]], m.Points[t[1]], m.Points[t[2]]));
+          }
+        }
+      }
+      EXPECT_EQ(count, 2) << "h = " << h << ", corner (" << corner.x << ", " << corner.y << ")";
+      EXPECT_GT(worst, 0.88) << "h = " << h << ", corner (" << corner.x << ", " << corner.y << ")";
+    }
+  }
+}
+
 TEST(Mesher, Circle)
 {
   Shape s;
