@@ -1387,17 +1387,15 @@ std::int64_t splitCornerTriangles(std::vector<Vec2>& points,
     const auto& other = triangles[tq];
     const int kb = other[0] == b ? 0 : (other[1] == b ? 1 : 2);
     const std::int32_t q = other[(kb + 2) % 3];
-    const Vec2 m = 0.5 * (points[a] + points[b]);
-    // Split where the corner's sides have about the size asked and the edge
-    // across is long for it: a corner whose sides are far shorter than the
-    // edge across (a narrow corner region) or far longer (kept edges) keeps
-    // its triangle.
-    // And only where a side's other end has a triangle more than a straight
-    // wall's three: that surplus is what the post-pass moves to the corner.
+    // Only where a side's far end has a triangle more than a straight wall's
+    // three: that surplus is what the post-pass moves to the corner.
     if (count[a] + count[b] <= 6)
     {
       continue;
     }
+    // And where the sides have about the size asked (kept edges far longer
+    // than it keep their triangle) and the edge across is long for it.
+    const Vec2 m = 0.5 * (points[a] + points[b]);
     const double h = sizeAt ? sizeAt(m) : 0.5 * (sizes[a] + sizes[b]);
     if (dist(points[a], points[b]) < CornerSplitLength * h || dist(points[c], points[a]) > 1.5 * h ||
       dist(points[c], points[b]) > 1.5 * h)
@@ -1411,7 +1409,7 @@ std::int64_t splitCornerTriangles(std::vector<Vec2>& points,
     }
     const auto mi = static_cast<std::int32_t>(points.size());
     points.push_back(m);
-    sizes.push_back(sizeAt ? sizeAt(m) : 0.5 * (sizes[a] + sizes[b]));
+    sizes.push_back(h);
     triangles[tc] = { c, a, mi };
     triangles[tq] = { b, mi, q };
     triangles.push_back({ c, mi, b });
@@ -1421,6 +1419,5 @@ std::int64_t splitCornerTriangles(std::vector<Vec2>& points,
   }
   return splits;
 }
-
 
 } // namespace arm
