@@ -229,3 +229,91 @@ TEST(MesherRandom, NearDegenerateInputMeshesOrStopsAtAFace)
     EXPECT_GT(meshed, 100);
   }
 }
+
+namespace
+{
+// A constraint polyline of two to five segments, 0.08-0.28 long, turning by
+// bends of 0.3-34 degrees, in the unit square (with a circular hole half the
+// time) at random corner, hole and target sizes; empty when it would leave
+// the square, cross itself or come within 0.01 of an earlier segment.
+armtest::Shape bentConstraintShape(std::mt19937& rng, arm::MesherOptions& o)
+{
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  armtest::Shape s;
+  s.Loops = { armtest::rectLoop(0, 0, 1, 1, false) };
+  s.Sizes = { { 0.02 + 0.08 * u(rng), 0.02 + 0.08 * u(rng), 0.02 + 0.08 * u(rng),
+    0.02 + 0.08 * u(rng) } };
+  const arm::Vec2 holeCentre{ 0.75, 0.75 };
+  const bool hole = u(rng) < 0.5;
+  if (hole)
+  {
+    s.Loops.push_back(armtest::circleLoop(holeCentre.x, holeCentre.y, 0.1, 24, true));
+    s.Sizes.push_back(std::vector<double>(24, 0.03 + 0.05 * u(rng)));
+  }
+  std::vector<arm::Vec2> line{ { 0.15 + 0.3 * u(rng), 0.15 + 0.3 * u(rng) } };
+  double direction = 2.0 * M_PI * u(rng);
+  const int segments = 2 + static_cast<int>(rng() % 4);
+  auto side = [](arm::Vec2 a, arm::Vec2 b, arm::Vec2 c) { return arm::cross(b - a, c - a); };
+  for (int k = 0; k < segments; ++k)
+  {
+    const double length = 0.08 + 0.2 * u(rng);
+    const arm::Vec2 p = line.back();
+    const arm::Vec2 q{ p.x + length * std::cos(direction), p.y + length * std::sin(direction) };
+    bool refused = q.x < 0.05 || q.x > 0.95 || q.y < 0.05 || q.y > 0.95 ||
+      (hole && arm::dist(q, holeCentre) < 0.16);
+    for (std::size_t i = 0; !refused && i + 2 < line.size(); ++i)
+    {
+      const arm::Vec2 a = line[i];
+      const arm::Vec2 b = line[i + 1];
+      refused = (side(a, b, p) * side(a, b, q) <= 0.0 && side(p, q, a) * side(p, q, b) <= 0.0) ||
+        arm::distToSegment(q, a, b) < 0.01;
+    }
+    if (refused)
+    {
+      break;
+    }
+    line.push_back(q);
+    const double bend = (0.3 + 33.7 * u(rng)) * M_PI / 180.0;
+    direction += (u(rng) < 0.5 ? 1.0 : -1.0) * (M_PI - bend);
+  }
+  if (line.size() >= 2)
+  {
+    s.Constraints = { line };
+  }
+  o.TargetSize = 0.03 + 0.07 * u(rng);
+  return s;
+}
+} // namespace
+
+// Sharp bends of cracks are where the post-pass works hardest (corner guards,
+// input corners' own angles left out of its smallest angles, nodes sliding
+// on the constraint), so every mesh of hundreds of them must be valid, with
+// the post-pass and, for every fourth, with the front alone. (The angle bar
+// is not asked: below 8 degrees it is missed, as the README's limits say.)
+TEST(MesherRandom, RandomBentConstraintsGiveValidMeshes)
+{
+  int meshed = 0;
+  for (unsigned seed = 1; seed <= 400; ++seed)
+  {
+    std::mt19937 rng(seed);
+    arm::MesherOptions o;
+    const armtest::Shape s = bentConstraintShape(rng, o);
+    if (s.Constraints.empty())
+    {
+      continue;
+    }
+    for (const int passes : { 2, 0 })
+    {
+      if (passes == 0 && seed % 4 != 0)
+      {
+        continue;
+      }
+      o.OptimizePasses = passes;
+      const armtest::Report r = armtest::meshAndCheck(s, o);
+      EXPECT_EQ(r.Validity, "") << "seed " << seed << ", " << passes << " passes";
+      meshed += passes == 2;
+    }
+  }
+  std::printf("  %d constraints meshed\n", meshed);
+  EXPECT_GT(meshed, 300);
+}
