@@ -81,7 +81,8 @@ public:
   ///@}
 
   ///@{
-  /// Rounds of local optimisation after the front closes: collapses of interior
+  /// Rounds of local optimisation after the front closes (first, a right-angled
+  /// corner filled with one triangle gets two): collapses of interior
   /// edges far below their target, edge flips that raise the smallest angle,
   /// node moves kept only when they raise it, and a compass search around the
   /// worst triangles; then flips that even out node valences and moves that

@@ -115,7 +115,8 @@
                          number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>
-          Rounds of local optimisation after the front closes: collapses of
+          Rounds of local optimisation after the front closes (first, a
+          right-angled corner filled with one triangle gets two): collapses of
           interior edges far below their target size, edge flips that raise the
           smallest angle, node moves kept only when they raise it, and a search
           that moves the nodes of the worst triangles; after them, flips that
