@@ -74,6 +74,10 @@ set_tests_properties(arm_mesh.MissingInput PROPERTIES
   PASS_REGULAR_EXPRESSION "cannot read .*no-such-file.vtp" FAIL_REGULAR_EXPRESSION "vtkXMLReader")
 add_test(NAME arm_mesh.BadSize COMMAND arm_mesh "${PROJECT_SOURCE_DIR}/Data/square.vtp" --size abc)
 set_tests_properties(arm_mesh.BadSize PROPERTIES PASS_REGULAR_EXPRESSION "--size needs a number above 0")
+add_test(NAME arm_mesh.GradationOutOfRange
+  COMMAND arm_mesh "${PROJECT_SOURCE_DIR}/Data/square.vtp" --gradation 20)
+set_tests_properties(arm_mesh.GradationOutOfRange PROPERTIES
+  PASS_REGULAR_EXPRESSION "--gradation needs a number above 1 and at most 10")
 add_test(NAME arm_mesh.MeshesTheSquare COMMAND arm_mesh "${PROJECT_SOURCE_DIR}/Data/square.vtp"
   "${CMAKE_CURRENT_BINARY_DIR}/square_cli.vtu" --size 0.1)
 set_tests_properties(arm_mesh.MeshesTheSquare PROPERTIES

@@ -28,7 +28,7 @@ void usage(const char* program, std::FILE* to)
     "  Meshes the closed loops (and open constraint lines) of a boundary file and\n"
     "  writes the triangle mesh (default: <input name>_mesh.vtu in this folder).\n"
     "  --size h       target edge length where the input has no MeshSize array\n"
-    "  --gradation g  largest ratio between neighbouring sizes (> 1)\n",
+    "  --gradation g  largest ratio between neighbouring sizes (above 1, at most 10)\n",
     program);
 }
 
@@ -62,10 +62,12 @@ int main(int argc, char* argv[])
     if (arg == "--size" || arg == "--gradation")
     {
       const double value = numberAfter(i, argc, argv);
-      if (!(value > (arg == "--size" ? 0.0 : 1.0)) || !std::isfinite(value))
+      // The filter clamps Gradation to [1.001, 10]; say so rather than clamp.
+      const bool size = arg == "--size";
+      if (!std::isfinite(value) || !(value > (size ? 0.0 : 1.0)) || (!size && value > 10.0))
       {
         std::fprintf(stderr, "%s: %s needs a number %s\n", argv[0], arg.c_str(),
-          arg == "--size" ? "above 0" : "above 1");
+          size ? "above 0" : "above 1 and at most 10");
         return 2;
       }
       if (arg == "--size")
