@@ -1140,7 +1140,14 @@ bool Front::tryFace(std::int32_t f)
   const double rangeHi[2] = { ideal.x + halfWidth, ideal.y + halfWidth };
   this->gatherRange(rangeLo, rangeHi);
 
-  if (level == 0 && !this->Field.uniform() && len < this->Options.SpreadRatio * side &&
+  // Where the field has reached its cap at the face and at its apex, the rows
+  // no longer need to grow and a face shorter than the cap would stay short:
+  // there it is spread up to CapSpreadRatio (see there).
+  const double capped = 0.999 * this->Field.maxSize();
+  const double spreadRatio = hMid >= capped && h >= capped && this->Options.SpreadRatio > 0.0
+    ? std::max(this->Options.SpreadRatio, this->Options.CapSpreadRatio)
+    : this->Options.SpreadRatio;
+  if (level == 0 && !this->Field.uniform() && len < spreadRatio * side &&
     (this->Options.SpreadBoundaryFaces || !face.Boundary))
   {
     ideal = this->spreadIdealPoint(face, len, ideal, side);

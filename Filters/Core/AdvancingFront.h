@@ -66,6 +66,17 @@ struct FrontOptions
   /// has no flips: it spreads them (the mesher turns this on with its rules;
   /// without, its smallest angle on the comb fell from 30.2 to 21.9 degrees).
   bool SpreadBoundaryFaces = false;
+  /// SpreadRatio where the field is at its cap (at the face and at its ideal
+  /// point): rows grown from a wall whose sizes are a little below the cap
+  /// keep the wall's spacing along them while their heights follow the
+  /// field, so their triangles are taller than equilateral, and at 0.85 they
+  /// never spread. On the graded contraction (the inlet: a wall at 0.05-0.055
+  /// under a cap of 0.06, triangles of quality 0.989) mean quality 0.9884 ->
+  /// 0.9890; with SpreadRatio 0.95 everywhere instead, 0.9888, but the comb
+  /// fell from 0.964 to 0.960. The front alone has no flips to mend the rows'
+  /// new defects (the square with 400 holes fell to 22.8 degrees): the mesher
+  /// turns this off for it.
+  double CapSpreadRatio = 0.95;
   /// Three rules for the front alone, which the mesher turns on when it runs
   /// no post-pass (MesherOptions::OptimizePasses = 0). With them the front's
   /// own smallest angle on the test shapes went from 21-30 to 30-45 degrees

@@ -1288,6 +1288,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     frontOptions.AcceptLength = AloneAcceptLength;
     frontOptions.DeferPoorFallbacks = true;
     frontOptions.SpreadBoundaryFaces = true;
+    frontOptions.CapSpreadRatio = 0.0;
   }
   // Sharp corners (apex, next, previous) in the front's order: domain on the left.
   std::vector<std::array<std::int32_t, 3>> corners;

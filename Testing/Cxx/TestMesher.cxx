@@ -660,6 +660,29 @@ TEST(Mesher, FirstRowKeepsTheWallSpacingWhereTheSizesGrow)
   EXPECT_GT(kept.second, spread.second);
 }
 
+// The contraction's inlet: the left wall asks 0.05 and the rest the cap of
+// 0.06, so rows grown from that wall keep about its spacing along them while
+// their heights follow the cap, and at SpreadRatio 0.85 they never spread.
+// Where the field is at its cap, CapSpreadRatio (0.95) spreads them.
+TEST(Mesher, RowsUnderTheCapSpreadToIt)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 4, 0 }, { 4, 3 }, { 0, 3 } } };
+  s.Sizes = { { 0.05, 0.06, 0.06, 0.05 } };
+  auto run = [&](double capSpread) {
+    arm::MesherOptions o = withSize(0.06);
+    o.Front.CapSpreadRatio = capSpread;
+    const armtest::Report r = armtest::meshAndCheck(s, o);
+    EXPECT_EQ(r.Validity, "") << "CapSpreadRatio " << capSpread;
+    std::printf("  CapSpreadRatio %.2f: %zu triangles, mean quality %.5f, min angle %.2f\n",
+      capSpread, r.Triangles, r.Quality.MeanQuality, r.Quality.MinAngle);
+    return r.Quality.MeanQuality;
+  };
+  const double kept = run(0.0);
+  const double spread = run(0.95);
+  EXPECT_GE(spread, kept + 0.001); // measured: 0.9932 -> 0.9954
+}
+
 // Interior nodes of valence 4 or 8 and more carry the worst triangles once
 // every angle is above the bar. On the contraction at a fifth of its sizes the
 // front leaves 58 of them among 4,673 interior nodes; the post-pass's relaxed
