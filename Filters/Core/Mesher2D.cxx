@@ -1280,8 +1280,9 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   if (options.OptimizePasses == 0)
   {
     // The front alone: new points farther from a closing front (see
-    // FrontOptions::PointClearance), its three rules for the front alone, and
-    // its first row spread where the sizes grow (no flips will mend it).
+    // FrontOptions::PointClearance), its three rules for the front alone, its
+    // first row spread where the sizes grow and no more spread under the cap
+    // (no flips will mend the defects).
     frontOptions.PointClearance = std::max(frontOptions.PointClearance, AlonePointClearance);
     frontOptions.FaceClearance = std::max(frontOptions.FaceClearance, AloneFaceClearance);
     frontOptions.MoveCrowdingPoints = true;

@@ -46,8 +46,9 @@ struct MesherOptions
   /// Rounds of collapses, flips, guarded smoothing and compass search after the
   /// front closes (0: none). With 0 the front keeps its new points farther from
   /// a closing front (FrontOptions::PointClearance), uses its three rules for
-  /// the front alone (FrontOptions::MoveCrowdingPoints) and spreads the
-  /// boundary's own faces (FrontOptions::SpreadBoundaryFaces): it meets 30 degrees on
+  /// the front alone (FrontOptions::MoveCrowdingPoints), spreads the
+  /// boundary's own faces (FrontOptions::SpreadBoundaryFaces) and not the
+  /// capped ones further (FrontOptions::CapSpreadRatio): it meets 30 degrees on
   /// every test shape, with mean qualities of 0.92-0.997. On by default, since
   /// the front alone still misses the bars at very sharp wedges and constraint
   /// corners and keeps 94-99% of edges within sqrt 2 where two rounds keep
