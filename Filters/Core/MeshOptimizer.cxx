@@ -1349,12 +1349,12 @@ std::int64_t splitCornerTriangles(std::vector<Vec2>& points,
   std::unordered_set<std::uint64_t> fixed;
   for (const auto& e : fixedEdges)
   {
-    fixed.insert(key(std::min(e[0], e[1]), std::max(e[0], e[1])));
+    fixed.insert(undirected(e[0], e[1]));
   }
   std::unordered_set<std::uint64_t> kept;
   for (const auto& e : keptEdges)
   {
-    kept.insert(key(std::min(e[0], e[1]), std::max(e[0], e[1])));
+    kept.insert(undirected(e[0], e[1]));
   }
   const double minCos = std::cos(CornerSplitAngle * M_PI / 180.0);
   std::vector<char> changed(triangles.size(), 0);
@@ -1373,8 +1373,8 @@ std::int64_t splitCornerTriangles(std::vector<Vec2>& points,
     const Vec2 u = points[a] - points[c];
     const Vec2 w = points[b] - points[c];
     // The corner's angle is this triangle's (below 180 degrees).
-    if (dot(u, w) > minCos * norm(u) * norm(w) || fixed.count(key(std::min(a, b), std::max(a, b))) ||
-      kept.count(key(std::min(a, c), std::max(a, c))) || kept.count(key(std::min(b, c), std::max(b, c))))
+    if (dot(u, w) > minCos * norm(u) * norm(w) || fixed.count(undirected(a, b)) ||
+      kept.count(undirected(a, c)) || kept.count(undirected(b, c)))
     {
       continue;
     }

@@ -10,7 +10,7 @@
 // conforms. Every "smallest angle" here leaves out an angle between two input
 // edges (a sharp corner's own triangle): nothing can change it, and counting
 // it stopped every move around the corner (next to an 8-degree corner where a
-// constraint meets a wall, the smallest other angle went from 30.6 to 35.3
+// constraint meets a wall, the smallest other angle went from 30.5 to 35.3
 // degrees when it was left out).
 #pragma once
 

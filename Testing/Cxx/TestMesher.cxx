@@ -58,6 +58,29 @@ Shape square()
   s.Loops = { rectLoop(0, 0, 1, 1, false) };
   return s;
 }
+
+// The paper's 4:1 contraction at a fifth of the Data shape's sizes.
+Shape fineContraction()
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } } };
+  s.Sizes = { { 0.1, 0.06, 0.06, 0.01, 0.08, 0.12 } };
+  return s;
+}
+
+// The number of triangles at each node.
+std::vector<int> trianglesAtNodes(const arm::MeshResult& mesh)
+{
+  std::vector<int> count(mesh.Points.size(), 0);
+  for (const auto& t : mesh.Triangles)
+  {
+    for (const auto v : t)
+    {
+      ++count[v];
+    }
+  }
+  return count;
+}
 } // namespace
 
 TEST(Mesher, UnitSquare)
@@ -618,23 +641,14 @@ TEST(Mesher, RowsWidenWhereTheSizesGrow)
 // the wall node between them keeps two right-angled triangles.
 TEST(Mesher, FirstRowKeepsTheWallSpacingWhereTheSizesGrow)
 {
-  Shape s;
-  s.Loops = { { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } } };
-  s.Sizes = { { 0.1, 0.06, 0.06, 0.01, 0.08, 0.12 } };
+  const Shape s = fineContraction();
   auto run = [&](bool spreadBoundary, std::size_t& wallNodes) {
     arm::MesherOptions o = withSize(0.5);
     o.Front.SpreadBoundaryFaces = spreadBoundary;
     arm::MeshResult mesh;
     const armtest::Report r = armtest::meshAndCheck(s, o, &mesh);
     EXPECT_EQ(r.Validity, "") << "SpreadBoundaryFaces " << spreadBoundary;
-    std::vector<int> valence(mesh.Points.size(), 0);
-    for (const auto& t : mesh.Triangles)
-    {
-      for (const auto v : t)
-      {
-        ++valence[v];
-      }
-    }
+    const std::vector<int> valence = trianglesAtNodes(mesh);
     // Boundary nodes inside the walls (not the input's corners) with two triangles.
     std::size_t pairs = 0;
     wallNodes = 0;
@@ -686,27 +700,18 @@ TEST(Mesher, RowsUnderTheCapSpreadToIt)
 // Interior nodes of valence 4 or 8 and more carry the worst triangles once
 // every angle is above the bar. On the contraction at a fifth of its sizes the
 // front leaves 58 of them among 4,673 interior nodes; the post-pass's relaxed
-// valence flips leave 2 of 5,021, where without them it left 22 (flips judged
+// valence flips leave none of 4,989, where without them it left 22 (flips judged
 // before relaxing, or none; 1 of 4,793 when the first row was spread).
 TEST(Mesher, PostPassRemovesValenceFourAndEightNodes)
 {
-  Shape s;
-  s.Loops = { { { 0, 0 }, { 20, 0 }, { 20, 1 }, { 10, 1 }, { 10, 4 }, { 0, 4 } } };
-  s.Sizes = { { 0.1, 0.06, 0.06, 0.01, 0.08, 0.12 } };
+  const Shape s = fineContraction();
   auto strongDefects = [&](int passes, std::size_t& interior) {
     arm::MesherOptions o = withSize(0.5);
     o.OptimizePasses = passes;
     arm::MeshResult mesh;
     const armtest::Report r = armtest::meshAndCheck(s, o, &mesh);
     EXPECT_EQ(r.Validity, "") << passes << " passes";
-    std::vector<int> valence(mesh.Points.size(), 0);
-    for (const auto& t : mesh.Triangles)
-    {
-      for (const auto v : t)
-      {
-        ++valence[v];
-      }
-    }
+    const std::vector<int> valence = trianglesAtNodes(mesh);
     std::size_t count = 0;
     interior = 0;
     for (std::size_t v = 0; v < valence.size(); ++v)
