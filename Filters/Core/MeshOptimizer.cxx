@@ -76,7 +76,7 @@ inline int rotateMask(int frozen, int s)
 const double GoodStarSine = std::sin(50.0 * M_PI / 180.0);
 
 // Stars whose every angle is within 5 degrees of 60 are left to themselves by
-// the passes for shape alone (odtPass, meanPass).
+// odtPass.
 const double NearEquilateralSine = std::sin(55.0 * M_PI / 180.0);
 
 // Moves for shape alone (meanPass, odtPass) would stretch edges where sizes
@@ -636,43 +636,68 @@ double Optimizer::starScore(std::int32_t v, Vec2 x, double floor, double spreadL
 
 // The passes before raise the smallest angles; this one raises the mean
 // quality (the radius ratio, which the bars and Gmsh's report use). Around
-// every node whose star averages below 0.97, a compass search like
+// every node whose star averages below 0.999, a compass search like
 // searchPass's moves it to raise the star's sum of radius ratios without
-// lowering its smallest angle. At most 12 trials per node (24, or a second
-// pass, gain less than 0.0005 on the graded contraction).
+// lowering its smallest angle; a second round revisits the nodes next to
+// those that moved. At most 12 trials per node.
+//
+// Measured (mean quality, square at 1e3 / 1e4 / 1e6 triangles, benchmark
+// contraction): the former limit of 0.97, with the stars whose angles are all
+// within 5 degrees of 60 skipped, gave 0.99334 / 0.99769 / 0.99964 / 0.98904;
+// this pass gives 0.99365 / 0.99786 / 0.99971 / 0.98948. What stayed was the
+// 90-degree seams where the lattices grown from two walls meet: there every
+// angle is near 60 degrees but the sum still gains. The cost was about 5% of
+// the mesher's time at 1e6 triangles.
 std::int64_t Optimizer::meanPass()
 {
-  const double limit = 0.97;
+  const double limit = 0.999;
+  const double sin59 = std::sin(59.0 * M_PI / 180.0);
   const int trials = 12;
   std::int64_t moves = 0;
   const auto n = static_cast<std::int32_t>(this->P.size());
-  for (std::int32_t v = 0; v < n; ++v)
+  // Bit 1: visit in this round; bit 2: visit in the next one.
+  std::vector<unsigned char> visit(static_cast<std::size_t>(n), 1);
+  for (int round = 0; round < 2; ++round)
   {
-    const bool slides = this->slides(v);
-    const int count = this->Start[v + 1] - this->Start[v];
-    if ((this->FixedNodes[v] && !slides) || count == 0)
+    for (std::int32_t v = 0; v < n; ++v)
     {
-      continue;
+      if (!(visit[v] & 1))
+      {
+        continue;
+      }
+      const bool slides = this->slides(v);
+      const int count = this->Start[v + 1] - this->Start[v];
+      // Every angle of the star at 59 degrees or more: each radius ratio is at
+      // least 0.9991 (angles 59, 59, 62), above the limit; the cached smallest
+      // angles spare the lattice's stars their radius ratios.
+      if ((this->FixedNodes[v] && !slides) || count == 0 || this->cachedStarWorst(v) >= sin59)
+      {
+        continue;
+      }
+      double floor = 0.0;
+      double spread = 0.0;
+      const double best = this->starRatio(v, this->P[v], floor, spread);
+      if (best < 0.0 || best >= limit * count)
+      {
+        continue;
+      }
+      const double spreadLimit = std::max(spread, MaxSpread);
+      auto score = [&](Vec2 x) { return this->starScore(v, x, floor, spreadLimit); };
+      if (this->compassSearch(v, slides, 0.05, trials, best, score))
+      {
+        ++moves;
+        for (std::int32_t j = this->Start[v]; j < this->Start[v + 1]; ++j)
+        {
+          for (const std::int32_t w : this->T[this->Incident[j]])
+          {
+            visit[w] |= 2;
+          }
+        }
+      }
     }
-    // Every angle of the star at 55 degrees or more: each triangle's radius
-    // ratio is at least 0.978 (angles 55, 55, 70), above the limit, so the
-    // cached smallest angles spare most stars the radius ratios.
-    if (this->cachedStarWorst(v) >= NearEquilateralSine)
+    for (auto& flag : visit)
     {
-      continue;
-    }
-    double floor = 0.0;
-    double spread = 0.0;
-    const double best = this->starRatio(v, this->P[v], floor, spread);
-    if (best < 0.0 || best >= limit * count)
-    {
-      continue;
-    }
-    const double spreadLimit = std::max(spread, MaxSpread);
-    auto score = [&](Vec2 x) { return this->starScore(v, x, floor, spreadLimit); };
-    if (this->compassSearch(v, slides, 0.05, trials, best, score))
-    {
-      ++moves;
+      flag = static_cast<unsigned char>(flag >> 1);
     }
   }
   return moves;

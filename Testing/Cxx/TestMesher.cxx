@@ -126,6 +126,24 @@ TEST(Mesher, RightAngledCornersGetTwoTriangles)
   }
 }
 
+// The benchmark target: mean quality at least Gmsh Frontal-Delaunay's
+// on the unit square. Its meshes of the benchmark's sizes (about 1,000 and
+// 10,000 triangles) have 0.99338 and 0.99773 (Gmsh 4.8, measured beside ours
+// in Testing/Benchmarks). Most of what ours lose is on the seams where the
+// lattices grown from two walls meet at 90 degrees; the last mean pass
+// (meanPass) visits those stars too (before: 0.99334 and 0.99769).
+TEST(Mesher, UniformSquaresReachGmshFrontalDelaunayMeanQuality)
+{
+  const std::pair<double, double> cases[] = { { 1e3, 0.99338 }, { 1e4, 0.99773 } };
+  for (const auto& [triangles, gmsh] : cases)
+  {
+    const double h = std::sqrt(1.0 / (0.433 * triangles)); // equilateral area 0.433 h^2
+    const armtest::Report r = armtest::meshAndCheck(square(), withSize(h));
+    ASSERT_EQ(r.Validity, "") << "h = " << h;
+    EXPECT_GE(r.Quality.MeanQuality, gmsh) << "h = " << h << ", " << r.Triangles << " triangles";
+  }
+}
+
 TEST(Mesher, Circle)
 {
   Shape s;
