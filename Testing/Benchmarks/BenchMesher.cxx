@@ -568,7 +568,7 @@ void printSummary()
     const double ratio = front == g_results.end()
       ? 0.0
       : (front->second.Triangles / front->second.Seconds) / (r.Triangles / r.Seconds);
-    std::printf("| %s | %s | %zu | %.3f | %.0f | %.2f | %.1f | %.3f | %.1f%% | %.3f | %.1f |\n",
+    std::printf("| %s | %s | %zu | %.3f | %.0f | %.2f | %.1f | %.5f | %.1f%% | %.3f | %.1f |\n",
       group.c_str(), mesher.c_str(), r.Triangles, r.Seconds, r.Triangles / r.Seconds, ratio,
       r.MinAngle, r.MeanQuality, 100.0 * r.EdgesInRange, r.SizeDeviation, r.PeakBytes / 1e6);
     if (mesher == "front" && group.rfind("square/", 0) == 0)
