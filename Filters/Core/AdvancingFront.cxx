@@ -74,6 +74,8 @@ private:
   void removeFace(std::int32_t f);
   bool tryFace(std::int32_t f);
   bool fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previous);
+  void fanCorner(std::int32_t apex, std::int32_t next, std::int32_t previous);
+  std::int32_t fanStep(std::int32_t f, std::int32_t apex);
   void gatherRange(const double lo[2], const double hi[2]);
   void gatherRange(const double lo[2], const double hi[2], double margin);
   Vec2 spreadIdealPoint(const Face& face, double len, Vec2 ideal, double side) const;
@@ -190,6 +192,7 @@ private:
   std::vector<std::int32_t> NextCorner;
   std::vector<std::int32_t> Fan;
   std::int64_t ActiveCount = 0;
+  std::vector<std::array<std::int32_t, 2>> FanEdges; // see FrontOptions::TipFans
   // Scratch space of one attempt.
   std::vector<std::int32_t> Range;
   std::vector<std::int32_t> RangePoints;
@@ -702,6 +705,10 @@ void Front::activateHoles(const double lo[2], const double hi[2])
   {
     this->fillCorner(c[0], c[1], c[2]);
   }
+  for (const auto& c : corners)
+  {
+    this->fanCorner(c[0], c[1], c[2]);
+  }
 }
 
 // A face much shorter than the size asked for its apex belongs to a row the
@@ -804,6 +811,114 @@ bool Front::fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previo
   this->closeOrAdd(apex, previous);
   this->closeOrAdd(previous, next);
   return true;
+}
+
+// The fans of a sharp corner (see FrontOptions::TipFans): from each face along
+// a side of the corner on its far side (the reverses of its two sides), one
+// fan step after another while they succeed, at most MaxFanSteps.
+void Front::fanCorner(std::int32_t apex, std::int32_t next, std::int32_t previous)
+{
+  if (!this->Options.TipFans)
+  {
+    return;
+  }
+  constexpr int MaxFanSteps = 256;
+  for (const std::uint64_t key : { edgeKey(next, apex), edgeKey(apex, previous) })
+  {
+    const auto it = this->Edges.find(key);
+    std::int32_t f = it == this->Edges.end() ? -1 : it->second;
+    for (int step = 0; step < MaxFanSteps && f >= 0; ++step)
+    {
+      f = this->fanStep(f, apex);
+    }
+  }
+}
+
+// One step of a fan about `apex`: face f runs between the apex and a point o
+// farther from it than FanLengths sizes at o. The triangle on f gets o turned
+// about the apex, toward the face's left, by the size s at o (an existing
+// front point within s / 2 of there, or a new point), so its sides at the
+// apex are as long as f and its third side about s. Returns the new face
+// between the apex and that point, or -1 when f is not such a face or the
+// triangle would not be valid (checked exactly: the fan's triangles are
+// thinner than the sine tolerance).
+std::int32_t Front::fanStep(std::int32_t f, std::int32_t apex)
+{
+  constexpr double FanLengths = 3.0;
+  const Face face = this->Faces[f];
+  if (!face.Active || (face.A != apex && face.B != apex))
+  {
+    return -1;
+  }
+  const std::int32_t other = face.A == apex ? face.B : face.A;
+  const Vec2 t = this->Points[apex];
+  const Vec2 o = this->Points[other];
+  const double len = dist(t, o);
+  const double s = std::min(this->Sizes[other], this->Field(o));
+  if (!(FanLengths * s < len))
+  {
+    return -1;
+  }
+  const Vec2 a = this->Points[face.A];
+  const Vec2 b = this->Points[face.B];
+  const double phi = s / len;
+  const double c = std::cos(phi);
+  const double sn = std::sin(phi);
+  const Vec2 r = o - t;
+  const Vec2 turned[2] = { { t.x + c * r.x - sn * r.y, t.y + sn * r.x + c * r.y },
+    { t.x + c * r.x + sn * r.y, t.y - sn * r.x + c * r.y } };
+  const Vec2 p = orient(a, b, turned[0]) > 0 ? turned[0] : turned[1];
+  if (!(orient(a, b, p) > 0))
+  {
+    return -1;
+  }
+  const double lo[2] = { std::min({ a.x, b.x, p.x }), std::min({ a.y, b.y, p.y }) };
+  const double hi[2] = { std::max({ a.x, b.x, p.x }), std::max({ a.y, b.y, p.y }) };
+  this->gatherRange(lo, hi, len + 2.0 * s);
+  std::int32_t apexOf = -1; // the triangle's third point
+  double nearest = HUGE_VAL;
+  for (const std::int32_t iq : this->RangePoints)
+  {
+    const double d = dist(this->Points[iq], p);
+    if (iq != face.A && iq != face.B && d < nearest)
+    {
+      nearest = d;
+      apexOf = iq;
+    }
+  }
+  if (nearest < 0.5 * s)
+  {
+    if (!this->triangleIsValid(face.A, face.B, apexOf, this->Points[apexOf], RoundingSine))
+    {
+      return -1;
+    }
+  }
+  else
+  {
+    for (const std::int32_t g : this->Range)
+    {
+      const Face& near = this->Faces[g];
+      if (g != f && near.A != other && near.B != other &&
+        distToSegment(p, this->Points[near.A], this->Points[near.B]) < 0.3 * s)
+      {
+        return -1;
+      }
+    }
+    if (!this->triangleIsValid(face.A, face.B, -1, p, RoundingSine))
+    {
+      return -1;
+    }
+    apexOf = static_cast<std::int32_t>(this->Points.size());
+    this->Points.push_back(p);
+    this->Sizes.push_back(this->Field(p));
+  }
+  this->addTriangle(face.A, face.B, apexOf);
+  this->removeFace(f);
+  this->closeOrAdd(face.A, apexOf);
+  this->closeOrAdd(apexOf, face.B);
+  this->FanEdges.push_back({ apex, apexOf });
+  const auto it = this->Edges.find(face.A == apex ? edgeKey(apex, apexOf) : edgeKey(apexOf, apex));
+  return it == this->Edges.end() ? -1 : it->second;
 }
 
 void Front::addTriangle(std::int32_t a, std::int32_t b, std::int32_t c)
@@ -1397,6 +1512,10 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     {
       this->fillCorner(c[0], c[1], c[2]);
     }
+    for (const auto& c : now)
+    {
+      this->fanCorner(c[0], c[1], c[2]);
+    }
   }
 
   double meshedArea = 0.0;
@@ -1519,6 +1638,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   result.Points = std::move(this->Points);
   result.Sizes = std::move(this->Sizes);
   result.Triangles = std::move(this->Triangles);
+  result.FanEdges = std::move(this->FanEdges);
   return result;
 }
 

@@ -98,6 +98,21 @@ struct FrontOptions
   /// A face whose only triangle has an angle below AcceptAngle fails its
   /// first attempt instead, and is tried again once the front around it moved.
   bool DeferPoorFallbacks = false;
+  /// At a sharp corner whose sides have the domain beyond them too (a
+  /// constraint's bend, a constraint meeting a wall or a hole's vertex), the
+  /// far side's faces along the guards (see generateMesh) are as long as the
+  /// corner's size while the nodes after them are as far apart as the wedge
+  /// is wide: a jump of 1 / angle. Triangles on those faces left that jump
+  /// to the nodes at the guards' ends, where no triangle of 30 degrees can
+  /// bridge it below a few degrees (24.8 degrees next to a 3 degree bend,
+  /// 28.8 at 5, with the post-pass). With TipFans, each such face gets a
+  /// triangle whose third point is its far end turned about the corner by
+  /// the size there, and so on around the corner while the faces stay longer
+  /// than about three sizes: the jump is taken by thin triangles at the
+  /// corner itself, where the bar is half the corner's angle, and the
+  /// nodes of the fan grow with the field. The fan's points and its edges to
+  /// the corner are kept as they are by the post-pass (FrontResult::FanEdges).
+  bool TipFans = true;
   /// Half-width of the search range around the ideal point, relative to the local size.
   double RangeFactor = 1.5;
   /// The next face is taken from the last range (the paper's spiral) while it
@@ -117,6 +132,9 @@ struct FrontResult
   std::vector<Vec2> Points;
   std::vector<double> Sizes;
   std::vector<std::array<std::int32_t, 3>> Triangles;
+  /// Edges from a sharp corner's apex to the points of its fan (see
+  /// FrontOptions::TipFans).
+  std::vector<std::array<std::int32_t, 2>> FanEdges;
 };
 
 /// Meshes the region left of `faces`. `points` and `sizes` are the front nodes;

@@ -1334,11 +1334,24 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
         keptEdges.push_back({ chains[k][0], chains[k][1] });
       }
     }
+    // The fans at sharp corners stay as the front made them (see
+    // FrontOptions::TipFans): the post-pass, which judges each triangle by
+    // its smallest angle, would move their points toward the corner (the
+    // 3-degree bend: 30 degrees off the corner from the front alone, 20 after
+    // the post-pass). Their points stay and their edges to the corner are
+    // fixed, so a fan's triangles keep their thin angle there, as a corner's
+    // own.
+    std::vector<std::array<std::int32_t, 2>> fixedEdges = faces;
+    fixedEdges.insert(fixedEdges.end(), front.FanEdges.begin(), front.FanEdges.end());
     splitCornerTriangles(result.Points, result.Triangles, result.Sizes,
-      [&field](Vec2 x) { return field(x); }, boundaryNodes, faces, keptEdges);
+      [&field](Vec2 x) { return field(x); }, boundaryNodes, fixedEdges, keptEdges);
     result.Markers.resize(result.Points.size(), -1);
     std::vector<char> fixedNodes(result.Points.size(), 0);
     std::fill(fixedNodes.begin(), fixedNodes.begin() + static_cast<std::ptrdiff_t>(boundaryNodes), 1);
+    for (const auto& e : front.FanEdges)
+    {
+      fixedNodes[e[1]] = 1;
+    }
     // Nodes that split an input edge may slide along it; input vertices stay.
     std::vector<Vec2> slide(boundaryNodes, Vec2{ 0.0, 0.0 });
     for (std::size_t k = 0; k < segs.size(); ++k)
@@ -1351,7 +1364,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
       }
     }
     const OptimizeStats stats = optimizeMesh(result.Points, result.Triangles, result.Sizes,
-      [&field](Vec2 x) { return field(x); }, fixedNodes, faces, options.OptimizePasses, slide,
+      [&field](Vec2 x) { return field(x); }, fixedNodes, fixedEdges, options.OptimizePasses, slide,
       progressPart(frontShare, 1.0));
     if (stats.Aborted)
     {

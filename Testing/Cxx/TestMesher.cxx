@@ -318,16 +318,21 @@ TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
 
 // Constraints have the domain on both sides, and their corners are guarded
 // too: a bend of a crack, a crack meeting a wall and one meeting a hole's
-// corner, each at 8 and 10 degrees. Unguarded, the sides kept the size asked
-// until they were far closer together than that (25.7 degrees next to the 8
-// degree bend, 26.7 next to the 8 degree wall corner, 30.0 next to the 8
-// degree hole corner when that corner was not filled with its hole). With the
-// post-pass every triangle off the corners keeps 33 degrees: its smallest
+// corner, each at 10, 8, 5, 3 and 2 degrees. Unguarded, the sides kept the
+// size asked until they were far closer together than that (25.7 degrees next
+// to the 8 degree bend, 26.7 next to the 8 degree wall corner, 30.0 next to
+// the 8 degree hole corner when that corner was not filled with its hole).
+// Guarded, the far side's faces along the guards are 1 / angle times longer
+// than the nodes after them are apart: without the corners' fans
+// (FrontOptions::TipFans) the post-pass left 28.8 degrees next to a 5 degree
+// bend, 24.8 at 3 and 18.0 at 2, and the front alone 6.8-8.7 degrees next to
+// the 8 and 10 degree bends. With the post-pass every triangle clears its bar
+// by 3 degrees, or by half the corner's angle below 6 degrees: its smallest
 // angles leave out the corners' own (see MeshOptimizer.h); counting them, the
 // 8 and 10 degree wall corners kept 30.5.
 TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
 {
-  for (const double degrees : { 10.0, 8.0 })
+  for (const double degrees : { 10.0, 8.0, 5.0, 3.0, 2.0 })
   {
     const double t = degrees * M_PI / 180.0;
     Shape bend;
@@ -356,7 +361,8 @@ TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
           r.Quality.MeanQuality);
         if (passes > 0) // the front alone: see the README's limits
         {
-          EXPECT_LE(r.AngleShortfall, -3.0) << names[k] << ", " << degrees << " degrees";
+          EXPECT_LE(r.AngleShortfall, -std::min(3.0, 0.5 * degrees))
+            << names[k] << ", " << degrees << " degrees";
           EXPECT_GE(r.Quality.MeanQuality, 0.90) << names[k] << ", " << degrees << " degrees";
         }
       }
