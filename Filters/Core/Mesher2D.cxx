@@ -58,7 +58,17 @@ const double SharpCorner = 2.0 * std::atan(1.0 / SameFeatureArc); // 36.87 degre
 // a constraint meeting a wall at size 0.05, guarded corners give 31.5 degrees
 // away from the corner at 8 degrees (25.7 unguarded) and 34.6 at 10 (30.0),
 // but unguarded ones give 33.8 at 12 and 36.9 at 15 with 15% fewer triangles.
+// (The far side's jump is now taken by the corners' fans, FrontOptions::TipFans.)
+// The front alone guards them up to SharpCorner: unguarded bends of 12.5-25
+// degrees gave it triangles of 12-21 degrees off the corner, guarded ones meet
+// the bar, and of 261 fuzzed constraints 60 missed it where 174 did.
 const double SharpCornerBothSides = 12.0 * M_PI / 180.0;
+// A corner with another segment closer than twice its guard gets a shorter
+// guard, half that distance, when that is at least this share of it; below,
+// it is left unguarded (a corner 0.001 from another segment at size 0.023 had
+// left faces the front could not close, and 0.05 made 2 of 261 fuzzed
+// constraints fail to close where 0.1 and 0.25 made none).
+constexpr double MinGuardShare = 0.25;
 
 struct Segment
 {
@@ -352,11 +362,13 @@ struct SharpCornerAt
 // pass sizes the sides to the width between them. A corner is any sector
 // between two neighbouring segments around a vertex that lies in the domain:
 // a loop's corner, either side of a constraint's bend, or the angle between a
-// constraint and a loop (or another constraint) that it meets. Returns the
+// constraint and a loop (or another constraint) that it meets; a corner with
+// the domain beyond a side too is guarded below bothSidesLimit. Returns the
 // corners guarded.
 std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
   std::vector<Segment>& segs, std::int32_t nLoops, const std::vector<double>& area,
-  const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize)
+  const std::vector<int>& depth, const std::function<double(std::int32_t)>& inputSize,
+  double bothSidesLimit)
 {
   // Each segment seen from each of its ends, as a ray from that vertex, with
   // the sides of the ray the domain lies on (a constraint has it on both).
@@ -417,7 +429,7 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
       const double angle = in.Angle - out.Angle + (i + 1 == n ? 2.0 * M_PI : 0.0);
       const bool bothSides = out.DomainCw || in.DomainCcw;
       if (!(out.DomainCcw && in.DomainCw) ||
-        !(angle < (bothSides ? SharpCornerBothSides : SharpCorner)) || segs[out.Seg].Keep ||
+        !(angle < (bothSides ? bothSidesLimit : SharpCorner)) || segs[out.Seg].Keep ||
         segs[in.Seg].Keep)
       {
         continue;
@@ -425,32 +437,37 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
       const std::int32_t v = out.Vertex;
       const Segment& a = segs[out.Seg];
       const Segment& b = segs[in.Seg];
-      const double guard = std::min({ inputSize(v), 0.5 * dist(pts[a.U], pts[a.V]),
+      double guard = std::min({ inputSize(v), 0.5 * dist(pts[a.U], pts[a.V]),
         0.5 * dist(pts[b.U], pts[b.V]) });
-      // A both-sided corner whose sides are shorter than twice its size is one
-      // feature of the size: guarding it only split its sides finer (twice the
-      // triangles in fuzzed cases, and the same smallest angle).
-      if (bothSides && guard < inputSize(v))
-      {
-        continue;
-      }
+      // (Both-sided corners whose sides are shorter than twice their size
+      // were left unguarded before the fans: guarding them only split their
+      // sides finer. With the fans, guarding them and shortening guards near
+      // other segments (below) took the fuzzed constraints below the bar from
+      // 47 to 10 of 261, at 24% more triangles.)
+      //
       // Only a corner with no other segment within twice the guard: the
       // guards then stay at least as far from the rest of the boundary as they
-      // are long. Shorter guards next to another feature left the front faces
-      // it could not close (a corner 0.001 from another segment, size 0.023);
-      // such a corner is left as it was before guards.
+      // are long. A both-sided corner nearer to one gets a guard of half that
+      // distance (see MinGuardShare); other corners are left as they were
+      // before guards.
       const Vec2 c = pts[v];
       const double lo[2] = { c.x - 2.0 * guard, c.y - 2.0 * guard };
       const double hi[2] = { c.x + 2.0 * guard, c.y + 2.0 * guard };
-      bool clear = true;
+      double nearestOther = HUGE_VAL;
       segmentBoxes.queryBox(lo, hi, [&](std::int32_t m) {
         const Segment& other = segs[m];
-        clear = clear && (other.U == v || other.V == v ||
-          !(distToSegment(c, pts[other.U], pts[other.V]) < 2.0 * guard));
+        if (other.U != v && other.V != v)
+        {
+          nearestOther = std::min(nearestOther, distToSegment(c, pts[other.U], pts[other.V]));
+        }
       });
-      if (!clear)
+      if (!(nearestOther >= 2.0 * guard))
       {
-        continue;
+        if (!bothSides || !(0.5 * nearestOther >= MinGuardShare * guard))
+        {
+          continue;
+        }
+        guard = 0.5 * nearestOther;
       }
       setGuard(out.Seg, v, guard);
       setGuard(in.Seg, v, guard);
@@ -1064,7 +1081,8 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   std::vector<SharpCornerAt> sharpCorners;
   if (!options.KeepBoundaryVertices)
   {
-    sharpCorners = guardSharpCorners(pts, segs, nLoops, area, depth, inputSize);
+    sharpCorners = guardSharpCorners(pts, segs, nLoops, area, depth, inputSize,
+      options.OptimizePasses == 0 ? SharpCorner : SharpCornerBothSides);
     const std::size_t asked = sourcePoints.size();
     const std::string error = addGapSources(pts, segs, nLoops, in.Constraints.size(), area, depth,
       inputSize, boundaryField, sourcePoints, sourceSizes, unresolvedGap, unresolvedAt);

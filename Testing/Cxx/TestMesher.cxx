@@ -370,6 +370,26 @@ TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
   }
 }
 
+// A bend whose corner lies nearer to a wall than twice its guard: its guard
+// is shortened to half that distance (it was left unguarded, and the sides
+// kept the size asked until they nearly touched: triangles of 19.5, 20.2 and
+// 18.9 degrees next to a 4 degree bend 0.08, 0.06 and 0.03 from the wall at
+// size 0.05). Found by fuzzing.
+TEST(Mesher, SharpBendsNextToAWallMeetTheAngleBar)
+{
+  const double t = 4.0 * M_PI / 180.0;
+  for (const double x : { 0.08, 0.06, 0.03 })
+  {
+    Shape s;
+    s.Loops = { rectLoop(0, 0, 1, 1, false) };
+    s.Constraints = { { { x + 0.5, 0.5 }, { x, 0.5 }, { x + 0.5 * std::cos(t), 0.5 + 0.5 * std::sin(t) } } };
+    const armtest::Report r = armtest::meshAndCheck(s, withSize(0.05));
+    ASSERT_EQ(r.Validity, "") << "corner at x = " << x;
+    EXPECT_LE(r.AngleShortfall, -1.0) << "corner at x = " << x << ", min angle " << r.Quality.MinAngle;
+    EXPECT_GE(r.Quality.MeanQuality, 0.90) << "corner at x = " << x;
+  }
+}
+
 // A constraint that doubles back on itself at a 1.3 degree bend, meshed by
 // the front alone (found by fuzzing). The front once took, at its third
 // failure of a face, a triangle whose side ran along the constraint over one
