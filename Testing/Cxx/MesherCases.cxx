@@ -125,17 +125,77 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
       cornerAngle[{ v.x, v.y }] = angle * 180.0 / M_PI;
     }
   }
+  // At a vertex that a constraint touches, the corners are the sectors between
+  // neighbouring input edges around it that lie in the domain (the issue's
+  // "input corner"): a constraint's bend on either side, the angles between
+  // a constraint and the loop it meets. A constraint's free end has one edge
+  // (a sector of 360 degrees). Loop vertices keep the domain's side of their
+  // loop: only the sectors inside the loop's own angle count.
+  std::map<std::pair<double, double>, std::vector<double>> rays;
+  std::map<std::pair<double, double>, std::pair<double, double>> loopSector; // from, width
+  auto direction = [](arm::Vec2 from, arm::Vec2 to) { return std::atan2(to.y - from.y, to.x - from.x); };
   for (const auto& line : shape.Constraints)
   {
     for (std::size_t i = 0; i + 1 < line.size(); ++i)
     {
       check.ConstraintEdges.push_back({ line[i], line[i + 1] });
     }
-    for (const auto& p : line)
+    for (std::size_t i = 0; i < line.size(); ++i)
     {
+      const arm::Vec2 p = line[i];
       check.InputVertices.push_back(p);
-      cornerAngle[{ p.x, p.y }] = 0.0; // a constraint end is as sharp as it gets
+      auto& around = rays[{ p.x, p.y }];
+      if (i > 0)
+      {
+        around.push_back(direction(p, line[i - 1]));
+      }
+      if (i + 1 < line.size())
+      {
+        around.push_back(direction(p, line[i + 1]));
+      }
     }
+  }
+  for (const auto& loop : shape.Loops)
+  {
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const arm::Vec2 v = loop[i];
+      const auto it = rays.find({ v.x, v.y });
+      if (it != rays.end())
+      {
+        const arm::Vec2 u = loop[(i + loop.size() - 1) % loop.size()];
+        const arm::Vec2 w = loop[(i + 1) % loop.size()];
+        it->second.push_back(direction(v, w));
+        it->second.push_back(direction(v, u));
+        loopSector[{ v.x, v.y }] = { direction(v, w), cornerAngle[{ v.x, v.y }] * M_PI / 180.0 };
+      }
+    }
+  }
+  for (auto& [key, around] : rays)
+  {
+    std::sort(around.begin(), around.end());
+    const auto sector = loopSector.find(key);
+    double smallest = 2.0 * M_PI;
+    for (std::size_t k = 0; k < around.size() && around.size() > 1; ++k)
+    {
+      const double from = around[k];
+      double width = (k + 1 < around.size() ? around[k + 1] : around[0] + 2.0 * M_PI) - from;
+      if (sector != loopSector.end())
+      {
+        // Inside the loop's angle: from its start, counter-clockwise.
+        double offset = from - sector->second.first;
+        while (offset < -1e-12)
+        {
+          offset += 2.0 * M_PI;
+        }
+        if (offset + width > sector->second.second + 1e-9)
+        {
+          continue;
+        }
+      }
+      smallest = std::min(smallest, width);
+    }
+    cornerAngle[key] = smallest * 180.0 / M_PI;
   }
   check.DomainArea = shapeArea(shape);
   report.Validity = checkMesh(check);

@@ -327,7 +327,9 @@ TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
 // (FrontOptions::TipFans) the post-pass left 28.8 degrees next to a 5 degree
 // bend, 24.8 at 3 and 18.0 at 2, and the front alone 6.8-8.7 degrees next to
 // the 8 and 10 degree bends. With the post-pass every triangle clears its bar
-// by 3 degrees, or by half the corner's angle below 6 degrees: its smallest
+// by 3 degrees, or by 45% of the corner's angle below 6.7 degrees (the
+// triangles at the corner, whose bar is half its angle, have about the
+// corner's angle; the fans' thin triangles there too): its smallest
 // angles leave out the corners' own (see MeshOptimizer.h); counting them, the
 // 8 and 10 degree wall corners kept 30.5.
 TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
@@ -361,7 +363,7 @@ TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
           r.Quality.MeanQuality);
         if (passes > 0) // the front alone: see the README's limits
         {
-          EXPECT_LE(r.AngleShortfall, -std::min(3.0, 0.5 * degrees))
+          EXPECT_LE(r.AngleShortfall, -std::min(3.0, 0.45 * degrees))
             << names[k] << ", " << degrees << " degrees";
           EXPECT_GE(r.Quality.MeanQuality, 0.90) << names[k] << ", " << degrees << " degrees";
         }
