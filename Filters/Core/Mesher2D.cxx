@@ -61,7 +61,8 @@ const double SharpCorner = 2.0 * std::atan(1.0 / SameFeatureArc); // 36.87 degre
 // (The far side's jump is now taken by the corners' fans, FrontOptions::TipFans.)
 // The front alone guards them up to SharpCorner: unguarded bends of 12.5-25
 // degrees gave it triangles of 12-21 degrees off the corner, guarded ones meet
-// the bar, and of 261 fuzzed constraints 60 missed it where 174 did.
+// the bar, and of 261 fuzzed constraints 60 missed it where 174 did (counted
+// with the tests' former checker, which exempted constraints' vertices).
 const double SharpCornerBothSides = 12.0 * M_PI / 180.0;
 // A corner with another segment closer than twice its guard gets a shorter
 // guard, half that distance, when that is at least this share of it; below,
@@ -443,7 +444,8 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
       // were left unguarded before the fans: guarding them only split their
       // sides finer. With the fans, guarding them and shortening guards near
       // other segments (below) took the fuzzed constraints below the bar from
-      // 47 to 10 of 261, at 24% more triangles.)
+      // 47 to 10 of 261 under the tests' former checker, 83 to 14 with the
+      // fans under the present one, at 24% more triangles.)
       //
       // Only a corner with no other segment within twice the guard: the
       // guards then stay at least as far from the rest of the boundary as they
