@@ -444,8 +444,8 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
       // were left unguarded before the fans: guarding them only split their
       // sides finer. With the fans, guarding them and shortening guards near
       // other segments (below) took the fuzzed constraints below the bar from
-      // 47 to 10 of 261 under the tests' former checker, 83 to 14 with the
-      // fans under the present one, at 24% more triangles.)
+      // 47 to 10 of 261 under the tests' former checker; under the present one,
+      // 83 before the fans to 14 with both, at 24% more triangles.)
       //
       // Only a corner with no other segment within twice the guard: the
       // guards then stay at least as far from the rest of the boundary as they
