@@ -475,7 +475,8 @@ bool Front::triangleIsValid(
 // edges are not longer than about the local size, the loop is a last small
 // cavity: greedy triangles would close it with whatever angles are left, so it
 // is triangulated at once in the way that maximises the smallest angle, with or
-// without one new point at its centroid. Faces of the loop must be in Range.
+// without one new point at its centroid (for the front alone, also on a
+// diagonal longer than the edge bar). Faces of the loop must be in Range.
 // With anySize (closeCavity's last resort) a loop of any size and of at least
 // three faces is triangulated, without a new point.
 bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle, bool anySize)
@@ -639,36 +640,138 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle, bool a
   {
     return false;
   }
+  // The triangulation without a point, as triangles of loop positions.
+  int triangles[MaxLoop][3];
+  int count = 0;
+  if (withoutPoint >= 0.0)
+  {
+    std::pair<int, int> stack[2 * MaxLoop];
+    int top = 0;
+    stack[top++] = { 0, n - 1 };
+    while (top > 0)
+    {
+      const auto [i, j] = stack[--top];
+      if (j - i < 2)
+      {
+        continue;
+      }
+      const int k = split[i][j];
+      triangles[count][0] = i;
+      triangles[count][1] = k;
+      triangles[count][2] = j;
+      ++count;
+      stack[top++] = { i, k };
+      stack[top++] = { k, j };
+    }
+  }
+  // The front alone (AcceptLength set) keeps the edges of a cavity within the
+  // edge bar where it can: a closing gap about two sizes wide otherwise leaves
+  // a seam of diagonals 1.4-1.7 sizes long between points that each served
+  // two faces of both sides. Its longest diagonal (i, j) above the bar,
+  // shared by the counter-clockwise triangles (i, j, k) and (j, i, o).
+  const double bar = this->Options.AcceptLength;
+  auto within = [&](Vec2 u, double su, Vec2 v, double sv) {
+    const double d = dist(u, v);
+    return d * bar >= 0.5 * (su + sv) && d <= 0.5 * bar * (su + sv);
+  };
+  int longI = -1;
+  int longJ = -1;
+  int longK = -1;
+  int longO = -1;
+  if (bar > 0.0 && withoutPoint >= minimumAngle)
+  {
+    double longestRatio = 1.0;
+    for (int t = 0; t < count; ++t)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
+        const int i = triangles[t][e];
+        const int j = triangles[t][(e + 1) % 3];
+        if ((j + 1) % n == i || (i + 1) % n == j)
+        {
+          continue; // an edge of the loop, not a diagonal
+        }
+        const double ratio =
+          dist(p[i], p[j]) / (0.5 * bar * (this->Sizes[loop[i]] + this->Sizes[loop[j]]));
+        if (ratio > longestRatio)
+        {
+          // The other triangle on the diagonal has it as (j, i).
+          for (int u = 0; u < count; ++u)
+          {
+            for (int g = 0; g < 3; ++g)
+            {
+              if (triangles[u][g] == j && triangles[u][(g + 1) % 3] == i)
+              {
+                longestRatio = ratio;
+                longI = i;
+                longJ = j;
+                longK = triangles[t][(e + 2) % 3];
+                longO = triangles[u][(g + 2) % 3];
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  // The fan around the centroid replaces it when every spoke is within the bar.
+  bool usePoint = withPoint > withoutPoint;
+  if (!usePoint && longI >= 0 && withPoint >= minimumAngle)
+  {
+    const double centroidSize = this->Field(centroid);
+    usePoint = true;
+    for (int i = 0; i < n && usePoint; ++i)
+    {
+      usePoint = within(centroid, centroidSize, p[i], this->Sizes[loop[i]]);
+    }
+  }
+  // Otherwise the diagonal's mid-point splits its two triangles in two each,
+  // when their halves keep the angle and the new edges are within the bar.
+  bool splitDiagonal = false;
+  Vec2 middle{ 0.0, 0.0 };
+  if (!usePoint && longI >= 0)
+  {
+    middle = 0.5 * (p[longI] + p[longJ]);
+    const double middleSize = this->Field(middle);
+    splitDiagonal = within(middle, middleSize, p[longK], this->Sizes[loop[longK]]) &&
+      within(middle, middleSize, p[longO], this->Sizes[loop[longO]]) &&
+      within(middle, middleSize, p[longI], this->Sizes[loop[longI]]) &&
+      std::min({ minAngleDeg(p[longI], p[longK], middle), minAngleDeg(p[longK], p[longJ], middle),
+        minAngleDeg(p[longJ], p[longO], middle), minAngleDeg(p[longO], p[longI], middle) }) >=
+        minimumAngle;
+  }
   for (int i = 0; i < n; ++i)
   {
     this->removeFace(faceOf[i]);
   }
-  if (withPoint > withoutPoint)
+  if (usePoint || splitDiagonal)
   {
     const auto ic = static_cast<std::int32_t>(this->Points.size());
-    this->Points.push_back(centroid);
-    this->Sizes.push_back(this->Field(centroid));
-    for (int i = 0; i < n; ++i)
+    const Vec2 at = usePoint ? centroid : middle;
+    this->Points.push_back(at);
+    this->Sizes.push_back(this->Field(at));
+    if (usePoint)
     {
-      this->addTriangle(loop[i], loop[(i + 1) % n], ic);
+      for (int i = 0; i < n; ++i)
+      {
+        this->addTriangle(loop[i], loop[(i + 1) % n], ic);
+      }
+      return true;
     }
-    return true;
+    this->addTriangle(ic, loop[longJ], loop[longK]);
+    this->addTriangle(loop[longI], ic, loop[longK]);
+    this->addTriangle(ic, loop[longI], loop[longO]);
+    this->addTriangle(loop[longJ], ic, loop[longO]);
   }
-  // Emit the DP triangulation with an explicit stack of sub-chains.
-  std::pair<int, int> stack[2 * MaxLoop];
-  int top = 0;
-  stack[top++] = { 0, n - 1 };
-  while (top > 0)
+  for (int t = 0; t < count; ++t)
   {
-    const auto [i, j] = stack[--top];
-    if (j - i < 2)
+    const int* v = triangles[t];
+    const bool onDiagonal = splitDiagonal &&
+      std::count_if(v, v + 3, [&](int x) { return x == longI || x == longJ; }) == 2;
+    if (!onDiagonal)
     {
-      continue;
+      this->addTriangle(loop[v[0]], loop[v[1]], loop[v[2]]);
     }
-    const int k = split[i][j];
-    this->addTriangle(loop[i], loop[k], loop[j]);
-    stack[top++] = { i, k };
-    stack[top++] = { k, j };
   }
   return true;
 }

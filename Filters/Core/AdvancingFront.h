@@ -94,6 +94,8 @@ struct FrontOptions
   /// at most this times the mean size at their ends; a longer one is kept as a
   /// fallback (ahead of worse-shaped ones), so the ideal point is tried. 0
   /// turns it off. Edges longer than sqrt 2 had been 4-10% on graded shapes.
+  /// A last small cavity whose best triangulation has a diagonal longer than
+  /// this gets a point at its centroid or on that diagonal (see closeSmallLoop).
   double AcceptLength = 0.0;
   /// A face whose only triangle has an angle below AcceptAngle fails its
   /// first attempt instead, and is tried again once the front around it moved.

@@ -230,7 +230,12 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
   {
     const double target = 0.5 * (mesh.Sizes[e.first] + mesh.Sizes[e.second]);
     const double ratio = arm::dist(mesh.Points[e.first], mesh.Points[e.second]) / target;
-    inRange += (ratio >= 1.0 / std::sqrt(2.0) && ratio <= std::sqrt(2.0)) ? 1 : 0;
+    // The relative 1e-12 absorbs the rounding of a ratio of exactly sqrt 2 (the
+    // hypotenuse of a right-angled corner's triangle with legs of the size).
+    inRange += (ratio * (1.0 + 1e-12) >= 1.0 / std::sqrt(2.0) &&
+                 ratio <= std::sqrt(2.0) * (1.0 + 1e-12))
+      ? 1
+      : 0;
     deviation += std::fabs(std::log(ratio));
   }
   report.EdgeFractionInRange = edges.empty() ? 0.0 : static_cast<double>(inRange) / edges.size();

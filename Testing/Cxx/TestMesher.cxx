@@ -30,9 +30,7 @@ armtest::Report expectGoodMesh(const Shape& shape, const arm::MesherOptions& opt
     << "min angle " << r.Quality.MinAngle << " over " << r.Triangles << " triangles";
   EXPECT_GE(r.Quality.MeanQuality, 0.90);
   EXPECT_GE(r.EdgeFractionInRange, 0.95);
-  // The same shape with the front alone (no post-pass) meets the angle and
-  // mean bars too. Its edges reach 0.95 on every shape but the comb (0.943),
-  // as the README's limits say.
+  // The same shape with the front alone (no post-pass) meets the bars too.
   arm::MesherOptions raw = options;
   raw.OptimizePasses = 0;
   const armtest::Report front = armtest::meshAndCheck(shape, raw);
@@ -41,7 +39,7 @@ armtest::Report expectGoodMesh(const Shape& shape, const arm::MesherOptions& opt
     front.Triangles, front.Quality.MinAngle, front.Quality.MeanQuality, front.EdgeFractionInRange);
   EXPECT_LE(front.AngleShortfall, 0.0) << "front alone: min angle " << front.Quality.MinAngle;
   EXPECT_GE(front.Quality.MeanQuality, 0.90) << "front alone";
-  EXPECT_GE(front.EdgeFractionInRange, 0.94) << "front alone";
+  EXPECT_GE(front.EdgeFractionInRange, 0.95) << "front alone";
   return r;
 }
 
