@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace armtest
@@ -188,6 +189,29 @@ QualityStats qualityOf(
   }
   s.MeanQuality = triangles.empty() ? 0.0 : sum / triangles.size();
   return s;
+}
+
+double edgeFractionInBand(const std::vector<arm::Vec2>& points, const std::vector<double>& sizes,
+  const std::vector<std::array<std::int64_t, 3>>& triangles)
+{
+  std::set<std::pair<std::int64_t, std::int64_t>> edges;
+  for (const auto& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.insert({ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) });
+    }
+  }
+  std::size_t inBand = 0;
+  for (const auto& e : edges)
+  {
+    const double target = 0.5 * (sizes[e.first] + sizes[e.second]);
+    const double ratio = arm::dist(points[e.first], points[e.second]) / target;
+    // The relative 1e-12 absorbs the rounding of a ratio of exactly sqrt 2 (the
+    // hypotenuse of a right-angled corner's triangle with legs of the size).
+    inBand += ratio * (1.0 + 1e-12) >= std::sqrt(0.5) && ratio <= std::sqrt(2.0) * (1.0 + 1e-12);
+  }
+  return edges.empty() ? 0.0 : static_cast<double>(inBand) / edges.size();
 }
 
 } // namespace armtest

@@ -39,6 +39,12 @@ struct QualityStats
 QualityStats qualityOf(const std::vector<arm::Vec2>& points,
   const std::vector<std::array<std::int64_t, 3>>& triangles);
 
+/// The edge bar: the share of the triangles' edges whose length is
+/// within a factor sqrt 2 of the mean target size at their ends (`sizes`, one
+/// per point).
+double edgeFractionInBand(const std::vector<arm::Vec2>& points, const std::vector<double>& sizes,
+  const std::vector<std::array<std::int64_t, 3>>& triangles);
+
 /// Shoelace area of a closed polygon (absolute value).
 double polygonArea(const std::vector<arm::Vec2>& loop);
 

@@ -224,21 +224,13 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
       edges.insert({ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) });
     }
   }
-  std::size_t inRange = 0;
   double deviation = 0.0;
   for (const auto& e : edges)
   {
     const double target = 0.5 * (mesh.Sizes[e.first] + mesh.Sizes[e.second]);
-    const double ratio = arm::dist(mesh.Points[e.first], mesh.Points[e.second]) / target;
-    // The relative 1e-12 absorbs the rounding of a ratio of exactly sqrt 2 (the
-    // hypotenuse of a right-angled corner's triangle with legs of the size).
-    inRange += (ratio * (1.0 + 1e-12) >= 1.0 / std::sqrt(2.0) &&
-                 ratio <= std::sqrt(2.0) * (1.0 + 1e-12))
-      ? 1
-      : 0;
-    deviation += std::fabs(std::log(ratio));
+    deviation += std::fabs(std::log(arm::dist(mesh.Points[e.first], mesh.Points[e.second]) / target));
   }
-  report.EdgeFractionInRange = edges.empty() ? 0.0 : static_cast<double>(inRange) / edges.size();
+  report.EdgeFractionInRange = edgeFractionInBand(mesh.Points, mesh.Sizes, check.Triangles);
   report.SizeDeviation = edges.empty() ? 0.0 : deviation / static_cast<double>(edges.size());
   if (out)
   {

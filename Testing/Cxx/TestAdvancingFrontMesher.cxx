@@ -19,9 +19,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -117,31 +120,66 @@ class DataFiles : public ::testing::TestWithParam<DataCase>
 };
 } // namespace
 
+// The three bars on every Data shape, with the default post-pass and
+// with the front alone (OptimizationPasses 0).
 TEST_P(DataFiles, MeshesValidlyWithGoodQuality)
 {
   const DataCase c = GetParam();
   auto boundary = readData(c.File);
   ASSERT_GT(boundary->GetNumberOfPoints(), 0) << c.File;
-  vtkNew<vtkAdvancingFrontMesher> mesher;
-  mesher->SetInputData(boundary);
-  mesher->SetTargetSize(c.TargetSize);
-  mesher->Update();
-  vtkUnstructuredGrid* mesh = mesher->GetOutput();
-  ASSERT_GT(mesh->GetNumberOfCells(), 0);
-  EXPECT_EQ(checkOutput(boundary, mesh, c.Area >= 0.0 ? c.Area : holesInOuterArea(boundary)), "");
-  vtkDataArray* quality = mesh->GetCellData()->GetArray("Quality");
-  ASSERT_NE(quality, nullptr);
-  ASSERT_NE(mesh->GetCellData()->GetArray("MinAngle"), nullptr);
-  ASSERT_NE(mesh->GetPointData()->GetArray("MeshSize"), nullptr);
-  ASSERT_NE(mesh->GetPointData()->GetArray("BoundaryMarker"), nullptr);
-  double mean = 0.0;
-  for (vtkIdType i = 0; i < quality->GetNumberOfTuples(); ++i)
+  for (const int passes : { -1, 0 })
   {
-    mean += quality->GetTuple1(i);
+    const std::string what = std::string(c.File) + (passes == 0 ? ", front alone" : "");
+    vtkNew<vtkAdvancingFrontMesher> mesher;
+    mesher->SetInputData(boundary);
+    mesher->SetTargetSize(c.TargetSize);
+    if (passes >= 0)
+    {
+      mesher->SetOptimizationPasses(passes);
+    }
+    mesher->Update();
+    vtkUnstructuredGrid* mesh = mesher->GetOutput();
+    ASSERT_GT(mesh->GetNumberOfCells(), 0) << what;
+    EXPECT_EQ(checkOutput(boundary, mesh, c.Area >= 0.0 ? c.Area : holesInOuterArea(boundary)), "")
+      << what;
+    vtkDataArray* quality = mesh->GetCellData()->GetArray("Quality");
+    ASSERT_NE(quality, nullptr);
+    ASSERT_NE(mesh->GetCellData()->GetArray("MinAngle"), nullptr);
+    vtkDataArray* sizes = mesh->GetPointData()->GetArray("MeshSize");
+    ASSERT_NE(sizes, nullptr);
+    ASSERT_NE(mesh->GetPointData()->GetArray("BoundaryMarker"), nullptr);
+    double mean = 0.0;
+    for (vtkIdType i = 0; i < quality->GetNumberOfTuples(); ++i)
+    {
+      mean += quality->GetTuple1(i);
+    }
+    mean /= quality->GetNumberOfTuples();
+    std::vector<arm::Vec2> points;
+    std::vector<double> pointSizes;
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      points.push_back({ p[0], p[1] });
+      pointSizes.push_back(sizes->GetTuple1(i));
+    }
+    std::vector<std::array<std::int64_t, 3>> triangles;
+    for (vtkIdType i = 0; i < mesh->GetNumberOfCells(); ++i)
+    {
+      vtkIdType npts;
+      const vtkIdType* ids;
+      mesh->GetCells()->GetCellAtId(i, npts, ids);
+      triangles.push_back({ ids[0], ids[1], ids[2] });
+    }
+    const double inBand = armtest::edgeFractionInBand(points, pointSizes, triangles);
+    const double minAngle = mesh->GetCellData()->GetArray("MinAngle")->GetRange()[0];
+    std::printf("  %s: %lld triangles, min angle %.2f, mean quality %.4f, edges in band %.4f\n",
+      what.c_str(), static_cast<long long>(mesh->GetNumberOfCells()), minAngle, mean, inBand);
+    EXPECT_GE(mean, 0.9) << what;
+    // Every corner of the Data shapes is 60 degrees or wider: the bar is 30 everywhere.
+    EXPECT_GE(minAngle, 30.0) << what;
+    EXPECT_GE(inBand, 0.95) << what;
   }
-  EXPECT_GE(mean / quality->GetNumberOfTuples(), 0.9);
-  // Every corner of the Data shapes is 60 degrees or wider: the bar is 30 everywhere.
-  EXPECT_GE(mesh->GetCellData()->GetArray("MinAngle")->GetRange()[0], 30.0) << c.File;
 }
 
 // Areas from the geometry written by Data/make_data.py.
