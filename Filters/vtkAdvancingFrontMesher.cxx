@@ -57,7 +57,17 @@ int vtkAdvancingFrontMesher::FillInputPortInformation(int port, vtkInformation* 
 
 namespace
 {
-void appendCellEdges(vtkCellArray* cells, bool closed, std::vector<std::array<std::int32_t, 2>>& edges)
+// A cell that repeats a point in a row (a zero-length edge with one point id):
+// the first one found, and how many there are.
+struct RepeatedPoints
+{
+  vtkIdType Count = 0;
+  vtkIdType Cell = -1;
+  vtkIdType Point = -1;
+};
+
+void appendCellEdges(vtkCellArray* cells, bool closed, vtkIdType firstCell,
+  std::vector<std::array<std::int32_t, 2>>& edges, RepeatedPoints& repeated)
 {
   if (!cells)
   {
@@ -65,15 +75,23 @@ void appendCellEdges(vtkCellArray* cells, bool closed, std::vector<std::array<st
   }
   vtkIdType npts;
   const vtkIdType* ids;
-  for (cells->InitTraversal(); cells->GetNextCell(npts, ids);)
+  vtkIdType cell = firstCell;
+  for (cells->InitTraversal(); cells->GetNextCell(npts, ids); ++cell)
   {
-    for (vtkIdType i = 0; i + 1 < npts; ++i)
+    for (vtkIdType i = 0; i + 1 < npts + (closed && npts > 2 ? 1 : 0); ++i)
     {
-      edges.push_back({ static_cast<std::int32_t>(ids[i]), static_cast<std::int32_t>(ids[i + 1]) });
-    }
-    if (closed && npts > 2)
-    {
-      edges.push_back({ static_cast<std::int32_t>(ids[npts - 1]), static_cast<std::int32_t>(ids[0]) });
+      const vtkIdType a = ids[i];
+      const vtkIdType b = ids[(i + 1) % npts];
+      if (a == b)
+      {
+        if (repeated.Count++ == 0)
+        {
+          repeated.Cell = cell;
+          repeated.Point = a;
+        }
+        continue;
+      }
+      edges.push_back({ static_cast<std::int32_t>(a), static_cast<std::int32_t>(b) });
     }
   }
 }
@@ -99,8 +117,20 @@ int vtkAdvancingFrontMesher::RequestData(
   }
 
   std::vector<std::array<std::int32_t, 2>> edges;
-  appendCellEdges(input->GetLines(), false, edges);
-  appendCellEdges(input->GetPolys(), true, edges);
+  RepeatedPoints repeated;
+  const vtkIdType vertexCells = input->GetVerts() ? input->GetVerts()->GetNumberOfCells() : 0;
+  const vtkIdType lineCells = input->GetLines() ? input->GetLines()->GetNumberOfCells() : 0;
+  appendCellEdges(input->GetLines(), false, vertexCells, edges, repeated);
+  appendCellEdges(input->GetPolys(), true, vertexCells + lineCells, edges, repeated);
+  // A point id repeated in a row is the same point, not two: its zero-length
+  // edge is left out, and the user is told (distinct points at one place are
+  // an error, since which loop passes which way there is not known).
+  if (repeated.Count > 0)
+  {
+    vtkWarningMacro("Cell " << repeated.Cell << " repeats point " << repeated.Point
+                            << " in a row (" << repeated.Count
+                            << " zero-length edges in all); those edges are left out.");
+  }
   const arm::BoundaryChains chains = arm::assembleChains(nPoints, edges);
 
   arm::BoundaryInput boundary;

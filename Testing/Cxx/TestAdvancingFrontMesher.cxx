@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
 
@@ -208,26 +209,136 @@ TEST(AdvancingFrontMesher, EmptyInputGivesErrorAndEmptyOutput)
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
 }
 
-TEST(AdvancingFrontMesher, PointOffThePlaneIsRejected)
+// Each bad input of the issue, through the filter: a vtkErrorMacro that says
+// what is wrong, and an empty output.
+struct BadBoundary
 {
-  vtkNew<vtkPoints> pts;
-  pts->InsertNextPoint(0, 0, 0);
-  pts->InsertNextPoint(1, 0, 0);
-  pts->InsertNextPoint(1, 1, 0.5);
-  pts->InsertNextPoint(0, 1, 0);
+  const char* Name;
+  std::vector<std::array<double, 3>> Points;
+  std::vector<std::vector<vtkIdType>> Lines;
+  std::vector<double> Sizes; // a "MeshSize" point array when not empty
+  double TargetSize;
+  const char* Words; // in the error
+};
+
+void PrintTo(const BadBoundary& c, std::ostream* os)
+{
+  *os << c.Name;
+}
+
+class BadBoundaries : public ::testing::TestWithParam<BadBoundary>
+{
+};
+
+TEST_P(BadBoundaries, GiveAnErrorAndAnEmptyOutput)
+{
+  const BadBoundary& c = GetParam();
+  vtkNew<vtkPoints> points;
+  for (const auto& p : c.Points)
+  {
+    points->InsertNextPoint(p[0], p[1], p[2]);
+  }
   vtkNew<vtkCellArray> lines;
-  const vtkIdType ids[5] = { 0, 1, 2, 3, 0 };
-  lines->InsertNextCell(5, ids);
-  vtkNew<vtkPolyData> pd;
-  pd->SetPoints(pts);
-  pd->SetLines(lines);
+  for (const auto& line : c.Lines)
+  {
+    lines->InsertNextCell(static_cast<vtkIdType>(line.size()), line.data());
+  }
+  vtkNew<vtkPolyData> boundary;
+  boundary->SetPoints(points);
+  boundary->SetLines(lines);
+  if (!c.Sizes.empty())
+  {
+    vtkNew<vtkDoubleArray> sizes;
+    sizes->SetName("MeshSize");
+    for (const double h : c.Sizes)
+    {
+      sizes->InsertNextValue(h);
+    }
+    boundary->GetPointData()->AddArray(sizes);
+  }
   vtkNew<vtkAdvancingFrontMesher> mesher;
   vtkNew<ErrorCatcher> errors;
   errors->watch(mesher);
-  mesher->SetInputData(pd);
+  mesher->SetInputData(boundary);
+  mesher->SetTargetSize(c.TargetSize);
   mesher->Update();
+  EXPECT_TRUE(errors->saw(c.Words)) << errors->Messages;
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
-  EXPECT_TRUE(errors->saw("off the plane")) << errors->Messages;
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+const std::vector<std::array<double, 3>> SquarePoints{ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 },
+  { 0, 1, 0 } };
+
+INSTANTIATE_TEST_SUITE_P(AdvancingFrontMesher, BadBoundaries,
+  ::testing::Values(
+    BadBoundary{ "OpenOuterLoop", SquarePoints, { { 0, 1, 2, 3 } }, {}, 0.1, "no closed loop" },
+    BadBoundary{ "SelfIntersectingLoop", { { 0, 0, 0 }, { 1, 1, 0 }, { 1, 0, 0 }, { 0, 1, 0 } },
+      { { 0, 1, 2, 3, 0 } }, {}, 0.1, "cross or overlap" },
+    BadBoundary{ "CrossingLoops",
+      { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0.5, 0.5, 0 }, { 1.5, 0.5, 0 },
+        { 1.5, 1.5, 0 }, { 0.5, 1.5, 0 } },
+      { { 0, 1, 2, 3, 0 }, { 4, 5, 6, 7, 4 } }, {}, 0.1, "cross or overlap" },
+    BadBoundary{ "CoincidentVertices",
+      { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 1, 0, 0 } }, { { 0, 4, 1, 2, 3, 0 } },
+      {}, 0.1, "coincide" },
+    BadBoundary{ "NaNCoordinate", { { 0, 0, 0 }, { 1, 0, 0 }, { 1, NaN, 0 }, { 0, 1, 0 } },
+      { { 0, 1, 2, 3, 0 } }, {}, 0.1, "non-finite" },
+    BadBoundary{ "InfiniteCoordinate",
+      { { 0, 0, 0 }, { 1, 0, 0 }, { std::numeric_limits<double>::infinity(), 1, 0 }, { 0, 1, 0 } },
+      { { 0, 1, 2, 3, 0 } }, {}, 0.1, "non-finite" },
+    BadBoundary{ "PointOffThePlane", { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0.5 }, { 0, 1, 0 } },
+      { { 0, 1, 2, 3, 0 } }, {}, 0.1, "off the plane" },
+    BadBoundary{ "ZeroSize", SquarePoints, { { 0, 1, 2, 3, 0 } }, { 0.1, 0.0, 0.1, 0.1 }, 0.1,
+      "sizes must be positive" },
+    BadBoundary{ "NegativeSize", SquarePoints, { { 0, 1, 2, 3, 0 } }, { 0.1, 0.1, -0.1, 0.1 }, 0.1,
+      "sizes must be positive" },
+    BadBoundary{ "NaNSize", SquarePoints, { { 0, 1, 2, 3, 0 } }, { 0.1, 0.1, 0.1, NaN }, 0.1,
+      "sizes must be positive" },
+    BadBoundary{ "TargetSizeLargerThanTheDomain", SquarePoints, { { 0, 1, 2, 3, 0 } }, {}, 5.0,
+      "larger than the domain" }),
+  [](const ::testing::TestParamInfo<BadBoundary>& info) { return std::string(info.param.Name); });
+
+// A polyline that names one point twice in a row has a zero-length edge of a
+// single point: it is left out with a warning, and the mesh is the square's.
+// (Two distinct points at one place are an error: see CoincidentVertices.)
+TEST(AdvancingFrontMesher, PointRepeatedInARowIsLeftOutWithAWarning)
+{
+  auto square = [](std::vector<vtkIdType> line) {
+    vtkNew<vtkPoints> points;
+    for (const auto& p : SquarePoints)
+    {
+      points->InsertNextPoint(p[0], p[1], p[2]);
+    }
+    vtkNew<vtkCellArray> lines;
+    lines->InsertNextCell(static_cast<vtkIdType>(line.size()), line.data());
+    auto boundary = vtkSmartPointer<vtkPolyData>::New();
+    boundary->SetPoints(points);
+    boundary->SetLines(lines);
+    return boundary;
+  };
+  auto mesh = [](vtkPolyData* boundary, ErrorCatcher* messages) {
+    vtkNew<vtkAdvancingFrontMesher> mesher;
+    messages->watchWarnings(mesher);
+    messages->watch(mesher);
+    mesher->SetInputData(boundary);
+    mesher->SetTargetSize(0.1);
+    mesher->Update();
+    return vtkSmartPointer<vtkUnstructuredGrid>(mesher->GetOutput());
+  };
+  const auto plainBoundary = square({ 0, 1, 2, 3, 0 });
+  vtkNew<ErrorCatcher> plain;
+  vtkNew<ErrorCatcher> repeated;
+  const auto reference = mesh(plainBoundary, plain);
+  const auto result = mesh(square({ 0, 1, 1, 2, 3, 3, 0 }), repeated);
+  EXPECT_EQ(plain->Messages, "");
+  EXPECT_TRUE(repeated->saw("Cell 0 repeats point 1 in a row (2 zero-length edges"))
+    << repeated->Messages;
+  ASSERT_GT(reference->GetNumberOfCells(), 0);
+  EXPECT_EQ(result->GetNumberOfCells(), reference->GetNumberOfCells());
+  EXPECT_EQ(result->GetNumberOfPoints(), reference->GetNumberOfPoints());
+  EXPECT_EQ(checkOutput(plainBoundary, result, 1.0), "");
 }
 
 // A 12-gon of kept vertices (edges 0.52) meshed at 0.05: the mesh next to the
