@@ -678,7 +678,7 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle, bool a
   int longJ = -1;
   int longK = -1;
   int longO = -1;
-  if (bar > 0.0 && withoutPoint >= minimumAngle)
+  if (bar > 0.0 && !anySize && withoutPoint >= minimumAngle)
   {
     double longestRatio = 1.0;
     for (int t = 0; t < count; ++t)
