@@ -59,11 +59,20 @@ const double SharpCorner = 2.0 * std::atan(1.0 / SameFeatureArc); // 36.87 degre
 // away from the corner at 8 degrees (25.7 unguarded) and 34.6 at 10 (30.0),
 // but unguarded ones give 33.8 at 12 and 36.9 at 15 with 15% fewer triangles.
 // (The far side's jump is now taken by the corners' fans, FrontOptions::TipFans.)
+// Those were measured at the corner's own sides; the tests' present checker
+// also holds a constraint's free end to 30 degrees, and there the unguarded
+// corners failed: an unguarded bend's sides never face each other in the gap
+// pass, so a V whose free ends lie within a size of the other side (a wedge
+// 0.55 sizes wide at a free end, next to a bend of 15 degrees) kept the sizes
+// asked and got 27-29.7 degrees at the ends. Guarding up to 20 degrees took
+// the fuzzed constraints below the bar from 14 to 9 of 261 (56 to 46 of 870),
+// with 5.6% more triangles and the mean of the mean qualities 0.0008 lower;
+// 30 degrees gave 8 and 44 at 9.9% more triangles.
 // The front alone guards them up to SharpCorner: unguarded bends of 12.5-25
 // degrees gave it triangles of 12-21 degrees off the corner, guarded ones meet
 // the bar, and of 261 fuzzed constraints 60 missed it where 174 did (counted
 // with the tests' former checker, which exempted constraints' vertices).
-const double SharpCornerBothSides = 12.0 * M_PI / 180.0;
+const double SharpCornerBothSides = 20.0 * M_PI / 180.0;
 // A corner with another segment closer than twice its guard gets a shorter
 // guard, half that distance, when that is at least this share of it; below,
 // it is left unguarded (a corner 0.001 from another segment at size 0.023 had
@@ -445,7 +454,8 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
       // sides finer. With the fans, guarding them and shortening guards near
       // other segments (below) took the fuzzed constraints below the bar from
       // 47 to 10 of 261 under the tests' former checker; under the present one,
-      // 83 before the fans to 14 with both, at 24% more triangles.)
+      // 83 before the fans to 14 with both, at 24% more triangles; 9 with
+      // both-sided corners guarded up to 20 degrees, see SharpCornerBothSides.)
       //
       // Only a corner with no other segment within twice the guard: the
       // guards then stay at least as far from the rest of the boundary as they

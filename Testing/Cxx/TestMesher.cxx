@@ -390,6 +390,28 @@ TEST(Mesher, SharpBendsNextToAWallMeetTheAngleBar)
   }
 }
 
+// A V-shaped constraint whose short leg's free end lies about half a size
+// from the long leg: with its bend of 13 or 15 degrees unguarded, the two legs
+// never faced each other in the gap pass, the wedge between them kept the size
+// asked, and the triangles at the free end (where the bar is 30 degrees, the
+// domain lying all around it) had 27.0 and 29.9 degrees. Both-sided corners
+// are now guarded up to 20 degrees. Found by fuzzing.
+TEST(Mesher, BentConstraintsFreeEndNearItsOtherLegMeetsTheAngleBar)
+{
+  for (const double degrees : { 13.0, 15.0 })
+  {
+    const double t = degrees * M_PI / 180.0;
+    Shape s;
+    s.Loops = { rectLoop(0, 0, 1, 1, false) };
+    s.Constraints = { { { 0.3, 0.47 }, { 0.3, 0.3 },
+      { 0.3 + 0.12 * std::sin(t), 0.3 + 0.12 * std::cos(t) } } };
+    const armtest::Report r = armtest::meshAndCheck(s, withSize(0.055));
+    ASSERT_EQ(r.Validity, "") << degrees << " degrees";
+    EXPECT_LE(r.AngleShortfall, -1.0) << degrees << " degrees, min angle " << r.Quality.MinAngle;
+    EXPECT_GE(r.Quality.MeanQuality, 0.90) << degrees << " degrees";
+  }
+}
+
 // A constraint that doubles back on itself at a 1.3 degree bend, meshed by
 // the front alone (found by fuzzing). The front once took, at its third
 // failure of a face, a triangle whose side ran along the constraint over one
