@@ -64,7 +64,7 @@ const double SharpCorner = 2.0 * std::atan(1.0 / SameFeatureArc); // 36.87 degre
 // corners failed: an unguarded bend's sides never face each other in the gap
 // pass, so a V whose free ends lie within a size of the other side (a wedge
 // 0.55 sizes wide at a free end, next to a bend of 15 degrees) kept the sizes
-// asked and got 27-29.7 degrees at the ends. Guarding up to 20 degrees took
+// asked and got 27-29.9 degrees at the ends. Guarding up to 20 degrees took
 // the fuzzed constraints below the bar from 14 to 9 of 261 (56 to 46 of 870),
 // with 5.6% more triangles and the mean of the mean qualities 0.0008 lower;
 // 30 degrees gave 8 and 44 at 9.9% more triangles.
