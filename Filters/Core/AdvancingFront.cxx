@@ -75,6 +75,7 @@ private:
   bool tryFace(std::int32_t f);
   bool fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previous);
   void fanCorner(std::int32_t apex, std::int32_t next, std::int32_t previous);
+  void fillCorners(const std::vector<std::array<std::int32_t, 3>>& corners);
   std::int32_t fanStep(std::int32_t f, std::int32_t apex);
   void gatherRange(const double lo[2], const double hi[2]);
   void gatherRange(const double lo[2], const double hi[2], double margin);
@@ -804,14 +805,7 @@ void Front::activateHoles(const double lo[2], const double hi[2])
   }
   // After the loop: filling a corner gathers a range, which may reach more
   // holes and so reuses Reached.
-  for (const auto& c : corners)
-  {
-    this->fillCorner(c[0], c[1], c[2]);
-  }
-  for (const auto& c : corners)
-  {
-    this->fanCorner(c[0], c[1], c[2]);
-  }
+  this->fillCorners(corners);
 }
 
 // A face much shorter than the size asked for its apex belongs to a row the
@@ -914,6 +908,20 @@ bool Front::fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previo
   this->closeOrAdd(apex, previous);
   this->closeOrAdd(previous, next);
   return true;
+}
+
+// Sharp corners (apex, next, previous): each one's own triangle, then, once
+// all are filled, their fans.
+void Front::fillCorners(const std::vector<std::array<std::int32_t, 3>>& corners)
+{
+  for (const auto& c : corners)
+  {
+    this->fillCorner(c[0], c[1], c[2]);
+  }
+  for (const auto& c : corners)
+  {
+    this->fanCorner(c[0], c[1], c[2]);
+  }
 }
 
 // The fans of a sharp corner (see FrontOptions::TipFans): from each face along
@@ -1611,14 +1619,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       }
     }
     // Only now, when every hole knows its corners: a corner's range may reach holes.
-    for (const auto& c : now)
-    {
-      this->fillCorner(c[0], c[1], c[2]);
-    }
-    for (const auto& c : now)
-    {
-      this->fanCorner(c[0], c[1], c[2]);
-    }
+    this->fillCorners(now);
   }
 
   double meshedArea = 0.0;

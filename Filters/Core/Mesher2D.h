@@ -51,8 +51,9 @@ struct MesherOptions
   /// capped ones further (FrontOptions::CapSpreadRatio): it meets 30 degrees on
   /// every test shape, with mean qualities of 0.92-0.997. On by default, since
   /// the front alone still misses the bars at very sharp wedges and constraint
-  /// corners and keeps 94-99% of edges within sqrt 2 where two rounds keep
-  /// 98.7-100% and lift every Data shape above 35 degrees (see README).
+  /// corners, and keeps 95-99.9% of edges within sqrt 2 on the test shapes
+  /// where two rounds keep 98.7-100% and lift every Data shape above 35
+  /// degrees (see README).
   int OptimizePasses = 2;
   FrontOptions Front;
 };

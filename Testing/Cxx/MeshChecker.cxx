@@ -191,7 +191,7 @@ QualityStats qualityOf(
   return s;
 }
 
-double edgeFractionInBand(const std::vector<arm::Vec2>& points, const std::vector<double>& sizes,
+EdgeSizeStats edgeSizeStats(const std::vector<arm::Vec2>& points, const std::vector<double>& sizes,
   const std::vector<std::array<std::int64_t, 3>>& triangles)
 {
   std::set<std::pair<std::int64_t, std::int64_t>> edges;
@@ -202,7 +202,13 @@ double edgeFractionInBand(const std::vector<arm::Vec2>& points, const std::vecto
       edges.insert({ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) });
     }
   }
+  EdgeSizeStats stats;
+  if (edges.empty())
+  {
+    return stats;
+  }
   std::size_t inBand = 0;
+  double deviation = 0.0;
   for (const auto& e : edges)
   {
     const double target = 0.5 * (sizes[e.first] + sizes[e.second]);
@@ -210,8 +216,11 @@ double edgeFractionInBand(const std::vector<arm::Vec2>& points, const std::vecto
     // The relative 1e-12 absorbs the rounding of a ratio of exactly sqrt 2 (the
     // hypotenuse of a right-angled corner's triangle with legs of the size).
     inBand += ratio * (1.0 + 1e-12) >= std::sqrt(0.5) && ratio <= std::sqrt(2.0) * (1.0 + 1e-12);
+    deviation += std::fabs(std::log(ratio));
   }
-  return edges.empty() ? 0.0 : static_cast<double>(inBand) / edges.size();
+  stats.FractionInBand = static_cast<double>(inBand) / edges.size();
+  stats.MeanLogDeviation = deviation / static_cast<double>(edges.size());
+  return stats;
 }
 
 } // namespace armtest

@@ -39,10 +39,17 @@ struct QualityStats
 QualityStats qualityOf(const std::vector<arm::Vec2>& points,
   const std::vector<std::array<std::int64_t, 3>>& triangles);
 
-/// The edge bar: the share of the triangles' edges whose length is
-/// within a factor sqrt 2 of the mean target size at their ends (`sizes`, one
-/// per point).
-double edgeFractionInBand(const std::vector<arm::Vec2>& points, const std::vector<double>& sizes,
+/// How closely the triangles' edges follow the target sizes (`sizes`, one per
+/// point; an edge's target is the mean at its ends).
+struct EdgeSizeStats
+{
+  /// The edge bar: the share of edges within a factor sqrt 2 of it.
+  double FractionInBand = 0.0;
+  /// Mean |ln(length / target)| over the edges.
+  double MeanLogDeviation = 0.0;
+};
+
+EdgeSizeStats edgeSizeStats(const std::vector<arm::Vec2>& points, const std::vector<double>& sizes,
   const std::vector<std::array<std::int64_t, 3>>& triangles);
 
 /// Shoelace area of a closed polygon (absolute value).

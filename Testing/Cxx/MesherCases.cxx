@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 
 namespace armtest
 {
@@ -203,7 +202,6 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
   report.Triangles = mesh.Triangles.size();
 
   report.AngleShortfall = -180.0;
-  std::set<std::pair<std::int64_t, std::int64_t>> edges;
   for (const auto& t : check.Triangles)
   {
     double required = 30.0;
@@ -219,19 +217,10 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
       arm::minAngleDeg(mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]);
     // 1e-9 degrees absorbs the rounding of an exact 30-degree angle.
     report.AngleShortfall = std::max(report.AngleShortfall, required - actual - 1e-9);
-    for (int k = 0; k < 3; ++k)
-    {
-      edges.insert({ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) });
-    }
   }
-  double deviation = 0.0;
-  for (const auto& e : edges)
-  {
-    const double target = 0.5 * (mesh.Sizes[e.first] + mesh.Sizes[e.second]);
-    deviation += std::fabs(std::log(arm::dist(mesh.Points[e.first], mesh.Points[e.second]) / target));
-  }
-  report.EdgeFractionInRange = edgeFractionInBand(mesh.Points, mesh.Sizes, check.Triangles);
-  report.SizeDeviation = edges.empty() ? 0.0 : deviation / static_cast<double>(edges.size());
+  const EdgeSizeStats edgeSizes = edgeSizeStats(mesh.Points, mesh.Sizes, check.Triangles);
+  report.EdgeFractionInRange = edgeSizes.FractionInBand;
+  report.SizeDeviation = edgeSizes.MeanLogDeviation;
   if (out)
   {
     *out = mesh;

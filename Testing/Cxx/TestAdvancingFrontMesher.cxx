@@ -29,27 +29,50 @@
 
 namespace
 {
-// Checks a filter output against its boundary input with the independent checker.
-std::string checkOutput(vtkPolyData* boundary, vtkUnstructuredGrid* mesh, double area)
+// The filter's output as the checker's arrays: its points (x, y) and its
+// cells, which must all be triangles; empty when one is not (`error` says).
+struct MeshArrays
 {
-  armtest::CheckInput check;
+  std::vector<arm::Vec2> Points;
+  std::vector<std::array<std::int64_t, 3>> Triangles;
+  std::string Error;
+};
+
+MeshArrays meshArrays(vtkUnstructuredGrid* mesh)
+{
+  MeshArrays out;
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
     double p[3];
     mesh->GetPoint(i, p);
-    check.Points.push_back({ p[0], p[1] });
+    out.Points.push_back({ p[0], p[1] });
   }
   for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
   {
     if (mesh->GetCellType(c) != VTK_TRIANGLE)
     {
-      return "cell " + std::to_string(c) + " is not a triangle";
+      out.Error = "cell " + std::to_string(c) + " is not a triangle";
+      return out;
     }
     vtkIdType npts;
     const vtkIdType* ids;
     mesh->GetCells()->GetCellAtId(c, npts, ids);
-    check.Triangles.push_back({ ids[0], ids[1], ids[2] });
+    out.Triangles.push_back({ ids[0], ids[1], ids[2] });
   }
+  return out;
+}
+
+// Checks a filter output against its boundary input with the independent checker.
+std::string checkOutput(vtkPolyData* boundary, vtkUnstructuredGrid* mesh, double area)
+{
+  MeshArrays arrays = meshArrays(mesh);
+  if (!arrays.Error.empty())
+  {
+    return arrays.Error;
+  }
+  armtest::CheckInput check;
+  check.Points = std::move(arrays.Points);
+  check.Triangles = std::move(arrays.Triangles);
   vtkCellArray* lines = boundary->GetLines();
   vtkIdType npts;
   const vtkIdType* ids;
@@ -155,24 +178,14 @@ TEST_P(DataFiles, MeshesValidlyWithGoodQuality)
       mean += quality->GetTuple1(i);
     }
     mean /= quality->GetNumberOfTuples();
-    std::vector<arm::Vec2> points;
     std::vector<double> pointSizes;
     for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
     {
-      double p[3];
-      mesh->GetPoint(i, p);
-      points.push_back({ p[0], p[1] });
       pointSizes.push_back(sizes->GetTuple1(i));
     }
-    std::vector<std::array<std::int64_t, 3>> triangles;
-    for (vtkIdType i = 0; i < mesh->GetNumberOfCells(); ++i)
-    {
-      vtkIdType npts;
-      const vtkIdType* ids;
-      mesh->GetCells()->GetCellAtId(i, npts, ids);
-      triangles.push_back({ ids[0], ids[1], ids[2] });
-    }
-    const double inBand = armtest::edgeFractionInBand(points, pointSizes, triangles);
+    const MeshArrays arrays = meshArrays(mesh);
+    const double inBand =
+      armtest::edgeSizeStats(arrays.Points, pointSizes, arrays.Triangles).FractionInBand;
     const double minAngle = mesh->GetCellData()->GetArray("MinAngle")->GetRange()[0];
     std::printf("  %s: %lld triangles, min angle %.2f, mean quality %.4f, edges in band %.4f\n",
       what.c_str(), static_cast<long long>(mesh->GetNumberOfCells()), minAngle, mean, inBand);
@@ -209,6 +222,39 @@ TEST(AdvancingFrontMesher, EmptyInputGivesErrorAndEmptyOutput)
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
 }
 
+namespace
+{
+// A boundary of polyline cells over the given points, with a "MeshSize" point
+// array when `sizes` is not empty.
+vtkSmartPointer<vtkPolyData> polylines(const std::vector<std::array<double, 3>>& coordinates,
+  const std::vector<std::vector<vtkIdType>>& cells, const std::vector<double>& sizes = {})
+{
+  vtkNew<vtkPoints> points;
+  for (const auto& p : coordinates)
+  {
+    points->InsertNextPoint(p[0], p[1], p[2]);
+  }
+  vtkNew<vtkCellArray> lines;
+  for (const auto& line : cells)
+  {
+    lines->InsertNextCell(static_cast<vtkIdType>(line.size()), line.data());
+  }
+  auto boundary = vtkSmartPointer<vtkPolyData>::New();
+  boundary->SetPoints(points);
+  boundary->SetLines(lines);
+  if (!sizes.empty())
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName("MeshSize");
+    for (const double h : sizes)
+    {
+      array->InsertNextValue(h);
+    }
+    boundary->GetPointData()->AddArray(array);
+  }
+  return boundary;
+}
+
 // Each bad input of the issue, through the filter: a vtkErrorMacro that says
 // what is wrong, and an empty output.
 struct BadBoundary
@@ -230,46 +276,24 @@ class BadBoundaries : public ::testing::TestWithParam<BadBoundary>
 {
 };
 
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+const std::vector<std::array<double, 3>> SquarePoints{ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 },
+  { 0, 1, 0 } };
+} // namespace
+
 TEST_P(BadBoundaries, GiveAnErrorAndAnEmptyOutput)
 {
   const BadBoundary& c = GetParam();
-  vtkNew<vtkPoints> points;
-  for (const auto& p : c.Points)
-  {
-    points->InsertNextPoint(p[0], p[1], p[2]);
-  }
-  vtkNew<vtkCellArray> lines;
-  for (const auto& line : c.Lines)
-  {
-    lines->InsertNextCell(static_cast<vtkIdType>(line.size()), line.data());
-  }
-  vtkNew<vtkPolyData> boundary;
-  boundary->SetPoints(points);
-  boundary->SetLines(lines);
-  if (!c.Sizes.empty())
-  {
-    vtkNew<vtkDoubleArray> sizes;
-    sizes->SetName("MeshSize");
-    for (const double h : c.Sizes)
-    {
-      sizes->InsertNextValue(h);
-    }
-    boundary->GetPointData()->AddArray(sizes);
-  }
   vtkNew<vtkAdvancingFrontMesher> mesher;
   vtkNew<ErrorCatcher> errors;
   errors->watch(mesher);
-  mesher->SetInputData(boundary);
+  mesher->SetInputData(polylines(c.Points, c.Lines, c.Sizes));
   mesher->SetTargetSize(c.TargetSize);
   mesher->Update();
   EXPECT_TRUE(errors->saw(c.Words)) << errors->Messages;
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
 }
-
-const double NaN = std::numeric_limits<double>::quiet_NaN();
-const std::vector<std::array<double, 3>> SquarePoints{ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 },
-  { 0, 1, 0 } };
 
 INSTANTIATE_TEST_SUITE_P(AdvancingFrontMesher, BadBoundaries,
   ::testing::Values(
@@ -305,19 +329,6 @@ INSTANTIATE_TEST_SUITE_P(AdvancingFrontMesher, BadBoundaries,
 // (Two distinct points at one place are an error: see CoincidentVertices.)
 TEST(AdvancingFrontMesher, PointRepeatedInARowIsLeftOutWithAWarning)
 {
-  auto square = [](std::vector<vtkIdType> line) {
-    vtkNew<vtkPoints> points;
-    for (const auto& p : SquarePoints)
-    {
-      points->InsertNextPoint(p[0], p[1], p[2]);
-    }
-    vtkNew<vtkCellArray> lines;
-    lines->InsertNextCell(static_cast<vtkIdType>(line.size()), line.data());
-    auto boundary = vtkSmartPointer<vtkPolyData>::New();
-    boundary->SetPoints(points);
-    boundary->SetLines(lines);
-    return boundary;
-  };
   auto mesh = [](vtkPolyData* boundary, ErrorCatcher* messages) {
     vtkNew<vtkAdvancingFrontMesher> mesher;
     messages->watchWarnings(mesher);
@@ -327,11 +338,11 @@ TEST(AdvancingFrontMesher, PointRepeatedInARowIsLeftOutWithAWarning)
     mesher->Update();
     return vtkSmartPointer<vtkUnstructuredGrid>(mesher->GetOutput());
   };
-  const auto plainBoundary = square({ 0, 1, 2, 3, 0 });
+  const auto plainBoundary = polylines(SquarePoints, { { 0, 1, 2, 3, 0 } });
   vtkNew<ErrorCatcher> plain;
   vtkNew<ErrorCatcher> repeated;
   const auto reference = mesh(plainBoundary, plain);
-  const auto result = mesh(square({ 0, 1, 1, 2, 3, 3, 0 }), repeated);
+  const auto result = mesh(polylines(SquarePoints, { { 0, 1, 1, 2, 3, 3, 0 } }), repeated);
   EXPECT_EQ(plain->Messages, "");
   EXPECT_TRUE(repeated->saw("Cell 0 repeats point 1 in a row (2 zero-length edges"))
     << repeated->Messages;

@@ -289,7 +289,8 @@ armtest::Shape bentConstraintShape(std::mt19937& rng, arm::MesherOptions& o)
 // input corners' own angles left out of its smallest angles, nodes sliding
 // on the constraint), so every mesh of hundreds of them must be valid, with
 // the post-pass and, for every fourth, with the front alone. (The angle bar
-// is not asked: below 8 degrees it is missed, as the README's limits say.)
+// is not asked: hairpin bends below about 3 degrees and features nearer than
+// the size miss it, as the README's limits say.)
 TEST(MesherRandom, RandomBentConstraintsGiveValidMeshes)
 {
   int meshed = 0;
