@@ -22,16 +22,16 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 # The algorithms on plain arrays, without VTK: tests and benchmarks use this
 # library directly; the VTK module compiles the same sources into itself.
 set(ADAPTIVE_REMESHING_CORE_SOURCES
-  Filters/Core/AdvancingFront.cxx
-  Filters/Core/BoundaryGraph.cxx
-  Filters/Core/FrontTree.cxx
-  Filters/Core/Geometry.cxx
-  Filters/Core/Mesher2D.cxx
-  Filters/Core/MeshOptimizer.cxx
-  Filters/Core/PatchRemesher.cxx
-  Filters/Core/SegmentTree.cxx
-  Filters/Core/SimplexLocator.cxx
-  Filters/Core/SizeField.cxx)
+  Filters/Core/Meshing/AdvancingFront.cxx
+  Filters/Core/Meshing/BoundaryGraph.cxx
+  Filters/Core/Meshing/FrontTree.cxx
+  Filters/Core/Meshing/Geometry.cxx
+  Filters/Core/Meshing/Mesher2D.cxx
+  Filters/Core/Meshing/MeshOptimizer.cxx
+  Filters/Core/Meshing/SizeField.cxx
+  Filters/Core/Location/SegmentTree.cxx
+  Filters/Core/Location/SimplexLocator.cxx
+  Filters/Core/Adaptation/PatchRemesher.cxx)
 add_library(AdaptiveRemeshingCore STATIC ${ADAPTIVE_REMESHING_CORE_SOURCES})
 target_include_directories(AdaptiveRemeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core")
 

@@ -14,3 +14,5 @@ endforeach ()
 vtk_module_add_module(AdaptiveRemeshing::Filters
   CLASSES ${classes}
   SOURCES ${core_sources})
+# Core's headers are included by their folder ("Meshing/Mesher2D.h").
+vtk_module_include(AdaptiveRemeshing::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")

@@ -1,7 +1,7 @@
 #include "vtkAdvancingFrontMesher.h"
 
-#include "Core/BoundaryGraph.h"
-#include "Core/Mesher2D.h"
+#include "Meshing/BoundaryGraph.h"
+#include "Meshing/Mesher2D.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

@@ -1,7 +1,7 @@
 #include "vtkPatchRemesher.h"
 
 #include "AbortRequested.h"
-#include "Core/PatchRemesher.h"
+#include "Adaptation/PatchRemesher.h"
 
 #include "vtkCellData.h"
 #include "vtkCellType.h"

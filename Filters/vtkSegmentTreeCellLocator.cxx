@@ -1,8 +1,8 @@
 #include "vtkSegmentTreeCellLocator.h"
 
-#include "Core/Geometry.h"
-#include "Core/SegmentTree.h"
-#include "Core/SimplexLocator.h"
+#include "Meshing/Geometry.h"
+#include "Location/SegmentTree.h"
+#include "Location/SimplexLocator.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellType.h"

@@ -10,7 +10,7 @@
 #include "vtkSegmentTreeCellLocator.h"
 #include "vtkSegmentTreeProbeFilter.h"
 
-#include "Geometry.h"
+#include "Meshing/Geometry.h"
 
 #include "vtkAbstractCellLocator.h"
 #include "vtkCellArray.h"

@@ -2,8 +2,8 @@
 // same geometry and sizes, in one run: time, triangles per second, peak heap
 // and quality; then a summary with the rate ratios and the growth exponent of
 // the advancing front's time against the triangle count.
-#include "Mesher2D.h"
-#include "SizeField.h"
+#include "Meshing/Mesher2D.h"
+#include "Meshing/SizeField.h"
 
 #include <benchmark/benchmark.h>
 #include <gmsh.h>

@@ -3,7 +3,7 @@
 // properties a conforming triangulation of that boundary must have.
 #pragma once
 
-#include "Geometry.h"
+#include "Meshing/Geometry.h"
 
 #include <array>
 #include <cstdint>

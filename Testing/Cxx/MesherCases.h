@@ -3,7 +3,7 @@
 #pragma once
 
 #include "MeshChecker.h"
-#include "Mesher2D.h"
+#include "Meshing/Mesher2D.h"
 
 #include <array>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "FaceHeap.h"
+#include "Meshing/FaceHeap.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "FrontTree.h"
+#include "Meshing/FrontTree.h"
 
 #include <gtest/gtest.h>
 

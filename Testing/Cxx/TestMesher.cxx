@@ -1,4 +1,4 @@
-#include "MeshOptimizer.h"
+#include "Meshing/MeshOptimizer.h"
 #include "MesherCases.h"
 
 #include <gtest/gtest.h>

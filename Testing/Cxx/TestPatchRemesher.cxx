@@ -1,5 +1,5 @@
 #include "MesherCases.h"
-#include "PatchRemesher.h"
+#include "Adaptation/PatchRemesher.h"
 
 #include <gtest/gtest.h>
 

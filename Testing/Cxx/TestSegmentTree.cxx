@@ -1,5 +1,5 @@
-#include "LargeArray.h"
-#include "SegmentTree.h"
+#include "Meshing/LargeArray.h"
+#include "Location/SegmentTree.h"
 
 #include <gtest/gtest.h>
 

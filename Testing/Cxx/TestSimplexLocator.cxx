@@ -1,5 +1,5 @@
-#include "Mesher2D.h"
-#include "SimplexLocator.h"
+#include "Meshing/Mesher2D.h"
+#include "Location/SimplexLocator.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "SizeField.h"
+#include "Meshing/SizeField.h"
 
 #include <gtest/gtest.h>
 

@@ -21,7 +21,7 @@
 // the run on a square with 3,600 holes.)
 #pragma once
 
-#include "LargeArray.h"
+#include "Meshing/LargeArray.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,7 +1,7 @@
-#include "AdvancingFront.h"
+#include "Meshing/AdvancingFront.h"
 
-#include "FaceHeap.h"
-#include "SegmentTree.h"
+#include "Meshing/FaceHeap.h"
+#include "Location/SegmentTree.h"
 
 #include <algorithm>
 #include <cmath>

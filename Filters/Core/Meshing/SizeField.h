@@ -13,7 +13,7 @@
 // terms change by at most g - 1 per unit of distance, so h' keeps the gradation.
 #pragma once
 
-#include "Geometry.h"
+#include "Meshing/Geometry.h"
 
 #include <cstdint>
 #include <memory>

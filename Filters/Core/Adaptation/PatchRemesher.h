@@ -8,8 +8,8 @@
 // allows from the interface's spacing.
 #pragma once
 
-#include "Geometry.h"
-#include "Mesher2D.h"
+#include "Meshing/Geometry.h"
+#include "Meshing/Mesher2D.h"
 
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
-#include "PatchRemesher.h"
+#include "Adaptation/PatchRemesher.h"
 
-#include "SimplexLocator.h"
+#include "Location/SimplexLocator.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "SizeField.h"
+#include "Meshing/SizeField.h"
 
 #include <algorithm>
 #include <cmath>

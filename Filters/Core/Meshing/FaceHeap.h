@@ -1,7 +1,7 @@
 // The advancing front's work list (see FaceHeap).
 #pragma once
 
-#include "LargeArray.h"
+#include "Meshing/LargeArray.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,8 +1,8 @@
-#include "Mesher2D.h"
+#include "Meshing/Mesher2D.h"
 
-#include "MeshOptimizer.h"
-#include "SegmentTree.h"
-#include "SizeField.h"
+#include "Meshing/MeshOptimizer.h"
+#include "Location/SegmentTree.h"
+#include "Meshing/SizeField.h"
 
 #include <algorithm>
 #include <cmath>

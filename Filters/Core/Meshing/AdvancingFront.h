@@ -2,9 +2,9 @@
 // an initial front of directed faces (the domain lies on the left of each face).
 #pragma once
 
-#include "FrontTree.h"
-#include "Geometry.h"
-#include "SizeField.h"
+#include "Meshing/FrontTree.h"
+#include "Meshing/Geometry.h"
+#include "Meshing/SizeField.h"
 
 #include <array>
 #include <cstdint>

@@ -14,7 +14,7 @@
 // degrees when it was left out).
 #pragma once
 
-#include "Geometry.h"
+#include "Meshing/Geometry.h"
 
 #include <array>
 #include <cstdint>

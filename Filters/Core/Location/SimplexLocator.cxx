@@ -1,6 +1,6 @@
-#include "SimplexLocator.h"
+#include "Location/SimplexLocator.h"
 
-#include "Geometry.h"
+#include "Meshing/Geometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 // bounding boxes. The VTK locator uses these for such meshes.
 #pragma once
 
-#include "Geometry.h"
-#include "SegmentTree.h"
+#include "Meshing/Geometry.h"
+#include "Location/SegmentTree.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "BoundaryGraph.h"
+#include "Meshing/BoundaryGraph.h"
 
 #include <algorithm>
 

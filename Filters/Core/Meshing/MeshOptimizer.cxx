@@ -1,4 +1,4 @@
-#include "MeshOptimizer.h"
+#include "Meshing/MeshOptimizer.h"
 
 #include <algorithm>
 #include <cmath>

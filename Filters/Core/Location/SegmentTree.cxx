@@ -1,4 +1,4 @@
-#include "SegmentTree.h"
+#include "Location/SegmentTree.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 // field and runs the advancing front.
 #pragma once
 
-#include "AdvancingFront.h"
-#include "Geometry.h"
+#include "Meshing/AdvancingFront.h"
+#include "Meshing/Geometry.h"
 
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "Geometry.h"
+#include "Meshing/Geometry.h"
 
 #include <algorithm>
 #include <cfloat>
