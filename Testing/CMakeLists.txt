@@ -105,3 +105,8 @@ if (BASH_EXECUTABLE AND (CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPI
       "${CMAKE_CXX_COMPILER}")
   set_tests_properties(build.Vtk91Api PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif ()
+
+# Tests kept in files of their own, one per part of the project.
+foreach (part Docs Images Defaults Adaptation Robustness)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake" OPTIONAL)
+endforeach ()
