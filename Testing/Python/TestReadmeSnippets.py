@@ -1,0 +1,122 @@
+"""Runs every ```python block of README.md with pvpython, and checks the
+documentation's own rules: README.md is at most 350 lines, and no tracked
+Markdown file speaks of the work's history (FORBIDDEN_WORD).
+
+Each snippet runs in a fresh temporary folder that holds a link `Data` to the
+project's Data folder, so the README's relative paths (`Data/...`) work as
+they do from the project's folder and the files a snippet writes land in the
+temporary folder. The README's plugin path
+`build/lib/paraview-5.11/plugins/AdaptiveRemeshing/AdaptiveRemeshing.so` is
+replaced by the plugin given on the command line.
+
+usage: python3 TestReadmeSnippets.py <pvpython> <plugin> <source dir>
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+README_PLUGIN = "build/lib/paraview-5.11/plugins/AdaptiveRemeshing/AdaptiveRemeshing.so"
+MAX_README_LINES = 350
+# Spelled in two parts so that a grep of the project for the word finds real uses only.
+FORBIDDEN_WORD = "sess" + "ion"
+SNIPPET_TIMEOUT = 600  # seconds; a hang fails the test instead of blocking ctest
+
+
+def python_blocks(text):
+    """The bodies of the ```python fenced blocks, with their first line numbers."""
+    blocks = []
+    for match in re.finditer(r"^```python[ \t]*\n(.*?)^```[ \t]*$", text, re.M | re.S):
+        line = text.count("\n", 0, match.start()) + 2
+        blocks.append((line, match.group(1)))
+    return blocks
+
+
+def tracked_markdown(source):
+    """Tracked *.md files (all *.md files when git is not there)."""
+    try:
+        out = subprocess.run(["git", "-C", source, "ls-files", "*.md", "**/*.md"],
+                             capture_output=True, text=True, check=True).stdout
+        names = sorted(set(out.split()))
+        if names:
+            return names
+    except (OSError, subprocess.CalledProcessError):
+        pass
+    names = []
+    for root, dirs, files in os.walk(source):
+        dirs[:] = [d for d in dirs if not d.startswith(".") and not d.startswith("build")]
+        names += [os.path.relpath(os.path.join(root, f), source) for f in files if f.endswith(".md")]
+    return sorted(names)
+
+
+def check_documents(source):
+    failures = []
+    with open(os.path.join(source, "README.md"), encoding="utf-8") as f:
+        lines = f.read().count("\n")
+    if lines > MAX_README_LINES:
+        failures.append("README.md has %d lines (at most %d)" % (lines, MAX_README_LINES))
+    for name in tracked_markdown(source):
+        path = os.path.join(source, name)
+        if not os.path.isfile(path):
+            continue
+        with open(path, encoding="utf-8") as f:
+            for number, line in enumerate(f, 1):
+                if FORBIDDEN_WORD in line.lower():
+                    failures.append("%s:%d has the word %r: %s"
+                                    % (name, number, FORBIDDEN_WORD, line.strip()))
+    return failures
+
+
+def run_snippet(pvpython, plugin, source, line, code):
+    """Runs one snippet; returns an error message or None."""
+    if README_PLUGIN not in code:
+        return "README.md:%d: the snippet does not load the plugin from %s" % (line, README_PLUGIN)
+    code = code.replace(README_PLUGIN, plugin)
+    with tempfile.TemporaryDirectory(prefix="readme-snippet-") as folder:
+        os.symlink(os.path.join(source, "Data"), os.path.join(folder, "Data"))
+        script = os.path.join(folder, "snippet.py")
+        with open(script, "w", encoding="utf-8") as f:
+            f.write(code)
+        try:
+            run = subprocess.run([pvpython, "--force-offscreen-rendering", script], cwd=folder,
+                                 capture_output=True, text=True, timeout=SNIPPET_TIMEOUT)
+        except subprocess.TimeoutExpired:
+            return "README.md:%d: the snippet ran longer than %d s" % (line, SNIPPET_TIMEOUT)
+        print("--- README.md:%d (exit %d)\n%s%s" % (line, run.returncode, run.stdout, run.stderr))
+        if run.returncode != 0:
+            return "README.md:%d: the snippet exited with %d" % (line, run.returncode)
+        # pvpython logs a filter's vtkErrorMacro ("ERR|", in colour) on stderr and
+        # goes on with an empty output, exiting with 0.
+        log = re.sub(r"\x1b\[[0-9;]*m", "", run.stderr)
+        if re.search(r"\bERR\||^ERROR|^Traceback", log, re.M):
+            return "README.md:%d: the snippet reported an error" % line
+        written = [n for n in os.listdir(folder) if n not in ("Data", "snippet.py")]
+        if not any(os.path.getsize(os.path.join(folder, n)) > 0 for n in written):
+            return "README.md:%d: the snippet wrote no file" % line
+    return None
+
+
+def main():
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    pvpython, plugin, source = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
+    if not os.path.isfile(plugin):
+        sys.exit("no plugin at %s" % plugin)
+    failures = check_documents(source)
+    with open(os.path.join(source, "README.md"), encoding="utf-8") as f:
+        blocks = python_blocks(f.read())
+    if not blocks:
+        failures.append("README.md has no ```python block")
+    for line, code in blocks:
+        error = run_snippet(pvpython, plugin, source, line, code)
+        if error:
+            failures.append(error)
+    print("%d python snippets run" % len(blocks))
+    if failures:
+        print("\n".join(["FAILED:"] + failures))
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
