@@ -1,6 +1,7 @@
 """Runs every ```python block of README.md with pvpython, and checks the
-documentation's own rules: README.md is at most 350 lines, and no tracked
-Markdown file speaks of the work's history (FORBIDDEN_WORD).
+documentation's own rules: every ```cpp block is a verbatim part of a built
+file (Examples/Cxx, Testing/Cxx), README.md is at most 350 lines, and no
+tracked Markdown file speaks of the work's history (FORBIDDEN_WORD).
 
 Each snippet runs in a fresh temporary folder that holds a link `Data` to the
 project's Data folder, so the README's relative paths (`Data/...`) work as
@@ -24,10 +25,11 @@ FORBIDDEN_WORD = "sess" + "ion"
 SNIPPET_TIMEOUT = 600  # seconds; a hang fails the test instead of blocking ctest
 
 
-def python_blocks(text):
-    """The bodies of the ```python fenced blocks, with their first line numbers."""
+def fenced_blocks(text, language):
+    """The bodies of the ```<language> fenced blocks, with their first line numbers."""
     blocks = []
-    for match in re.finditer(r"^```python[ \t]*\n(.*?)^```[ \t]*$", text, re.M | re.S):
+    pattern = r"^```" + language + r"[ \t]*\n(.*?)^```[ \t]*$"
+    for match in re.finditer(pattern, text, re.M | re.S):
         line = text.count("\n", 0, match.start()) + 2
         blocks.append((line, match.group(1)))
     return blocks
@@ -50,10 +52,29 @@ def tracked_markdown(source):
     return sorted(names)
 
 
+def check_cxx_quotes(source, readme):
+    """A C++ block of the README must be a verbatim part of a built, tested file."""
+    failures = []
+    sources = []
+    for folder in ("Examples/Cxx", "Testing/Cxx"):
+        path = os.path.join(source, folder)
+        for name in sorted(os.listdir(path)) if os.path.isdir(path) else []:
+            if name.endswith(".cxx"):
+                with open(os.path.join(path, name), encoding="utf-8") as f:
+                    sources.append(f.read())
+    for line, code in fenced_blocks(readme, "cpp"):
+        if not any(code in text for text in sources):
+            failures.append("README.md:%d: the C++ block is not a copy of a file in "
+                            "Examples/Cxx or Testing/Cxx" % line)
+    return failures
+
+
 def check_documents(source):
     failures = []
     with open(os.path.join(source, "README.md"), encoding="utf-8") as f:
-        lines = f.read().count("\n")
+        readme = f.read()
+    failures += check_cxx_quotes(source, readme)
+    lines = readme.count("\n")
     if lines > MAX_README_LINES:
         failures.append("README.md has %d lines (at most %d)" % (lines, MAX_README_LINES))
     for name in tracked_markdown(source):
@@ -105,7 +126,7 @@ def main():
         sys.exit("no plugin at %s" % plugin)
     failures = check_documents(source)
     with open(os.path.join(source, "README.md"), encoding="utf-8") as f:
-        blocks = python_blocks(f.read())
+        blocks = fenced_blocks(f.read(), "python")
     if not blocks:
         failures.append("README.md has no ```python block")
     for line, code in blocks:
