@@ -25,6 +25,7 @@ set(ADAPTIVE_REMESHING_CORE_SOURCES
   Filters/Core/Meshing/AdvancingFront.cxx
   Filters/Core/Meshing/BoundaryGraph.cxx
   Filters/Core/Meshing/FrontTree.cxx
+  Filters/Core/Meshing/Frame.cxx
   Filters/Core/Meshing/Geometry.cxx
   Filters/Core/Meshing/Mesher2D.cxx
   Filters/Core/Meshing/MeshOptimizer.cxx

@@ -15,7 +15,8 @@ add_executable(CoreTests
   Cxx/TestMesherErrors.cxx
   Cxx/TestSegmentTree.cxx
   Cxx/TestSimplexLocator.cxx
-  Cxx/TestMesherRandom.cxx)
+  Cxx/TestMesherRandom.cxx
+  Cxx/TestMesherFrame.cxx)
 target_link_libraries(CoreTests PRIVATE AdaptiveRemeshingCore MeshChecker GTest::gtest_main)
 gtest_discover_tests(CoreTests DISCOVERY_MODE PRE_TEST)
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <cfloat>
 #include <set>
 #include <sstream>
 
@@ -24,21 +25,24 @@ bool lessXY(arm::Vec2 a, arm::Vec2 b)
 }
 
 // Whether edge [p,q] lies on segment [a,b]: both end points within 1e-12 of its
-// length from it. Points that split a segment are rounded to doubles, so they
-// cannot lie on it exactly; the input vertices themselves are checked exactly.
+// length from it, plus the rounding of coordinates as large as a's and b's.
+// Points that split a segment are rounded to doubles, so they cannot lie on it
+// exactly; the input vertices themselves are checked exactly.
 bool edgeOnSegment(arm::Vec2 p, arm::Vec2 q, arm::Vec2 a, arm::Vec2 b)
 {
-  const double tol = 1e-12 * arm::dist(a, b);
+  const double magnitude = std::max({ std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y) });
+  const double tol = 1e-12 * arm::dist(a, b) + 4.0 * DBL_EPSILON * magnitude;
   return arm::distToSegment(p, a, b) <= tol && arm::distToSegment(q, a, b) <= tol;
 }
 } // namespace
 
 double polygonArea(const std::vector<arm::Vec2>& loop)
 {
+  // About the first vertex, so coordinates far from the origin keep their digits.
   double s = 0.0;
   for (std::size_t i = 0; i < loop.size(); ++i)
   {
-    s += arm::cross(loop[i], loop[(i + 1) % loop.size()]);
+    s += arm::cross(loop[i] - loop[0], loop[(i + 1) % loop.size()] - loop[0]);
   }
   return std::fabs(0.5 * s);
 }

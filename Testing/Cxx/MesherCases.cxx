@@ -51,11 +51,13 @@ arm::BoundaryInput toInput(const Shape& shape)
   {
     loopVertex[{ in.Points[i].x, in.Points[i].y }] = static_cast<std::int32_t>(i);
   }
-  for (const auto& line : shape.Constraints)
+  for (std::size_t c = 0; c < shape.Constraints.size(); ++c)
   {
+    const auto& line = shape.Constraints[c];
     std::vector<std::int32_t> ids;
-    for (const auto& p : line)
+    for (std::size_t i = 0; i < line.size(); ++i)
     {
+      const arm::Vec2 p = line[i];
       const auto at = loopVertex.find({ p.x, p.y });
       if (at != loopVertex.end())
       {
@@ -66,7 +68,7 @@ arm::BoundaryInput toInput(const Shape& shape)
       in.Points.push_back(p);
       if (sized)
       {
-        in.Sizes.push_back(0.05);
+        in.Sizes.push_back(c < shape.ConstraintSizes.size() ? shape.ConstraintSizes[c][i] : 0.05);
       }
     }
     in.Constraints.push_back(ids);
@@ -81,10 +83,10 @@ double shapeArea(const Shape& shape)
   double a = 0.0;
   for (const auto& loop : shape.Loops)
   {
-    double s = 0.0;
+    double s = 0.0; // about the first vertex, as polygonArea
     for (std::size_t i = 0; i < loop.size(); ++i)
     {
-      s += arm::cross(loop[i], loop[(i + 1) % loop.size()]);
+      s += arm::cross(loop[i] - loop[0], loop[(i + 1) % loop.size()] - loop[0]);
     }
     a += 0.5 * s;
   }

@@ -20,6 +20,7 @@ struct Shape
   std::vector<std::vector<arm::Vec2>> Loops;
   std::vector<std::vector<double>> Sizes; // per loop vertex; empty = uniform
   std::vector<std::vector<arm::Vec2>> Constraints;
+  std::vector<std::vector<double>> ConstraintSizes; // per constraint point; empty = 0.05 where sized
   std::vector<arm::Vec2> ControlPoints;
   std::vector<double> ControlSizes;
 };

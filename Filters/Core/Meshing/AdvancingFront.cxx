@@ -1,6 +1,7 @@
 #include "Meshing/AdvancingFront.h"
 
 #include "Meshing/FaceHeap.h"
+#include "Meshing/Frame.h"
 #include "Location/SegmentTree.h"
 
 #include <algorithm>
@@ -1635,7 +1636,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       {
         const auto& t = this->Triangles.back();
         const Vec2 c = (1.0 / 3.0) * (this->Points[t[0]] + this->Points[t[1]] + this->Points[t[2]]);
-        msg << " (the last one at (" << c.x << ", " << c.y << "))";
+        msg << " (the last one at " << describePoint(c) << ")";
       }
       msg << "; the size field may be too fine for the domain, or two boundaries may lie "
              "closer together than the sizes there";
@@ -1689,8 +1690,8 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
         const Vec2 b = this->Points[face.B];
         std::ostringstream msg;
         msg.precision(17);
-        msg << "the front cannot close at the face (" << a.x << ", " << a.y << ") - (" << b.x
-            << ", " << b.y << "): no valid triangle was found after " << MaxLevel + 1
+        msg << "the front cannot close at the face " << describePoint(a) << " - "
+            << describePoint(b) << ": no valid triangle was found after " << MaxLevel + 1
             << " attempts; " << this->ActiveCount
             << " front faces remain (is a gap between boundaries there narrower than the "
                "size?)";
@@ -1733,8 +1734,8 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   {
     std::ostringstream msg;
     msg.precision(17);
-    msg << "internal error: the triangles cover an area of " << sum << " but the domain has "
-        << domainArea;
+    msg << "internal error: the triangles cover an area of " << userArea(sum)
+        << " but the domain has " << userArea(domainArea);
     result.Error = msg.str();
     return result;
   }

@@ -1,4 +1,5 @@
 #include "Meshing/Mesher2D.h"
+#include "Meshing/Frame.h"
 
 #include "Meshing/MeshOptimizer.h"
 #include "Location/SegmentTree.h"
@@ -115,10 +116,7 @@ void segmentBox(Vec2 a, Vec2 b, double* box)
 
 std::string where(Vec2 p)
 {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << p.x << ", " << p.y << ")";
-  return s.str();
+  return describePoint(p);
 }
 
 double signedArea(const std::vector<Vec2>& pts, const std::vector<std::int32_t>& loop)
@@ -814,7 +812,9 @@ MeshResult fail(const std::string& message)
 
 } // namespace
 
-MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
+// generateMesh in the frame it chose: the input's coordinates and lengths
+// are local ones here.
+MeshResult generateMeshInFrame(const BoundaryInput& in, const MesherOptions& options)
 {
   const std::vector<Vec2>& pts = in.Points;
   const bool hasSizes = !in.Sizes.empty();
@@ -1081,8 +1081,8 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   if (!hasSizes && options.TargetSize > extent)
   {
     std::ostringstream msg;
-    msg << "the target size " << options.TargetSize << " is larger than the domain, which spans "
-        << extent;
+    msg << "the target size " << userLength(options.TargetSize)
+        << " is larger than the domain, which spans " << userLength(extent);
     return fail(msg.str());
   }
   SizeField boundaryField(sourcePoints, sourceSizes, options.Gradation, hMax);
@@ -1117,7 +1117,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   if (unresolvedGap < HUGE_VAL)
   {
     std::ostringstream msg;
-    msg << "two boundaries " << unresolvedGap << " apart near " << where(unresolvedAt)
+    msg << "two boundaries " << userLength(unresolvedGap) << " apart near " << where(unresolvedAt)
         << " are closer than " << MinGapFraction
         << " times the size asked there, so the triangles across that gap are thin; give sizes "
            "near the gap's width there to resolve it";
@@ -1278,7 +1278,7 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
       std::ostringstream msg;
       msg << floorPoints.size() << " kept input edge" << (floorPoints.size() == 1 ? " is" : "s are")
           << " longer than " << KeptEdgeFloorRatio
-          << " times the sizes asked at their ends (the longest, " << floorSizes[longest]
+          << " times the sizes asked at their ends (the longest, " << userLength(floorSizes[longest])
           << " long, has its mid-point at " << where(floorPoints[longest])
           << "): the mesh next to them is as coarse as those edges and grades down to the sizes "
              "asked away from them";
@@ -1408,6 +1408,112 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     }
   }
   result.Ok = true;
+  return result;
+}
+
+namespace
+{
+// The frame for the input's used points, or the identity where the input is
+// bad (the checks then name its own values) or empty.
+Frame inputFrame(const BoundaryInput& in, const MesherOptions& options)
+{
+  const std::int32_t n = static_cast<std::int32_t>(in.Points.size());
+  bool any = false;
+  Vec2 lo{ HUGE_VAL, HUGE_VAL };
+  Vec2 hi{ -HUGE_VAL, -HUGE_VAL };
+  auto take = [&](const std::vector<std::int32_t>& ids) {
+    for (std::int32_t id : ids)
+    {
+      if (id < 0 || id >= n || !std::isfinite(in.Points[id].x) || !std::isfinite(in.Points[id].y))
+      {
+        return false;
+      }
+      lo = { std::min(lo.x, in.Points[id].x), std::min(lo.y, in.Points[id].y) };
+      hi = { std::max(hi.x, in.Points[id].x), std::max(hi.y, in.Points[id].y) };
+      any = true;
+    }
+    return true;
+  };
+  for (const auto& loop : in.Loops)
+  {
+    if (!take(loop))
+    {
+      return {};
+    }
+  }
+  for (const auto& line : in.Constraints)
+  {
+    if (!take(line))
+    {
+      return {};
+    }
+  }
+  auto finitePositive = [](double h) { return h > 0.0 && std::isfinite(h); };
+  bool sizesOk = finitePositive(options.TargetSize) &&
+    (in.Sizes.empty() || in.Sizes.size() == in.Points.size()) &&
+    in.ControlSizes.size() == in.ControlPoints.size();
+  for (double h : in.Sizes)
+  {
+    sizesOk = sizesOk && finitePositive(h);
+  }
+  for (std::size_t i = 0; i < in.ControlPoints.size() && sizesOk; ++i)
+  {
+    sizesOk = finitePositive(in.ControlSizes[i]) && std::isfinite(in.ControlPoints[i].x) &&
+      std::isfinite(in.ControlPoints[i].y);
+  }
+  if (!any || !sizesOk)
+  {
+    return {};
+  }
+  return frameFor(lo, hi);
+}
+} // namespace
+
+MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
+{
+  const Frame frame = inputFrame(in, options);
+  BoundaryInput local = in;
+  for (Vec2& p : local.Points)
+  {
+    p = frame.toLocal(p);
+  }
+  for (Vec2& p : local.ControlPoints)
+  {
+    p = frame.toLocal(p);
+  }
+  for (double& h : local.Sizes)
+  {
+    h /= frame.Scale;
+  }
+  for (double& h : local.ControlSizes)
+  {
+    h /= frame.Scale;
+  }
+  MesherOptions localOptions = options;
+  localOptions.TargetSize /= frame.Scale;
+  const FrameScope scope(frame);
+  MeshResult result = generateMeshInFrame(local, localOptions);
+  if (!result.Ok)
+  {
+    return result;
+  }
+  for (Vec2& p : result.Points)
+  {
+    p = frame.toUser(p);
+  }
+  // The input's own vertices keep their coordinates to the last bit.
+  for (std::size_t i = 0; i < result.InputToMesh.size(); ++i)
+  {
+    if (result.InputToMesh[i] >= 0)
+    {
+      result.Points[result.InputToMesh[i]] = in.Points[i];
+    }
+  }
+  for (double& h : result.Sizes)
+  {
+    h *= frame.Scale;
+  }
+  result.DomainArea *= frame.Scale * frame.Scale;
   return result;
 }
 
