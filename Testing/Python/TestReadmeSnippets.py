@@ -1,7 +1,8 @@
 """Runs every ```python block of README.md with pvpython, and checks the
 documentation's own rules: every ```cpp block is a verbatim part of a built
-file (Examples/Cxx, Testing/Cxx), README.md is at most 350 lines, and no
-tracked Markdown file speaks of the work's history (FORBIDDEN_WORD).
+file (Examples/Cxx, Testing/Cxx), README.md is at most 350 lines, and every
+tracked Markdown file links only to Markdown files that exist and does not
+speak of the work's history (FORBIDDEN_WORD).
 
 Each snippet runs in a fresh temporary folder that holds a link `Data` to the
 project's Data folder, so the README's relative paths (`Data/...`) work as
@@ -83,6 +84,10 @@ def check_documents(source):
             continue
         with open(path, encoding="utf-8") as f:
             for number, line in enumerate(f, 1):
+                for target in re.findall(r"\]\(([^)#:]+\.md)(?:#[^)]*)?\)", line):
+                    if not os.path.isfile(os.path.join(os.path.dirname(path), target)):
+                        failures.append("%s:%d links to %s, which does not exist"
+                                        % (name, number, target))
                 if FORBIDDEN_WORD in line.lower():
                     failures.append("%s:%d has the word %r: %s"
                                     % (name, number, FORBIDDEN_WORD, line.strip()))
