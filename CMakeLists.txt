@@ -13,6 +13,12 @@ option(ADAPTIVE_REMESHING_PARAVIEW "Build the ParaView plugin (otherwise only th
 option(BUILD_TESTING "Build the tests" ON)
 option(ADAPTIVE_REMESHING_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(BUILD_SHARED_LIBS "Shared libraries (a loadable ParaView plugin needs them)" ON)
+option(ADAPTIVE_REMESHING_SANITIZE
+  "Build everything with AddressSanitizer and UBSan (for the tests; the plugin then needs the ASan runtime preloaded)" OFF)
+if (ADAPTIVE_REMESHING_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
