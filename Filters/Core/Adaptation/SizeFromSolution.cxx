@@ -1,0 +1,365 @@
+#include "Adaptation/SizeFromSolution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <sstream>
+
+namespace arm
+{
+
+void predictCounts(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<double>& sizes,
+  double& pointCount, double& cellCount)
+{
+  double density = 0.0; // integral of 1 / h^2
+  for (const auto& t : triangles)
+  {
+    const double area =
+      0.5 * std::fabs(cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]));
+    double inv = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      inv += 1.0 / (sizes[t[k]] * sizes[t[k]]);
+    }
+    density += area * inv / 3.0;
+  }
+  pointCount = 2.0 / std::sqrt(3.0) * density;
+  cellCount = 4.0 / std::sqrt(3.0) * density;
+}
+
+void limitGradation(const std::vector<Vec2>& points, const MeshNeighbours& neighbours,
+  double gradation, std::vector<double>& sizes)
+{
+  // Dijkstra from every node at once: a node's final size is the smallest
+  // cone h_j + (g - 1) d_ij over paths along edges.
+  const double growth = gradation - 1.0;
+  using Item = std::pair<double, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+  {
+    queue.push({ sizes[i], static_cast<std::int32_t>(i) });
+  }
+  while (!queue.empty())
+  {
+    const auto [h, i] = queue.top();
+    queue.pop();
+    if (h > sizes[i])
+    {
+      continue; // a smaller size reached i first
+    }
+    for (std::int32_t o = neighbours.Offsets[i]; o < neighbours.Offsets[i + 1]; ++o)
+    {
+      const std::int32_t j = neighbours.Ids[o];
+      const double reach = h + growth * dist(points[i], points[j]);
+      if (reach < sizes[j])
+      {
+        sizes[j] = reach;
+        queue.push({ reach, j });
+      }
+    }
+  }
+}
+
+namespace
+{
+SizeFromSolutionResult fail(const std::string& message)
+{
+  SizeFromSolutionResult r;
+  r.Error = message;
+  return r;
+}
+
+struct FieldCurvature
+{
+  std::vector<double> Largest; // per node, max |eigenvalue|
+  double Range = 0.0;
+};
+} // namespace
+
+SizeFromSolutionResult sizeFromSolution(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles,
+  const std::vector<std::vector<double>>& fields, const SizeFromSolutionOptions& options)
+{
+  const std::size_t n = points.size();
+  if (triangles.empty() || n < 3)
+  {
+    return fail("the mesh has no triangles");
+  }
+  if (fields.empty())
+  {
+    return fail("no solution field was given");
+  }
+  for (const auto& t : triangles)
+  {
+    for (std::int32_t v : t)
+    {
+      if (v < 0 || static_cast<std::size_t>(v) >= n)
+      {
+        return fail("a triangle refers to a point that does not exist");
+      }
+    }
+  }
+  auto positiveOrZero = [](double x) { return x >= 0.0 && std::isfinite(x); };
+  if (!positiveOrZero(options.MinimumSize) || !positiveOrZero(options.MaximumSize))
+  {
+    return fail("the minimum and maximum sizes must be finite and not negative");
+  }
+  if (!(options.MaximumRefinement >= 1.0) || !(options.MaximumCoarsening >= 1.0) ||
+    !std::isfinite(options.MaximumRefinement) || !std::isfinite(options.MaximumCoarsening))
+  {
+    return fail("the maximum refinement and coarsening must be finite and at least 1");
+  }
+  if (!(options.Gradation > 1.0) || !std::isfinite(options.Gradation))
+  {
+    return fail("the gradation must be a finite number larger than 1");
+  }
+  const bool countAsked = options.TargetPoints > 0.0 || options.TargetCells > 0.0;
+  if (!countAsked && !(options.TargetError > 0.0 && std::isfinite(options.TargetError)))
+  {
+    return fail("the target error must be a positive finite number");
+  }
+  if (!std::isfinite(options.TargetPoints) || !std::isfinite(options.TargetCells) ||
+    options.TargetPoints < 0.0 || options.TargetCells < 0.0)
+  {
+    return fail("the target numbers of points and cells must be finite and not negative");
+  }
+
+  Vec2 lo = points[0], hi = points[0];
+  for (const Vec2& p : points)
+  {
+    lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
+    hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
+  }
+  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+  const double hMax = options.MaximumSize > 0.0 ? options.MaximumSize : extent;
+  const double hMin = options.MinimumSize;
+  if (hMin > hMax)
+  {
+    std::ostringstream msg;
+    msg << "the minimum size " << hMin << " is larger than the maximum size " << hMax;
+    return fail(msg.str());
+  }
+
+  const MeshNeighbours neighbours = meshNeighbours(n, triangles);
+  // The current edge length at each node: the mean of its edges.
+  std::vector<double> current(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::int32_t count = neighbours.Offsets[i + 1] - neighbours.Offsets[i];
+    for (std::int32_t o = neighbours.Offsets[i]; o < neighbours.Offsets[i + 1]; ++o)
+    {
+      current[i] += dist(points[i], points[neighbours.Ids[o]]);
+    }
+    current[i] = count > 0 ? current[i] / count : hMax;
+  }
+
+  std::vector<FieldCurvature> curvature(fields.size());
+  std::vector<Sym2> metricSum(n, Sym2{ 0.0, 0.0, 0.0 });
+  std::vector<std::vector<Sym2>> hessians(fields.size());
+  for (std::size_t f = 0; f < fields.size(); ++f)
+  {
+    const auto& u = fields[f];
+    if (u.size() != n)
+    {
+      std::ostringstream msg;
+      msg << "solution field " << f << " has " << u.size() << " values for " << n << " points";
+      return fail(msg.str());
+    }
+    double umin = HUGE_VAL, umax = -HUGE_VAL;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (!std::isfinite(u[i]))
+      {
+        std::ostringstream msg;
+        msg.precision(17);
+        msg << "solution field " << f << " is " << u[i] << " at point " << i << " ("
+            << points[i].x << ", " << points[i].y << ")";
+        return fail(msg.str());
+      }
+      umin = std::min(umin, u[i]);
+      umax = std::max(umax, u[i]);
+    }
+    curvature[f].Range = umax - umin;
+    hessians[f] = recoverHessians(points, neighbours, u);
+    curvature[f].Largest.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      double l1, l2;
+      Vec2 v;
+      eigenSym2(hessians[f][i], l1, l2, v);
+      curvature[f].Largest[i] = std::max(std::fabs(l1), std::fabs(l2));
+    }
+  }
+
+  // Sizes for error level `level` (absolute for field 0; the others scaled by
+  // their ranges when the error is relative).
+  auto scaleOf = [&](std::size_t f) {
+    if (!options.RelativeError)
+    {
+      return 1.0;
+    }
+    return curvature[f].Range > 0.0 ? curvature[f].Range : 1.0;
+  };
+  auto sizesFor = [&](double level) {
+    std::vector<double> h(n, hMax);
+    for (std::size_t f = 0; f < fields.size(); ++f)
+    {
+      const double eps = level * scaleOf(f);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const double L = curvature[f].Largest[i];
+        if (L > 0.0)
+        {
+          h[i] = std::min(h[i], std::sqrt(eps / (InterpolationConstant * L)));
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      h[i] = std::min(h[i], current[i] * options.MaximumCoarsening);
+      h[i] = std::max(h[i], current[i] / options.MaximumRefinement);
+      h[i] = std::clamp(h[i], hMin, hMax);
+      h[i] = std::max(h[i], 1e-12 * extent); // never zero
+    }
+    limitGradation(points, neighbours, options.Gradation, h);
+    return h;
+  };
+
+  double level = options.TargetError;
+  if (countAsked)
+  {
+    const bool byPoints = options.TargetPoints > 0.0;
+    const double target = byPoints ? options.TargetPoints : options.TargetCells;
+    auto count = [&](double lv) {
+      double p, c;
+      predictCounts(points, triangles, sizesFor(lv), p, c);
+      return byPoints ? p : c;
+    };
+    // The count falls as the level rises; the bounds are where the clamps
+    // (minimum size, maximum refinement) and (maximum size, coarsening) hold
+    // everywhere.
+    double largest = 0.0;
+    for (std::size_t f = 0; f < fields.size(); ++f)
+    {
+      for (double L : curvature[f].Largest)
+      {
+        largest = std::max(largest, L * InterpolationConstant / scaleOf(f));
+      }
+    }
+    if (largest <= 0.0)
+    {
+      largest = 1.0 / (extent * extent); // a linear field: every level gives hMax
+    }
+    double loLevel = 1e-30 * largest * extent * extent, hiLevel = 1e6 * largest * extent * extent;
+    const double most = count(loLevel), fewest = count(hiLevel);
+    if (target > most * 1.0000001 || target < fewest * 0.9999999)
+    {
+      std::ostringstream msg;
+      msg << "the target of " << target << (byPoints ? " points" : " cells")
+          << " cannot be met: the size bounds and the limits on refinement and coarsening allow "
+          << fewest << " to " << most;
+      return fail(msg.str());
+    }
+    // Without clamps the count is proportional to 1 / level, so a secant step
+    // in log-log space lands near the answer; bisection keeps the bracket.
+    double loCount = most, hiCount = fewest;
+    level = std::sqrt(loLevel * hiLevel);
+    for (int it = 0; it < 100 && hiLevel > loLevel * (1.0 + 1e-12); ++it)
+    {
+      double guess = std::sqrt(loLevel * hiLevel);
+      if (loCount > hiCount && it % 2 == 0)
+      {
+        const double t = std::log(loCount / target) / std::log(loCount / hiCount);
+        const double secant = loLevel * std::pow(hiLevel / loLevel, t);
+        if (secant > loLevel && secant < hiLevel)
+        {
+          guess = secant;
+        }
+      }
+      const double c = count(guess);
+      level = guess;
+      if (std::fabs(c - target) <= 1e-3 * target)
+      {
+        break;
+      }
+      if (c > target)
+      {
+        loLevel = guess;
+        loCount = c;
+      }
+      else
+      {
+        hiLevel = guess;
+        hiCount = c;
+      }
+    }
+  }
+
+  SizeFromSolutionResult r;
+  r.Sizes = sizesFor(level);
+  r.ErrorLevel = level * scaleOf(0);
+  predictCounts(points, triangles, r.Sizes, r.PredictedPoints, r.PredictedCells);
+
+  // Metric: (C / eps) |H| of the field that asks the most, eigenvalues
+  // clamped to the sizes' bounds.
+  r.Metric.assign(n, Sym2{ 0.0, 0.0, 0.0 });
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::size_t worst = 0;
+    double worstValue = -1.0;
+    for (std::size_t f = 0; f < fields.size(); ++f)
+    {
+      const double v = curvature[f].Largest[i] / scaleOf(f);
+      if (v > worstValue)
+      {
+        worstValue = v;
+        worst = f;
+      }
+    }
+    double l1, l2;
+    Vec2 v;
+    eigenSym2(hessians[worst][i], l1, l2, v);
+    const double eps = level * scaleOf(worst);
+    const double lowest = 1.0 / (hMax * hMax);
+    const double highest = hMin > 0.0 ? 1.0 / (hMin * hMin) : HUGE_VAL;
+    const double m1 = std::clamp(InterpolationConstant * std::fabs(l1) / eps, lowest, highest);
+    const double m2 = std::clamp(InterpolationConstant * std::fabs(l2) / eps, lowest, highest);
+    // M = m1 v v^T + m2 w w^T with w perpendicular to v.
+    r.Metric[i] = { m1 * v.x * v.x + m2 * v.y * v.y, (m1 - m2) * v.x * v.y,
+      m1 * v.y * v.y + m2 * v.x * v.x };
+  }
+
+  // Each triangle's estimated error: C max over its edges of e^T |H| e with
+  // |H| the mean of its nodes', the worst field (relative to its scale).
+  r.CellError.assign(triangles.size(), 0.0);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const auto& tri = triangles[t];
+    for (std::size_t f = 0; f < fields.size(); ++f)
+    {
+      Sym2 absH{ 0.0, 0.0, 0.0 };
+      for (std::int32_t v : tri)
+      {
+        double l1, l2;
+        Vec2 e1;
+        eigenSym2(hessians[f][v], l1, l2, e1);
+        const double a1 = std::fabs(l1), a2 = std::fabs(l2);
+        absH[0] += (a1 * e1.x * e1.x + a2 * e1.y * e1.y) / 3.0;
+        absH[1] += (a1 - a2) * e1.x * e1.y / 3.0;
+        absH[2] += (a1 * e1.y * e1.y + a2 * e1.x * e1.x) / 3.0;
+      }
+      double worstEdge = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const Vec2 e = points[tri[(k + 1) % 3]] - points[tri[k]];
+        worstEdge = std::max(worstEdge, absH[0] * e.x * e.x + 2.0 * absH[1] * e.x * e.y + absH[2] * e.y * e.y);
+      }
+      r.CellError[t] = std::max(r.CellError[t], InterpolationConstant * worstEdge / scaleOf(f) * scaleOf(0));
+    }
+  }
+  r.Ok = true;
+  return r;
+}
+
+} // namespace arm
