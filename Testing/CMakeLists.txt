@@ -108,6 +108,6 @@ if (BASH_EXECUTABLE AND (CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPI
 endif ()
 
 # Tests kept in files of their own, one per part of the project.
-foreach (part Docs Images Defaults Adaptation Robustness)
+foreach (part Docs Images Defaults Adaptation Robustness Convergence)
   include("${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake" OPTIONAL)
 endforeach ()
