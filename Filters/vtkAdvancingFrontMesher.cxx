@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 vtkStandardNewMacro(vtkAdvancingFrontMesher);
 
@@ -96,6 +97,72 @@ void appendCellEdges(vtkCellArray* cells, bool closed, vtkIdType firstCell,
   }
 }
 } // namespace
+
+bool vtkAdvancingFrontMesher::FindSizeArray(
+  vtkPolyData* input, vtkInformationVector** inputVector, vtkDataArray*& sizes)
+{
+  sizes = nullptr;
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  if (info && !info->Has(vtkDataObject::FIELD_NAME()) &&
+    info->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
+  {
+    // Chosen by attribute type (active scalars, say): used when present.
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    sizes = this->GetInputArrayToProcess(0, inputVector, association);
+    if (sizes && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      vtkErrorMacro("The size array \"" << (sizes->GetName() ? sizes->GetName() : "")
+                                        << "\" is not a point array: sizes belong to points.");
+      return false;
+    }
+  }
+  else
+  {
+    const std::string name =
+      info && info->Get(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME()) : "";
+    const int association = info && info->Has(vtkDataObject::FIELD_ASSOCIATION())
+      ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+      : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    if (name == "None" || name.rfind("None (", 0) == 0)
+    {
+      return true; // "None", or ParaView's "None (use Target Size)": Target Size everywhere.
+    }
+    if (!name.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+      association != vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS)
+    {
+      vtkErrorMacro("The size array \""
+        << name << "\" is asked for as "
+        << vtkDataObject::GetAssociationTypeAsString(association)
+        << ", not as a point array: sizes belong to points.");
+      return false;
+    }
+    // The default, MeshSize, and an empty (reset) name are optional: without
+    // that array Target Size applies. Any other name must exist.
+    const bool optional = name.empty() || name == "MeshSize";
+    sizes = input->GetPointData()->GetArray(optional ? "MeshSize" : name.c_str());
+    if (!sizes && !optional)
+    {
+      vtkErrorMacro("The input has no point array named \""
+        << name << "\" for the sizes; choose one of its point arrays, or None to use TargetSize.");
+      return false;
+    }
+  }
+  if (sizes && sizes->GetNumberOfTuples() < input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The size array \"" << (sizes->GetName() ? sizes->GetName() : "") << "\" has "
+                                      << sizes->GetNumberOfTuples() << " values for "
+                                      << input->GetNumberOfPoints() << " points.");
+    return false;
+  }
+  if (sizes && sizes->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The size array \"" << (sizes->GetName() ? sizes->GetName() : "") << "\" has "
+                                      << sizes->GetNumberOfComponents()
+                                      << " components; a size array has one.");
+    return false;
+  }
+  return true;
+}
 
 int vtkAdvancingFrontMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -181,7 +248,11 @@ int vtkAdvancingFrontMesher::RequestData(
     return 1;
   }
 
-  vtkDataArray* sizes = this->GetInputArrayToProcess(0, inputVector);
+  vtkDataArray* sizes = nullptr;
+  if (!this->FindSizeArray(input, inputVector, sizes))
+  {
+    return 1;
+  }
   if (sizes)
   {
     boundary.Sizes.resize(nPoints);

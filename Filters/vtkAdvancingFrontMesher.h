@@ -12,12 +12,16 @@
  * found from their nesting, not from order or orientation. Open polylines inside
  * the domain are internal constraints: the mesh conforms to them on both sides.
  * The target edge length at boundary vertices comes from the point array chosen
- * with SetInputArrayToProcess(0, ...) (default "MeshSize"); where that array is
- * absent, TargetSize applies. Boundary edges are split into segments graded
- * between their end sizes unless KeepBoundaryVertices is on. Where two
- * boundaries face each other closer than the sizes there (a thin channel), the
- * gap's width becomes the size; a gap below 1/100 of the size asked is meshed
- * with thin triangles and reported with a warning.
+ * with SetInputArrayToProcess(0, ...). The default name, "MeshSize", and an
+ * empty name both mean: the input's MeshSize point array if it has one, else
+ * TargetSize everywhere (so pvpython, whose fresh readers list no arrays, and
+ * the GUI agree). "None" (or ParaView's "None (use Target Size)") asks for
+ * TargetSize everywhere; any other name must be a one-component point array of
+ * the input, else the filter reports an error. Boundary edges are split into
+ * segments graded between their end sizes unless KeepBoundaryVertices is on.
+ * Where two boundaries face each other closer than the sizes there (a thin
+ * channel), the gap's width becomes the size; a gap below 1/100 of the size
+ * asked is meshed with thin triangles and reported with a warning.
  *
  * Input 1 (optional) holds size control points: any vtkPointSet with a point
  * array (ControlSizeArrayName, default "MeshSize") that refines the
@@ -42,6 +46,9 @@
 
 #include "AdaptiveRemeshingFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
+
+class vtkDataArray;
+class vtkPolyData;
 
 class ADAPTIVEREMESHINGFILTERS_EXPORT vtkAdvancingFrontMesher : public vtkUnstructuredGridAlgorithm
 {
@@ -113,6 +120,10 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The size array named by input array 0 (see the class comment), or null for
+  /// TargetSize everywhere. False, after an error message, for a bad choice.
+  bool FindSizeArray(vtkPolyData* input, vtkInformationVector** inputVector, vtkDataArray*& sizes);
 
   double TargetSize = 0.05;
   double Gradation = 1.25;

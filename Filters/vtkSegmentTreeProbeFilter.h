@@ -19,8 +19,8 @@
  * As in ParaView's Resample With Dataset: PassPointArrays, PassCellArrays and
  * PassFieldArrays keep the input's own arrays (a probed array of the same name
  * wins); ComputeTolerance (default on) uses 1e-9 of the source's diagonal,
- * otherwise Tolerance (absolute) is how far outside a cell a point may lie and
- * still take its values.
+ * otherwise Tolerance (absolute, default 1e-6) is how far outside a cell a
+ * point may lie and still take its values.
  *
  * The points are processed in parallel with vtkSMPTools; the result does not
  * depend on the thread count. Bad input (no source, an empty source, cells of
@@ -97,7 +97,7 @@ protected:
   bool PassFieldArrays = true;
   bool SampleSourceCellData = true;
   bool ComputeTolerance = true;
-  double Tolerance = 1.0;
+  double Tolerance = 1e-6; // as the plugin XML
   bool NullValueIsNaN = true;
   double NullValue = 0.0;
   char* ValidPointMaskArrayName = nullptr;

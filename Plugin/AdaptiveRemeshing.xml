@@ -10,10 +10,14 @@
         triangles. Holes are found from nesting: a loop inside one other loop is a
         hole, a loop inside a hole an island. Open polylines inside the domain are
         internal constraints the mesh conforms to. The target edge length at the
-        boundary vertices comes from the chosen Size Array, or Target Size where
-        there is none; optional size control points (Source) refine the interior.
-        The output carries the point arrays MeshSize and BoundaryMarker and the
-        cell arrays Quality (2r/R, 1 for equilateral) and MinAngle (degrees).
+        boundary vertices comes from the Size Array (by default the input's
+        MeshSize point array when it has one), or Target Size where there is
+        none. Optional size control points on the second input, Source, refine
+        the interior: in the GUI, connect them after creating the filter with
+        Edit, Change Input (or right-click the filter in the Pipeline Browser);
+        in Python, pass Source=... . The output carries the point arrays
+        MeshSize and BoundaryMarker and the cell arrays Quality (2r/R, 1 for
+        equilateral) and MinAngle (degrees).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -23,8 +27,6 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point"
-                          number_of_components="1" optional="1"/>
         <Documentation>
           Boundary polylines: closed loops bound the domain; open polylines inside
           it are constraints.
@@ -41,10 +43,14 @@
         <Hints>
           <Optional/>
         </Hints>
+        <!-- Optional keeps the filter one click away: without it the GUI asks
+             for both inputs in a dialog every time the filter is created. -->
         <Documentation>
           Optional size control points: a point set whose point array named by
           Control Size Array (default MeshSize) gives the target size at each
-          point, refining the interior.
+          point, refining the interior. In the GUI it is set with Change Input
+          (Edit menu, or right-click on the filter in the Pipeline Browser),
+          since an optional input has no place in the creation dialog.
         </Documentation>
       </InputProperty>
       <StringVectorProperty name="ControlSizeArrayName" label="Control Size Array"
@@ -56,19 +62,31 @@
           the target size at each control point.
         </Documentation>
       </StringVectorProperty>
+      <!-- The default is five space-separated fields: array index, port and
+           connection left empty (read as 0), association 0 (points), the name;
+           help pages then show "0 MeshSize", not the whole vector. NoDefault
+           keeps it even when the input's arrays are not known yet (a pvpython
+           reader not updated): the domain would otherwise pick None there. -->
       <StringVectorProperty name="SizeArray" label="Size Array"
                             command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 MeshSize" animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array"
+                            default_values="   0 MeshSize" default_values_delimiter=" "
+                            animateable="0">
+        <ArrayListDomain name="array_list"
                          data_type="VTK_FLOAT VTK_DOUBLE" none_string="None (use Target Size)">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
+        <Hints>
+          <NoDefault/>
+        </Hints>
         <Documentation>
-          Point array of the boundary that gives the target edge length at each
-          boundary vertex. With None, Target Size applies everywhere.
+          Point array (one component) of the boundary that gives the target edge
+          length at each boundary vertex. The default, MeshSize, applies when the
+          input has such an array and Target Size otherwise (the list then shows
+          it as "MeshSize (?)"). With None, Target Size applies everywhere. A
+          cell array, or a name the input does not have, is an error.
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="TargetSize" label="Target Size" command="SetTargetSize"
@@ -163,8 +181,16 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
+        <!-- Keeps the name even when the input has other cell arrays but not
+             this one: the domain would pick one of them (Quality, say) and
+             remesh every cell where it is non-zero. -->
+        <Hints>
+          <NoDefault/>
+        </Hints>
         <Documentation>
-          Cell array whose non-zero cells form the patch to remesh.
+          Cell array whose non-zero cells form the patch to remesh (default
+          RemeshPatch). Without such an array the filter reports an error
+          unless Remesh All is on.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="RemeshAll" label="Remesh All" command="SetRemeshAll"
@@ -184,8 +210,13 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
+        <!-- As Patch Array: a solution array is never taken for sizes unasked. -->
+        <Hints>
+          <NoDefault/>
+        </Hints>
         <Documentation>
-          Point array of the new target edge lengths at the mesh's points.
+          Point array of the new target edge lengths at the mesh's points
+          (default MeshSize).
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Gradation" command="SetGradation"
