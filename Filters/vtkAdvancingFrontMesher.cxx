@@ -130,10 +130,11 @@ bool vtkAdvancingFrontMesher::FindSizeArray(
     if (!name.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
       association != vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS)
     {
-      vtkErrorMacro("The size array \""
-        << name << "\" is asked for as "
-        << vtkDataObject::GetAssociationTypeAsString(association)
-        << ", not as a point array: sizes belong to points.");
+      const char* kind = association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "a cell array"
+        : association == vtkDataObject::FIELD_ASSOCIATION_NONE               ? "a field array"
+                                                                             : "no point array";
+      vtkErrorMacro("The size array \"" << name << "\" is asked for as " << kind
+                                        << "; sizes belong to the boundary's points.");
       return false;
     }
     // The default, MeshSize, and an empty (reset) name are optional: without

@@ -65,6 +65,16 @@ assert list(mesher.SizeArray) == ["POINTS", "MeshSize"], list(mesher.SizeArray)
 reset = AdvancingFrontMesher(Input=updated, SizeArray=[])
 assert fetch(reset).GetNumberOfCells() == n_graded
 assert fetch(AdvancingFrontMesher(Input=updated, SizeArray=["POINTS", "NoSuchArray"])).GetNumberOfCells() == 0
+# Sizes belong to points with one value each: a cell array or a vector is an
+# error, while the same constant as a point array meshes.
+as_cells = Calculator(Input=updated, AttributeType="Cell Data", ResultArrayName="h", Function="0.5")
+assert fetch(AdvancingFrontMesher(Input=as_cells, SizeArray=["CELLS", "h"])).GetNumberOfCells() == 0
+as_vector = Calculator(Input=updated, ResultArrayName="v", Function="0.5*iHat + 0.5*jHat")
+assert fetch(AdvancingFrontMesher(Input=as_vector, SizeArray=["POINTS", "v"])).GetNumberOfCells() == 0
+as_points = Calculator(Input=updated, ResultArrayName="h", Function="0.5")
+coarse = fetch(AdvancingFrontMesher(Input=as_points, SizeArray=["POINTS", "h"]))
+expected_coarse = equilateral_count(50.0, 0.5)
+assert abs(coarse.GetNumberOfCells() - expected_coarse) < 0.2 * expected_coarse, coarse.GetNumberOfCells()
 
 # Triangle Poly Reader on square_hole.poly: the outer square's vertices have
 # size 0.05, the hole's (side 0.2, at 0.4..0.6) 0.02, so its boundary carries
