@@ -38,7 +38,9 @@ set(ADAPTIVE_REMESHING_CORE_SOURCES
   Filters/Core/Meshing/SizeField.cxx
   Filters/Core/Location/SegmentTree.cxx
   Filters/Core/Location/SimplexLocator.cxx
+  Filters/Core/Adaptation/AdaptiveRemesh.cxx
   Filters/Core/Adaptation/HessianRecovery.cxx
+  Filters/Core/Adaptation/MeshBoundary.cxx
   Filters/Core/Adaptation/PatchRemesher.cxx
   Filters/Core/Adaptation/SizeFromSolution.cxx)
 add_library(AdaptiveRemeshingCore STATIC ${ADAPTIVE_REMESHING_CORE_SOURCES})

@@ -1,0 +1,347 @@
+#include "Adaptation/AdaptiveRemesh.h"
+
+#include "Adaptation/PatchRemesher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace arm
+{
+namespace
+{
+AdaptiveRemeshResult fail(const std::string& message)
+{
+  AdaptiveRemeshResult r;
+  r.Error = message;
+  return r;
+}
+
+// The whole domain: the old boundary split by the new sizes, the old points
+// inside as size control points.
+AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<std::int32_t>& markers,
+  const std::vector<double>& sizes, const AdaptiveRemeshOptions& options,
+  const std::function<bool(double)>& progress)
+{
+  std::string error;
+  const MeshBoundary boundary = meshBoundary(points, triangles, markers, options.FeatureAngle, error);
+  if (!error.empty())
+  {
+    return fail(error);
+  }
+  const SplitBoundary split = splitBoundary(points, boundary, sizes, markers);
+  BoundaryInput in;
+  in.Points = split.Points;
+  in.Sizes = split.Sizes;
+  in.Loops = split.Loops;
+  std::vector<char> onBoundary(points.size(), 0);
+  for (const auto& loop : boundary.Loops)
+  {
+    for (std::int32_t v : loop)
+    {
+      onBoundary[v] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (!onBoundary[i])
+    {
+      in.ControlPoints.push_back(points[i]);
+      in.ControlSizes.push_back(sizes[i]);
+    }
+  }
+  MesherOptions mo;
+  mo.KeepBoundaryVertices = true; // the split above is the boundary's new spacing
+  mo.Gradation = options.Size.Gradation;
+  mo.OptimizePasses = options.OptimizePasses;
+  mo.TargetSize = *std::max_element(sizes.begin(), sizes.end());
+  mo.Front.Progress = progress;
+  const MeshResult mesh = generateMesh(in, mo);
+  if (!mesh.Ok)
+  {
+    return fail("meshing the new domain failed: " + mesh.Error);
+  }
+  AdaptiveRemeshResult r;
+  r.Warning = mesh.Warning;
+  r.Points = mesh.Points;
+  r.Sizes = mesh.Sizes;
+  r.Triangles = mesh.Triangles;
+  const std::size_t n = mesh.Points.size();
+  r.Markers.assign(n, -1);
+  r.From.assign(n, -1);
+  r.To.assign(n, -1);
+  r.T.assign(n, 0.0);
+  for (std::size_t i = 0; i < split.Points.size(); ++i)
+  {
+    const std::int32_t v = mesh.InputToMesh[i];
+    if (v >= 0)
+    {
+      r.Markers[v] = split.Markers[i];
+      r.From[v] = split.From[i];
+      r.To[v] = split.To[i];
+      r.T[v] = split.T[i];
+    }
+  }
+  r.KeptFrom.assign(r.Triangles.size(), -1);
+  return r;
+}
+
+// Patches: cells whose size changes by more than the factor, grown by rings.
+AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<std::int32_t>& markers,
+  const std::vector<double>& sizes, const AdaptiveRemeshOptions& options,
+  const std::function<bool(double)>& progress)
+{
+  std::vector<char> selected(triangles.size(), 0);
+  std::size_t count = 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const auto& tri = triangles[t];
+    double current = 0.0, wanted = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      current += dist(points[tri[k]], points[tri[(k + 1) % 3]]) / 3.0;
+      wanted += sizes[tri[k]] / 3.0;
+    }
+    const double ratio = std::max(current / wanted, wanted / current);
+    if (ratio > options.PatchFactor)
+    {
+      selected[t] = 1;
+      ++count;
+    }
+  }
+  AdaptiveRemeshResult r;
+  if (count == 0)
+  {
+    // Nothing changes by more than the factor: the old mesh is the new one.
+    r.Points = points;
+    r.Sizes = sizes;
+    r.Triangles = triangles;
+    for (auto& t : r.Triangles)
+    {
+      if (orient(points[t[0]], points[t[1]], points[t[2]]) < 0)
+      {
+        std::swap(t[1], t[2]);
+      }
+    }
+    r.Markers = markers.empty() ? std::vector<std::int32_t>(points.size(), -1) : markers;
+    r.From.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      r.From[i] = static_cast<std::int32_t>(i);
+    }
+    r.To = r.From;
+    r.T.assign(points.size(), 0.0);
+    r.KeptFrom = std::vector<std::int32_t>(triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      r.KeptFrom[t] = static_cast<std::int32_t>(t);
+    }
+    r.KeptTriangles = triangles.size();
+    return r;
+  }
+  // The sizes already grade (limitGradation), so the cells that change by
+  // more than the factor hold the grading but its last step: one ring more
+  // holds that, and the patch mesher raises the sizes next to the kept cells
+  // to what the gradation allows from their spacing.
+  const int rings = 1;
+  std::vector<std::vector<std::int32_t>> cellsAt(points.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (std::int32_t v : triangles[t])
+    {
+      cellsAt[v].push_back(static_cast<std::int32_t>(t));
+    }
+  }
+  auto grow = [&]() {
+    std::vector<char> grown = selected;
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      if (selected[t])
+      {
+        for (std::int32_t v : triangles[t])
+        {
+          for (std::int32_t u : cellsAt[v])
+          {
+            grown[u] = 1;
+          }
+        }
+      }
+    }
+    selected.swap(grown);
+  };
+  for (int k = 0; k < rings; ++k)
+  {
+    grow();
+  }
+  PatchInput in{ points, sizes, triangles, selected };
+  MesherOptions mo;
+  mo.Gradation = options.Size.Gradation;
+  mo.OptimizePasses = options.OptimizePasses;
+  mo.TargetSize = *std::max_element(sizes.begin(), sizes.end());
+  mo.Front.Progress = progress;
+  PatchResult patch;
+  // A selection that pinches at a vertex is refused by the patch mesher; one
+  // more ring closes most pinches, so a few are tried before giving up.
+  for (int attempt = 0; attempt < 4; ++attempt)
+  {
+    in.Selected = selected;
+    patch = remeshPatch(in, mo);
+    if (patch.Ok || patch.Error.find("meets itself") == std::string::npos)
+    {
+      break;
+    }
+    grow();
+  }
+  if (!patch.Ok)
+  {
+    return fail("remeshing the patches failed: " + patch.Error);
+  }
+  r.Warning = patch.Warning;
+  r.Points = patch.Points;
+  r.Sizes = patch.Sizes;
+  r.Triangles = patch.Triangles;
+  r.KeptTriangles = patch.KeptTriangles;
+  const std::size_t n = r.Points.size();
+  r.Markers.assign(n, -1);
+  r.From.assign(n, -1);
+  r.To.assign(n, -1);
+  r.T.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::int32_t old = patch.InputIndex[i];
+    if (old >= 0)
+    {
+      r.From[i] = r.To[i] = old;
+      r.Markers[i] = markers.empty() ? -1 : markers[old];
+    }
+  }
+  r.KeptFrom.assign(r.Triangles.size(), -1);
+  for (std::size_t t = 0; t < r.KeptTriangles; ++t)
+  {
+    r.KeptFrom[t] = patch.SourceTriangle[t];
+  }
+  // New points on the old boundary: on an old boundary edge between kept
+  // neighbours (found from the new boundary's edges to old points).
+  std::string error;
+  const MeshBoundary oldBoundary = meshBoundary(points, triangles, markers, 180.0, error);
+  std::vector<std::int32_t> nextOld(points.size(), -1);
+  for (const auto& loop : oldBoundary.Loops)
+  {
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      nextOld[loop[k]] = loop[(k + 1) % loop.size()];
+    }
+  }
+  const MeshBoundary newBoundary = meshBoundary(r.Points, r.Triangles, {}, 180.0, error);
+  for (const auto& loop : newBoundary.Loops)
+  {
+    const std::size_t m = loop.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      if (r.From[loop[k]] >= 0)
+      {
+        continue;
+      }
+      // The kept old points before and after it along the new boundary.
+      std::size_t before = k, after = k;
+      for (std::size_t s = 0; s < m && r.From[loop[before]] < 0; ++s)
+      {
+        before = (before + m - 1) % m;
+      }
+      for (std::size_t s = 0; s < m && r.From[loop[after]] < 0; ++s)
+      {
+        after = (after + 1) % m;
+      }
+      const std::int32_t a = r.From[loop[before]], b = r.From[loop[after]];
+      if (a >= 0 && b >= 0 && nextOld[a] == b)
+      {
+        const double len2 = dist2(points[a], points[b]);
+        r.From[loop[k]] = a;
+        r.To[loop[k]] = b;
+        r.T[loop[k]] = std::clamp(dot(r.Points[loop[k]] - points[a], points[b] - points[a]) / len2, 0.0, 1.0);
+        r.Markers[loop[k]] = markers.empty() ? -1 : (markers[a] == markers[b] ? markers[a] : markers[b]);
+      }
+    }
+  }
+  return r;
+}
+} // namespace
+
+AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<std::int32_t>& markers,
+  const std::vector<std::vector<double>>& fields, const AdaptiveRemeshOptions& options)
+{
+  if (!markers.empty() && markers.size() != points.size())
+  {
+    return fail("the boundary markers need one value per point");
+  }
+  if (!(options.PatchFactor > 1.0) || !std::isfinite(options.PatchFactor))
+  {
+    return fail("the patch factor must be a finite number larger than 1");
+  }
+  SizeFromSolutionOptions sizeOptions = options.Size;
+  const bool byPoints = sizeOptions.TargetPoints > 0.0;
+  const bool counted = byPoints || sizeOptions.TargetCells > 0.0;
+  const double asked = byPoints ? sizeOptions.TargetPoints : sizeOptions.TargetCells;
+  const int attempts = counted ? std::max(1, options.MaxCountAttempts) : 1;
+  AdaptiveRemeshResult best;
+  double bestMiss = HUGE_VAL;
+  for (int attempt = 0; attempt < attempts; ++attempt)
+  {
+    const double from = 0.1 + 0.9 * attempt / attempts, to = 0.1 + 0.9 * (attempt + 1) / attempts;
+    if (options.Progress && !options.Progress(from))
+    {
+      return fail("adaptive remeshing was aborted");
+    }
+    SizeFromSolutionResult field = sizeFromSolution(points, triangles, fields, sizeOptions);
+    if (!field.Ok && attempt > 0)
+    {
+      break; // the corrected count is out of reach: keep the closest mesh
+    }
+    if (!field.Ok)
+    {
+      return fail(field.Error);
+    }
+    std::function<bool(double)> progress;
+    if (options.Progress)
+    {
+      progress = [&, from, to](double f) { return options.Progress(from + (to - from) * f); };
+    }
+    AdaptiveRemeshResult r = options.Patches
+      ? remeshPatches(points, triangles, markers, field.Sizes, options, progress)
+      : remeshWhole(points, triangles, markers, field.Sizes, options, progress);
+    if (!r.Ok && !r.Error.empty())
+    {
+      return r;
+    }
+    r.Ok = true;
+    r.SizeField = std::move(field);
+    r.MeshesMade = attempt + 1;
+    if (!counted)
+    {
+      return r;
+    }
+    const double made = byPoints ? double(r.Points.size()) : double(r.Triangles.size());
+    const double miss = std::fabs(made - asked) / asked;
+    const double target = byPoints ? sizeOptions.TargetPoints : sizeOptions.TargetCells;
+    if (miss < bestMiss)
+    {
+      bestMiss = miss;
+      best = std::move(r);
+    }
+    if (miss <= options.CountTolerance)
+    {
+      break;
+    }
+    // The mesh has made/target times the count its sizes predicted: ask for
+    // proportionally fewer (or more) so the next one lands on the count.
+    const double corrected = target * asked / made;
+    (byPoints ? sizeOptions.TargetPoints : sizeOptions.TargetCells) = corrected;
+  }
+  best.MeshesMade = std::max(best.MeshesMade, 1);
+  return best;
+}
+
+} // namespace arm

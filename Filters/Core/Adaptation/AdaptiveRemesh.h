@@ -1,0 +1,62 @@
+// One adaptive step on a triangle mesh: the sizes that reach an error level
+// from a solution (sizeFromSolution), then a new mesh of the whole domain
+// (its boundary recovered from the old mesh) or of the patches whose size
+// changes, each new point traced to where it lies in the old mesh so the
+// solution can be carried over.
+#pragma once
+
+#include "Adaptation/MeshBoundary.h"
+#include "Adaptation/SizeFromSolution.h"
+#include "Meshing/Mesher2D.h"
+
+#include <functional>
+
+namespace arm
+{
+
+struct AdaptiveRemeshOptions
+{
+  SizeFromSolutionOptions Size;
+  /// Remesh only the cells whose new size differs from their edge lengths by
+  /// more than PatchFactor (either way), grown by rings of neighbours so the
+  /// gradation can be met; every other cell stays as it is.
+  bool Patches = false;
+  double PatchFactor = 1.5;
+  /// Boundary vertices turning by more than this (degrees) stay.
+  double FeatureAngle = 30.0;
+  int OptimizePasses = 2;
+  /// When a point or cell count is asked, at most this many meshes are made
+  /// to bring the count within CountTolerance of it (each corrects the error
+  /// level by the ratio of the count asked to the count made).
+  int MaxCountAttempts = 4;
+  double CountTolerance = 0.05;
+  std::function<bool(double)> Progress; // false aborts
+};
+
+struct AdaptiveRemeshResult
+{
+  bool Ok = false;
+  std::string Error;
+  std::string Warning;
+  std::vector<Vec2> Points;
+  std::vector<double> Sizes;
+  std::vector<std::int32_t> Markers; // boundary marker of each new point, -1 inside
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+  /// Where each new point lies in the old mesh: on old point From (T = 0,
+  /// To = From), on the old edge From-To at parameter T, or (From = -1)
+  /// inside, to be located.
+  std::vector<std::int32_t> From, To;
+  std::vector<double> T;
+  /// For each new triangle, the old one it is (kept, in Patches mode), or -1.
+  std::vector<std::int32_t> KeptFrom;
+  std::size_t KeptTriangles = 0;
+  int MeshesMade = 0;
+  SizeFromSolutionResult SizeField; // on the old mesh
+};
+
+/// markers: one per old point, or empty.
+AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<std::int32_t>& markers,
+  const std::vector<std::vector<double>>& fields, const AdaptiveRemeshOptions& options);
+
+} // namespace arm
