@@ -192,19 +192,20 @@ def fitted_exponent(nodes, errors):
 
 # ------------------------------------------------------------------ pipeline
 
-def lshape_boundary(size):
-    """The L-shape as one closed polyline with a MeshSize point array."""
+def polygon_source(corners, size):
+    """A pipeline source of one closed polyline through the corners (counter-
+    clockwise) with a MeshSize point array."""
     boundary = vtkPolyData()
     points = vtkPoints()
-    for x, y in CORNERS:
+    for x, y in corners:
         points.InsertNextPoint(x, y, 0.0)
     boundary.SetPoints(points)
     loop = vtkCellArray()
-    loop.InsertNextCell(len(CORNERS) + 1)
-    for i in list(range(len(CORNERS))) + [0]:
+    loop.InsertNextCell(len(corners) + 1)
+    for i in list(range(len(corners))) + [0]:
         loop.InsertCellPoint(i)
     boundary.SetLines(loop)
-    sizes = numpy_support.numpy_to_vtk(np.full(len(CORNERS), size), deep=1)
+    sizes = numpy_support.numpy_to_vtk(np.full(len(corners), size), deep=1)
     sizes.SetName("MeshSize")
     boundary.GetPointData().AddArray(sizes)
     producer = PVTrivialProducer()
@@ -326,7 +327,7 @@ def main():
     args = parser.parse_args()
     LoadPlugin(args.plugin, remote=False, ns=globals())
 
-    boundary = lshape_boundary(COARSE_SIZE)
+    boundary = polygon_source(CORNERS, COARSE_SIZE)
     failures = []
 
     slope = check_error_routine(boundary, [0.2, 0.1, 0.05])
