@@ -205,16 +205,16 @@ def draw_tree(ax, tree, fmt, highlight, hl_color, both, title):
             face = "tab:red"
         elif label in highlight:
             face = hl_color
-        ax.add_patch(mpatches.FancyBboxPatch((x - 0.42, -d - 0.3), 0.84, 0.6,
+        ax.add_patch(mpatches.FancyBboxPatch((x - 0.46, -d - 0.36), 0.92, 0.72,
                                              boxstyle="round,pad=0.02,rounding_size=0.25",
                                              fc=face, ec="black", lw=1, zorder=2))
-        ax.text(x, -d + 0.07, label, ha="center", va="center", fontsize=11, weight="bold",
+        ax.text(x, -d + 0.13, label, ha="center", va="center", fontsize=11, weight="bold",
                 color="white" if face == "tab:red" else "black", zorder=3)
-        ax.text(x, -d - 0.15, fmt % node[0], ha="center", va="center", fontsize=7,
+        ax.text(x, -d - 0.18, fmt % node[0], ha="center", va="center", fontsize=8,
                 color="white" if face == "tab:red" else "0.2", zorder=3)
     ax.set_xlim(-0.7, len(nodes) - 0.3)
     depth = max(n[2] for n in nodes)
-    ax.set_ylim(-depth - 0.6, 0.9)
+    ax.set_ylim(-depth - 0.5, 0.5)
     ax.set_title(title, fontsize=10)
     ax.axis("off")
 
@@ -234,8 +234,8 @@ def front_trees(folder):
     in_y = {f[0] for f in faces if box[2] <= f[3][1] <= box[3]}
     both = in_x & in_y
 
-    fig = plt.figure(figsize=(10, 6.6), dpi=DPI)
-    ax = fig.add_axes([0.04, 0.40, 0.92, 0.53])
+    fig = plt.figure(figsize=(10, 7.0), dpi=DPI)
+    ax = fig.add_axes([0.04, 0.43, 0.92, 0.51])
     xmin, xmax, ymin, ymax = -0.3, 9.6, -0.2, 3.4
     ax.add_patch(mpatches.Rectangle((box[0], ymin), box[1] - box[0], ymax - ymin,
                                     fc="tab:blue", alpha=0.12, ec="none"))
@@ -275,15 +275,16 @@ def front_trees(folder):
 
     keys_x = sorted((f[3][0], f[0]) for f in faces)
     keys_y = sorted((f[3][1], f[0]) for f in faces)
-    tx = fig.add_axes([0.02, 0.06, 0.47, 0.30])
-    ty = fig.add_axes([0.51, 0.06, 0.47, 0.30])
-    draw_tree(tx, balanced(keys_x), "x=%.2f", in_x, "tab:blue", both,
-              "balanced tree on mid-point x: slab answer {%s}" % ", ".join(sorted(in_x)))
-    draw_tree(ty, balanced(keys_y), "y=%.2f", in_y, "tab:orange", both,
-              "balanced tree on mid-point y: slab answer {%s}" % ", ".join(sorted(in_y)))
+    tx = fig.add_axes([0.02, 0.10, 0.47, 0.28])
+    ty = fig.add_axes([0.51, 0.10, 0.47, 0.28])
+    draw_tree(tx, balanced(keys_x), "%.2f", in_x, "tab:blue", both,
+              "balanced tree keyed on mid-point x: x slab {%s}" % ", ".join(sorted(in_x)))
+    draw_tree(ty, balanced(keys_y), "%.2f", in_y, "tab:orange", both,
+              "balanced tree keyed on mid-point y: y slab {%s}" % ", ".join(sorted(in_y)))
     fig.text(0.5, 0.015,
-             "range answer = x slab  \u2229  y slab = {%s}  (red); the mesher walks the shorter "
-             "slab and keeps the faces whose other coordinate is in range" % ", ".join(sorted(both)),
+             "range answer = x slab  \u2229  y slab = {%s}  (red)\nthe mesher walks the shorter "
+             "slab and keeps the faces whose other coordinate (kept in each node) is in range"
+             % ", ".join(sorted(both)),
              ha="center", fontsize=10)
     fig.savefig(os.path.join(folder, "front_trees.png"))
     plt.close(fig)
