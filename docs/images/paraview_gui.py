@@ -9,11 +9,6 @@ capture_paraview.sh sets all three.
 import os
 
 from paraview.simple import *  # noqa: F401,F403
-import paraview.simple
-
-# Proxies of plugins loaded at startup reach paraview.simple only when it
-# looks for them again.
-paraview.simple._add_functions(globals())
 
 source = os.environ.get("ARM_SOURCE_DIR", os.getcwd())
 boundary = XMLPolyDataReader(registrationName="contraction.vtp",
