@@ -1,4 +1,6 @@
 set(classes
+  vtkAdaptiveRemesher
+  vtkMeshSizeFromSolution
   vtkAdvancingFrontMesher
   vtkPatchRemesher
   vtkSegmentTreeCellLocator

@@ -1,0 +1,250 @@
+#include "vtkAdaptiveRemesher.h"
+
+#include "AbortRequested.h"
+#include "Adaptation/AdaptiveRemesh.h"
+#include "PlanarTriangles.h"
+#include "vtkSegmentTreeCellLocator.h"
+
+#include "vtkCellData.h"
+#include "vtkCharArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkAdaptiveRemesher);
+
+vtkAdaptiveRemesher::vtkAdaptiveRemesher() = default;
+
+vtkUnstructuredGrid* vtkAdaptiveRemesher::GetOutput()
+{
+  return vtkUnstructuredGrid::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+int vtkAdaptiveRemesher::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkUnstructuredGrid");
+  return 1;
+}
+
+int vtkAdaptiveRemesher::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  if (!vtkUnstructuredGrid::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT())))
+  {
+    vtkNew<vtkUnstructuredGrid> grid;
+    info->Set(vtkDataObject::DATA_OBJECT(), grid);
+  }
+  return 1;
+}
+
+int vtkAdaptiveRemesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  output->Initialize();
+  arm_vtk::PlanarTriangles old;
+  const std::string bad = arm_vtk::readPlanarTriangles(input, old);
+  if (!bad.empty())
+  {
+    vtkErrorMacro("" << bad);
+    return 1;
+  }
+  std::string error;
+  const auto fields = this->ReadSolution(input, error);
+  if (fields.empty())
+  {
+    vtkErrorMacro("" << error);
+    return 1;
+  }
+  std::vector<std::int32_t> markers;
+  vtkPointData* inPD = input->GetPointData();
+  if (vtkDataArray* m = inPD->GetArray("BoundaryMarker"))
+  {
+    markers.resize(old.Points.size());
+    for (std::size_t i = 0; i < markers.size(); ++i)
+    {
+      markers[i] = static_cast<std::int32_t>(m->GetComponent(static_cast<vtkIdType>(i), 0));
+    }
+  }
+  arm::AdaptiveRemeshOptions options;
+  this->FillSizeOptions(options.Size);
+  options.Patches = this->Mode == PATCHES;
+  options.PatchFactor = this->PatchFactor;
+  options.FeatureAngle = this->FeatureAngle;
+  options.OptimizePasses = this->OptimizationPasses;
+  // Sizes and meshes take up to 90% of the progress; the transfer the rest.
+  const auto report = arm_vtk::progressReporter(this);
+  options.Progress = [&report](double f) { return report(0.9 * f); };
+  const arm::AdaptiveRemeshResult r =
+    arm::adaptiveRemesh(old.Points, old.Triangles, markers, fields, options);
+  if (!r.Ok)
+  {
+    vtkErrorMacro("Adaptive remeshing failed: " << r.Error);
+    return 1;
+  }
+  if (!r.Warning.empty())
+  {
+    vtkWarningMacro("" << r.Warning);
+  }
+
+  const auto n = static_cast<vtkIdType>(r.Points.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, r.Points[i].x, r.Points[i].y, old.Z);
+  }
+  output->SetPoints(points);
+  output->Allocate(static_cast<vtkIdType>(r.Triangles.size()));
+  for (const auto& t : r.Triangles)
+  {
+    const vtkIdType tri[3] = { t[0], t[1], t[2] };
+    output->InsertNextCell(VTK_TRIANGLE, 3, tri);
+  }
+
+  // Point data: on an old point, copied; on an old boundary edge, along it;
+  // inside, in the old cell found (the nearest old point's values where a
+  // point falls just outside the old cells, next to a curved boundary).
+  vtkNew<vtkSegmentTreeCellLocator> locator;
+  locator->SetDataSet(input);
+  locator->BuildLocator();
+  vtkNew<vtkStaticPointLocator> nearest;
+  vtkPointData* outPD = output->GetPointData();
+  outPD->InterpolateAllocate(inPD, n);
+  vtkNew<vtkGenericCell> cell;
+  vtkNew<vtkIdList> ids;
+  double weights[VTK_CELL_SIZE];
+  bool nearestBuilt = false;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (i % 4096 == 0)
+    {
+      this->UpdateProgress(0.9 + 0.1 * static_cast<double>(i) / static_cast<double>(n));
+      if (arm_vtk::abortRequested(this))
+      {
+        output->Initialize();
+        vtkErrorMacro("Adaptive remeshing was aborted.");
+        return 1;
+      }
+    }
+    if (r.From[i] >= 0 && r.From[i] == r.To[i])
+    {
+      outPD->CopyData(inPD, r.From[i], i);
+      continue;
+    }
+    if (r.From[i] >= 0)
+    {
+      outPD->InterpolateEdge(inPD, i, r.From[i], r.To[i], r.T[i]);
+      continue;
+    }
+    double x[3] = { r.Points[i].x, r.Points[i].y, old.Z };
+    if (locator->FindCellPoints(x, 0.0, cell, weights, ids) >= 0)
+    {
+      outPD->InterpolatePoint(inPD, i, ids, weights);
+      continue;
+    }
+    if (!nearestBuilt)
+    {
+      nearest->SetDataSet(input);
+      nearest->BuildLocator();
+      nearestBuilt = true;
+    }
+    outPD->CopyData(inPD, nearest->FindClosestPoint(x), i);
+  }
+  vtkNew<vtkDoubleArray> sizes;
+  sizes->SetName("MeshSize");
+  sizes->SetNumberOfTuples(n);
+  vtkNew<vtkIntArray> boundary;
+  boundary->SetName("BoundaryMarker");
+  boundary->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    sizes->SetValue(i, r.Sizes[i]);
+    boundary->SetValue(i, r.Markers[i]);
+  }
+  outPD->RemoveArray("MeshSize");
+  outPD->RemoveArray("BoundaryMarker");
+  outPD->AddArray(sizes);
+  outPD->AddArray(boundary);
+
+  // Cell data: a kept cell its own; a new cell that of the old cell under
+  // its centroid (or of the nearest old point's first cell).
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  const auto cells = static_cast<vtkIdType>(r.Triangles.size());
+  outCD->CopyAllocate(inCD, cells);
+  std::vector<vtkIdType> cellOfPoint(old.Points.size(), 0);
+  for (std::size_t t = 0; t < old.Triangles.size(); ++t)
+  {
+    for (std::int32_t v : old.Triangles[t])
+    {
+      cellOfPoint[v] = static_cast<vtkIdType>(t);
+    }
+  }
+  vtkNew<vtkCharArray> remeshed;
+  remeshed->SetName("Remeshed");
+  remeshed->SetNumberOfTuples(cells);
+  vtkNew<vtkDoubleArray> quality;
+  quality->SetName("Quality");
+  quality->SetNumberOfTuples(cells);
+  vtkNew<vtkDoubleArray> minAngle;
+  minAngle->SetName("MinAngle");
+  minAngle->SetNumberOfTuples(cells);
+  for (vtkIdType t = 0; t < cells; ++t)
+  {
+    const auto& tri = r.Triangles[t];
+    const arm::Vec2 a = r.Points[tri[0]], b = r.Points[tri[1]], c = r.Points[tri[2]];
+    quality->SetValue(t, arm::radiusRatio(a, b, c));
+    minAngle->SetValue(t, arm::minAngleDeg(a, b, c));
+    remeshed->SetValue(t, r.KeptFrom[t] >= 0 ? 0 : 1);
+    vtkIdType from = r.KeptFrom[t];
+    if (from < 0)
+    {
+      double x[3] = { (a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0, old.Z };
+      double pcoords[3];
+      from = locator->FindCell(x, 0.0, cell, pcoords, weights);
+      if (from < 0)
+      {
+        if (!nearestBuilt)
+        {
+          nearest->SetDataSet(input);
+          nearest->BuildLocator();
+          nearestBuilt = true;
+        }
+        from = cellOfPoint[nearest->FindClosestPoint(x)];
+      }
+    }
+    outCD->CopyData(inCD, from, t);
+  }
+  outCD->RemoveArray("Remeshed");
+  outCD->RemoveArray("Quality");
+  outCD->RemoveArray("MinAngle");
+  outCD->AddArray(remeshed);
+  outCD->AddArray(quality);
+  outCD->AddArray(minAngle);
+  return 1;
+}
+
+void vtkAdaptiveRemesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mode: " << (this->Mode == PATCHES ? "Patches" : "WholeDomain") << "\n";
+  os << indent << "PatchFactor: " << this->PatchFactor << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
+}

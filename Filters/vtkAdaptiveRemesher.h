@@ -1,0 +1,99 @@
+/**
+ * @class   vtkAdaptiveRemesher
+ * @brief   One adaptive step: from a mesh with its solution to a new mesh with the solution carried over.
+ *
+ * Joins the adaptive loop in one filter: the sizes that reach the error asked
+ * (as vtkMeshSizeFromSolution, whose properties it has), a new mesh, and the
+ * solution interpolated onto it.
+ *
+ * - Mode WholeDomain (default): the domain is meshed anew. Its boundary is
+ *   the old mesh's boundary edges; vertices where it turns by more than
+ *   FeatureAngle, or where the point array "BoundaryMarker" changes, stay;
+ *   the stretches between them are split again by the new sizes along the
+ *   old edges.
+ * - Mode Patches: only the cells whose new size differs from their edge
+ *   lengths by more than PatchFactor (either way), and one ring of cells
+ *   around them, are remeshed (as vtkPatchRemesher); every other cell stays
+ *   as it is, points and connectivity.
+ *
+ * With TargetNumberOfPoints (or TargetNumberOfCells) the count is met within
+ * 5% on the mesh made where four meshes suffice (each corrects the error
+ * level by the count's ratio).
+ *
+ * Output: a vtkUnstructuredGrid of triangles carrying every point array of
+ * the input, interpolated at the new points (linearly along an old boundary
+ * edge for boundary points, in the old cell found by a segment tree inside),
+ * the new "MeshSize", "BoundaryMarker" (kept from the old boundary edge each
+ * point lies on; -1 inside), the input's cell data (a kept cell its own, a
+ * new cell that of the old cell its centroid lies in), and cell arrays
+ * "Remeshed" (1 for new cells), "Quality" (2r/R) and "MinAngle" (degrees).
+ * Bad input gets an error and an empty output.
+ */
+#ifndef vtkAdaptiveRemesher_h
+#define vtkAdaptiveRemesher_h
+
+#include "AdaptiveRemeshingFiltersModule.h"
+#include "vtkMeshSizeFromSolution.h"
+
+class vtkUnstructuredGrid;
+
+class ADAPTIVEREMESHINGFILTERS_EXPORT vtkAdaptiveRemesher : public vtkMeshSizeFromSolution
+{
+public:
+  static vtkAdaptiveRemesher* New();
+  vtkTypeMacro(vtkAdaptiveRemesher, vtkMeshSizeFromSolution);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The new mesh (hides vtkPointSetAlgorithm's vtkPointSet version).
+  vtkUnstructuredGrid* GetOutput();
+
+  enum RemeshMode
+  {
+    WHOLE_DOMAIN = 0,
+    PATCHES = 1
+  };
+
+  ///@{
+  /// WHOLE_DOMAIN (default) or PATCHES.
+  vtkSetClampMacro(Mode, int, WHOLE_DOMAIN, PATCHES);
+  vtkGetMacro(Mode, int);
+  ///@}
+
+  ///@{
+  /// In Patches mode, a cell is remeshed when its new size and its edge
+  /// lengths differ by more than this factor (default 1.5).
+  vtkSetClampMacro(PatchFactor, double, 1.01, VTK_DOUBLE_MAX);
+  vtkGetMacro(PatchFactor, double);
+  ///@}
+
+  ///@{
+  /// Boundary vertices turning by more than this many degrees stay (default 30).
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /// As vtkAdvancingFrontMesher's (default 2).
+  vtkSetClampMacro(OptimizationPasses, int, 0, 100);
+  vtkGetMacro(OptimizationPasses, int);
+  ///@}
+
+protected:
+  vtkAdaptiveRemesher();
+  ~vtkAdaptiveRemesher() override = default;
+
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Mode = WHOLE_DOMAIN;
+  double PatchFactor = 1.5;
+  double FeatureAngle = 30.0;
+  int OptimizationPasses = 2;
+
+private:
+  vtkAdaptiveRemesher(const vtkAdaptiveRemesher&) = delete;
+  void operator=(const vtkAdaptiveRemesher&) = delete;
+};
+
+#endif

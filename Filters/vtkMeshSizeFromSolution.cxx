@@ -1,0 +1,135 @@
+#include "vtkMeshSizeFromSolution.h"
+
+#include "Adaptation/SizeFromSolution.h"
+#include "PlanarTriangles.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkMeshSizeFromSolution);
+
+vtkMeshSizeFromSolution::vtkMeshSizeFromSolution()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+void vtkMeshSizeFromSolution::FillSizeOptions(arm::SizeFromSolutionOptions& o) const
+{
+  o.TargetError = this->TargetError;
+  o.RelativeError = this->RelativeError;
+  o.TargetPoints = static_cast<double>(this->TargetNumberOfPoints);
+  o.TargetCells = static_cast<double>(this->TargetNumberOfCells);
+  o.MinimumSize = this->MinimumSize;
+  o.MaximumSize = this->MaximumSize;
+  o.MaximumRefinement = this->MaximumRefinement;
+  o.MaximumCoarsening = this->MaximumCoarsening;
+  o.Gradation = this->Gradation;
+}
+
+std::vector<std::vector<double>> vtkMeshSizeFromSolution::ReadSolution(
+  vtkPointSet* input, std::string& error)
+{
+  int association = -1;
+  vtkDataArray* u = this->GetInputArrayToProcess(0, input, association);
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+    ? info->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!u || association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    error = std::string("The input has no point array ") +
+      (name ? std::string("named \"") + name + "\"" : std::string("chosen")) +
+      " for the solution (SolutionArray).";
+    return {};
+  }
+  std::vector<std::vector<double>> fields(u->GetNumberOfComponents());
+  for (int c = 0; c < u->GetNumberOfComponents(); ++c)
+  {
+    fields[c].resize(u->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < u->GetNumberOfTuples(); ++i)
+    {
+      fields[c][i] = u->GetComponent(i, c);
+    }
+  }
+  return fields;
+}
+
+int vtkMeshSizeFromSolution::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
+  output->Initialize();
+  arm_vtk::PlanarTriangles mesh;
+  const std::string bad = arm_vtk::readPlanarTriangles(input, mesh);
+  if (!bad.empty())
+  {
+    vtkErrorMacro("" << bad);
+    return 1;
+  }
+  std::string error;
+  const auto fields = this->ReadSolution(input, error);
+  if (fields.empty())
+  {
+    vtkErrorMacro("" << error);
+    return 1;
+  }
+  arm::SizeFromSolutionOptions options;
+  this->FillSizeOptions(options);
+  const arm::SizeFromSolutionResult r =
+    arm::sizeFromSolution(mesh.Points, mesh.Triangles, fields, options);
+  if (!r.Ok)
+  {
+    vtkErrorMacro("Mesh Size From Solution failed: " << r.Error);
+    return 1;
+  }
+  output->ShallowCopy(input);
+  vtkNew<vtkDoubleArray> sizes;
+  sizes->SetName("MeshSize");
+  sizes->SetNumberOfTuples(static_cast<vtkIdType>(r.Sizes.size()));
+  vtkNew<vtkDoubleArray> metric;
+  metric->SetName("Metric");
+  metric->SetNumberOfComponents(3);
+  metric->SetNumberOfTuples(static_cast<vtkIdType>(r.Sizes.size()));
+  for (std::size_t i = 0; i < r.Sizes.size(); ++i)
+  {
+    sizes->SetValue(static_cast<vtkIdType>(i), r.Sizes[i]);
+    metric->SetTypedTuple(static_cast<vtkIdType>(i), r.Metric[i].data());
+  }
+  vtkNew<vtkDoubleArray> estimate;
+  estimate->SetName("ErrorEstimate");
+  estimate->SetNumberOfTuples(static_cast<vtkIdType>(r.CellError.size()));
+  for (std::size_t t = 0; t < r.CellError.size(); ++t)
+  {
+    estimate->SetValue(static_cast<vtkIdType>(t), r.CellError[t]);
+  }
+  output->GetPointData()->AddArray(sizes);
+  output->GetPointData()->AddArray(metric);
+  output->GetCellData()->AddArray(estimate);
+  return 1;
+}
+
+void vtkMeshSizeFromSolution::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TargetError: " << this->TargetError << "\n";
+  os << indent << "RelativeError: " << this->RelativeError << "\n";
+  os << indent << "TargetNumberOfPoints: " << this->TargetNumberOfPoints << "\n";
+  os << indent << "TargetNumberOfCells: " << this->TargetNumberOfCells << "\n";
+  os << indent << "MinimumSize: " << this->MinimumSize << "\n";
+  os << indent << "MaximumSize: " << this->MaximumSize << "\n";
+  os << indent << "MaximumRefinement: " << this->MaximumRefinement << "\n";
+  os << indent << "MaximumCoarsening: " << this->MaximumCoarsening << "\n";
+  os << indent << "Gradation: " << this->Gradation << "\n";
+}

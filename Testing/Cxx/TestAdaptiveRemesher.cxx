@@ -1,0 +1,343 @@
+// The adaptive loop's VTK filters: Mesh Size From Solution and Adaptive Remesh.
+#include "ErrorCatcher.h"
+#include "MeshChecker.h"
+#include "vtkAdaptiveRemesher.h"
+#include "vtkAdvancingFrontMesher.h"
+#include "vtkMeshSizeFromSolution.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace
+{
+// A closed polygon as a vtkPolyData polyline.
+vtkSmartPointer<vtkPolyData> polygon(const std::vector<std::array<double, 2>>& corners)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(corners.size() + 1));
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    lines->InsertCellPoint(pts->InsertNextPoint(corners[i][0], corners[i][1], 0.0));
+  }
+  lines->InsertCellPoint(0);
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  return pd;
+}
+
+// A uniform mesh of the polygon with point array "u" = f(x, y) and cell
+// array "Material" = 1 left of x = 0.5, 2 right of it.
+vtkSmartPointer<vtkUnstructuredGrid> meshWith(const std::vector<std::array<double, 2>>& corners,
+  double h, const std::function<double(double, double)>& f)
+{
+  vtkNew<vtkAdvancingFrontMesher> mesher;
+  mesher->SetInputData(polygon(corners));
+  mesher->SetTargetSize(h);
+  mesher->Update();
+  auto mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  mesh->DeepCopy(mesher->GetOutput());
+  vtkNew<vtkDoubleArray> u;
+  u->SetName("u");
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    u->InsertNextValue(f(p[0], p[1]));
+  }
+  mesh->GetPointData()->AddArray(u);
+  vtkNew<vtkIntArray> material;
+  material->SetName("Material");
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    mesh->GetCellBounds(c, b);
+    material->InsertNextValue(0.5 * (b[0] + b[1]) < 0.5 ? 1 : 2);
+  }
+  mesh->GetCellData()->AddArray(material);
+  return mesh;
+}
+
+const std::vector<std::array<double, 2>> Square = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+const std::vector<std::array<double, 2>> LShape = { { -1, -1 }, { 0, -1 }, { 0, 0 }, { 1, 0 },
+  { 1, 1 }, { -1, 1 } };
+
+double singular(double x, double y)
+{
+  double theta = std::atan2(y, x);
+  if (theta < 0.0)
+  {
+    theta += 2.0 * M_PI;
+  }
+  return std::pow(std::hypot(x, y), 2.0 / 3.0) * std::sin(2.0 * theta / 3.0);
+}
+
+double areaOf(vtkUnstructuredGrid* mesh)
+{
+  double a = 0.0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCells()->GetCellAtId(c, n, ids);
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(ids[k], p[k]);
+    }
+    a += 0.5 * ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]));
+  }
+  return a;
+}
+} // namespace
+
+// u = x^2 with an absolute error 1e-4 asks h = 1.5 sqrt(1e-4) = 0.015.
+TEST(MeshSizeFromSolution, SizesMetricAndEstimateOnTheInput)
+{
+  auto mesh = meshWith(Square, 0.05, [](double x, double) { return x * x; });
+  vtkNew<vtkMeshSizeFromSolution> sizes;
+  sizes->SetInputData(mesh);
+  sizes->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  sizes->SetTargetError(1e-4);
+  sizes->SetRelativeError(false);
+  sizes->Update();
+  vtkPointSet* out = vtkPointSet::SafeDownCast(sizes->GetOutput());
+  ASSERT_EQ(out->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  vtkDataArray* h = out->GetPointData()->GetArray("MeshSize");
+  ASSERT_NE(h, nullptr);
+  for (vtkIdType i = 0; i < h->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_NEAR(h->GetTuple1(i), 0.015, 1e-9) << "point " << i;
+  }
+  ASSERT_NE(out->GetPointData()->GetArray("Metric"), nullptr);
+  EXPECT_EQ(out->GetPointData()->GetArray("Metric")->GetNumberOfComponents(), 3);
+  vtkDataArray* e = out->GetCellData()->GetArray("ErrorEstimate");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->GetNumberOfTuples(), mesh->GetNumberOfCells());
+  // The input's own arrays pass through.
+  EXPECT_NE(out->GetCellData()->GetArray("Material"), nullptr);
+}
+
+TEST(MeshSizeFromSolution, BadInputGivesAnErrorAndAnEmptyOutput)
+{
+  auto mesh = meshWith(Square, 0.2, [](double x, double y) { return x * y; });
+  auto run = [](vtkDataObject* input, const char* array, const std::string& words,
+               const std::function<void(vtkMeshSizeFromSolution*)>& set = {}) {
+    vtkNew<vtkMeshSizeFromSolution> f;
+    vtkNew<ErrorCatcher> errors;
+    errors->watch(f);
+    f->SetInputData(input);
+    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array);
+    if (set)
+    {
+      set(f);
+    }
+    f->Update();
+    EXPECT_TRUE(errors->saw(words)) << "expected \"" << words << "\", got: " << errors->Messages;
+    EXPECT_EQ(vtkPointSet::SafeDownCast(f->GetOutput())->GetNumberOfPoints(), 0);
+  };
+  run(mesh, "nope", "no point array named \"nope\"");
+  auto nan = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  nan->DeepCopy(mesh);
+  nan->GetPointData()->GetArray("u")->SetTuple1(2, std::nan(""));
+  run(nan, "u", "is nan at point 2");
+  auto lifted = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  lifted->DeepCopy(mesh);
+  lifted->GetPoints()->SetPoint(3, 0.5, 0.5, 0.25);
+  run(lifted, "u", "off the plane");
+  auto quads = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> qp;
+  for (auto c : Square)
+  {
+    qp->InsertNextPoint(c[0], c[1], 0.0);
+  }
+  quads->SetPoints(qp);
+  const vtkIdType quad[4] = { 0, 1, 2, 3 };
+  quads->InsertNextCell(VTK_QUAD, 4, quad);
+  vtkNew<vtkDoubleArray> qu;
+  qu->SetName("u");
+  qu->SetNumberOfTuples(4);
+  qu->Fill(1.0);
+  quads->GetPointData()->AddArray(qu);
+  run(quads, "u", "not a triangle");
+  run(mesh, "u", "cannot be met", [](vtkMeshSizeFromSolution* f) {
+    f->SetTargetNumberOfPoints(100000000);
+  });
+}
+
+// One Apply: a linear solution is carried exactly, the count is met, cell
+// data and markers follow, and the result is a valid mesh of the same domain.
+TEST(AdaptiveRemesher, WholeDomainCarriesTheSolution)
+{
+  auto mesh = meshWith(LShape, 0.1, singular);
+  vtkNew<vtkDoubleArray> linear;
+  linear->SetName("linear");
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    linear->InsertNextValue(2.0 * p[0] - 3.0 * p[1] + 1.0);
+  }
+  mesh->GetPointData()->AddArray(linear);
+  vtkNew<vtkAdaptiveRemesher> remesh;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(remesh);
+  remesh->SetInputData(mesh);
+  remesh->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  remesh->SetTargetNumberOfPoints(1600);
+  remesh->SetMaximumRefinement(100.0);
+  remesh->Update();
+  ASSERT_EQ(errors->Messages, "");
+  vtkUnstructuredGrid* out = remesh->GetOutput();
+  EXPECT_NEAR(double(out->GetNumberOfPoints()), 1600.0, 160.0);
+  EXPECT_NEAR(areaOf(out), 3.0, 1e-12);
+  vtkDataArray* carried = out->GetPointData()->GetArray("linear");
+  vtkDataArray* u = out->GetPointData()->GetArray("u");
+  ASSERT_NE(carried, nullptr);
+  ASSERT_NE(u, nullptr);
+  double worstU = 0.0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    ASSERT_NEAR(carried->GetTuple1(i), 2.0 * p[0] - 3.0 * p[1] + 1.0, 1e-12) << "point " << i;
+    worstU = std::max(worstU, std::fabs(u->GetTuple1(i) - singular(p[0], p[1])));
+  }
+  EXPECT_LT(worstU, 0.05); // the old mesh's interpolation error of u
+  ASSERT_NE(out->GetPointData()->GetArray("MeshSize"), nullptr);
+  ASSERT_NE(out->GetPointData()->GetArray("BoundaryMarker"), nullptr);
+  vtkDataArray* material = out->GetCellData()->GetArray("Material");
+  ASSERT_NE(material, nullptr);
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    out->GetCellBounds(c, b);
+    const double cx = 0.5 * (b[0] + b[1]);
+    if (std::fabs(cx - 0.5) > 0.15)
+    {
+      ASSERT_EQ(material->GetTuple1(c), cx < 0.5 ? 1.0 : 2.0) << "cell " << c;
+    }
+  }
+  // The checker: valid, conforming to the L-shape's boundary.
+  armtest::CheckInput check;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    check.Points.push_back({ p[0], p[1] });
+  }
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    out->GetCells()->GetCellAtId(c, n, ids);
+    check.Triangles.push_back({ ids[0], ids[1], ids[2] });
+  }
+  for (std::size_t k = 0; k < LShape.size(); ++k)
+  {
+    const auto a = LShape[k], b = LShape[(k + 1) % LShape.size()];
+    check.BoundaryEdges.push_back({ arm::Vec2{ a[0], a[1] }, arm::Vec2{ b[0], b[1] } });
+    check.InputVertices.push_back({ a[0], a[1] });
+  }
+  check.DomainArea = 3.0;
+  EXPECT_EQ(armtest::checkMesh(check), "");
+}
+
+TEST(AdaptiveRemesher, PatchesKeepUnchangedCells)
+{
+  auto mesh = meshWith(Square, 0.05, [](double x, double) { return std::tanh((x - 0.5) / 0.05); });
+  vtkNew<vtkAdaptiveRemesher> remesh;
+  remesh->SetInputData(mesh);
+  remesh->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  remesh->SetMode(vtkAdaptiveRemesher::PATCHES);
+  remesh->SetTargetError(1e-3);
+  remesh->SetRelativeError(false);
+  remesh->SetMaximumSize(0.05);
+  remesh->Update();
+  vtkUnstructuredGrid* out = remesh->GetOutput();
+  ASSERT_GT(out->GetNumberOfCells(), 0);
+  EXPECT_NEAR(areaOf(out), 1.0, 1e-12);
+  vtkDataArray* remeshed = out->GetCellData()->GetArray("Remeshed");
+  ASSERT_NE(remeshed, nullptr);
+  // Every old cell away from the front is in the output, the same corners.
+  std::map<std::array<double, 6>, int> outCells;
+  vtkIdType kept = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    out->GetCells()->GetCellAtId(c, n, ids);
+    std::array<double, 6> key{};
+    for (int k = 0; k < 3; ++k)
+    {
+      double p[3];
+      out->GetPoint(ids[k], p);
+      key[2 * k] = p[0];
+      key[2 * k + 1] = p[1];
+    }
+    outCells[key] = 1;
+    kept += remeshed->GetTuple1(c) == 0.0;
+  }
+  EXPECT_GT(kept, 0);
+  vtkIdType far = 0, found = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCells()->GetCellAtId(c, n, ids);
+    std::array<double, 6> key{};
+    double cx = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      double p[3];
+      mesh->GetPoint(ids[k], p);
+      key[2 * k] = p[0];
+      key[2 * k + 1] = p[1];
+      cx += p[0] / 3.0;
+    }
+    if (std::fabs(cx - 0.5) > 0.35)
+    {
+      ++far;
+      found += outCells.count(key);
+    }
+  }
+  EXPECT_GT(far, 100);
+  EXPECT_EQ(found, far);
+}
+
+TEST(AdaptiveRemesher, BadInputGivesAnErrorAndAnEmptyOutput)
+{
+  auto mesh = meshWith(Square, 0.2, [](double x, double y) { return x * y; });
+  vtkNew<vtkAdaptiveRemesher> remesh;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(remesh);
+  remesh->SetInputData(mesh);
+  remesh->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "missing");
+  remesh->Update();
+  EXPECT_TRUE(errors->saw("no point array named \"missing\"")) << errors->Messages;
+  EXPECT_EQ(remesh->GetOutput()->GetNumberOfPoints(), 0);
+  errors->clear();
+  remesh->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  remesh->SetMinimumSize(0.5);
+  remesh->SetMaximumSize(0.1);
+  remesh->Update();
+  EXPECT_TRUE(errors->saw("minimum size")) << errors->Messages;
+  EXPECT_EQ(remesh->GetOutput()->GetNumberOfCells(), 0);
+}
