@@ -17,9 +17,8 @@ vertices; uniform meshes need about 56,000 for that), and each target's last
 mesh within 10% of its point count.
 
 usage: pvpython --force-offscreen-rendering lshape_convergence.py <plugin>
-           <plot.png> [--csv numbers.csv] [--quick]
---quick: the uniform meshes up to 6,000 nodes and the targets 400 and 1,600
-(the exponent is then fitted over those two).
+           <plot.png> [--csv numbers.csv]
+(about 40 seconds on two cores)
 """
 import argparse
 import math
@@ -37,9 +36,12 @@ from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE, vtkCellArray, vtkPolyDat
 
 ALPHA = 2.0 / 3.0
 CORNERS = [(-1.0, -1.0), (0.0, -1.0), (0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (-1.0, 1.0)]
-TARGETS = [400, 1600, 6400, 25600]
+# Each target's sequence starts from a uniform mesh of about a quarter of its
+# nodes: one step refines the sizes by at most MaximumRefinement (4), so a
+# far coarser start could not reach the count at the first steps.
+TARGETS = {400: 0.2, 1600: 0.1, 6400: 0.05, 25600: 0.025}
 ADAPTIVE_STEPS = 6
-COARSE_SIZE = 0.2  # the uniform mesh each adaptive sequence starts from
+COARSE_SIZE = 0.2
 
 # Bars the adaptive loop must pass.
 MAX_EXPONENT = -0.47
@@ -265,7 +267,7 @@ def check_error_routine(boundary, sizes):
 
 def adaptive_sequence(boundary, target):
     """ADAPTIVE_STEPS remeshes from a coarse uniform mesh, solving on each."""
-    grid = uniform_mesh(boundary, COARSE_SIZE)
+    grid = uniform_mesh(boundary, TARGETS[target])
     _, _, uh, error = solve_and_measure(grid)
     history = [(grid.GetNumberOfPoints(), error)]
     for _ in range(ADAPTIVE_STEPS):
@@ -290,14 +292,17 @@ def write_plot(path, uniform, adaptive, uniform_slope, adaptive_slope):
     fig, ax = plt.subplots(figsize=(6.0, 4.5), dpi=100)
     n, e = zip(*uniform)
     ax.loglog(n, e, "o-", color="tab:blue", label="uniform, slope %.2f" % uniform_slope)
-    for target, history in adaptive.items():
+    for k, history in enumerate(adaptive.values()):
         hn, he = zip(*history)
-        ax.loglog(hn, he, ".:", color="tab:gray", linewidth=0.8, markersize=4)
+        ax.loglog(hn, he, ".:", color="tab:gray", linewidth=0.8, markersize=4,
+                  label="adaptive steps from a uniform mesh" if k == 0 else None)
     last = [history[-1] for history in adaptive.values()]
     ln, le = zip(*last)
     ax.loglog(ln, le, "s-", color="tab:red",
               label="adaptive (last of %d steps), slope %.2f" % (ADAPTIVE_STEPS, adaptive_slope))
     ax.loglog([1602], [0.0198], "^", color="tab:green", label="FreeFEM adaptmesh (1,602, 0.0198)")
+    ax.loglog([56000], [0.0186], "v", color="tab:green", markerfacecolor="none",
+              label="FreeFEM uniform (56,000, 0.0186)")
     ax.set_xlabel("nodes N")
     ax.set_ylabel("|u - u_h|_1")
     ax.set_title("L-shape, u = r^(2/3) sin(2t/3), linear elements")
@@ -323,7 +328,6 @@ def main():
     parser.add_argument("plugin")
     parser.add_argument("plot")
     parser.add_argument("--csv")
-    parser.add_argument("--quick", action="store_true")
     args = parser.parse_args()
     LoadPlugin(args.plugin, remote=False, ns=globals())
 
@@ -334,7 +338,7 @@ def main():
     if not 0.9 < slope < 1.1:
         failures.append("the error routine's slope on x^2+y^2 is %.3f, not 1" % slope)
 
-    sizes = [0.2 / 2 ** k for k in range(4 if args.quick else 5)]
+    sizes = [0.2 / 2 ** k for k in range(5)]
     uniform = []
     print("uniform meshes\n  %8s %8s %10s" % ("size", "nodes", "|e|_1"))
     for size in sizes:
@@ -347,7 +351,7 @@ def main():
     if not -0.40 < uniform_slope < -0.28:
         failures.append("the uniform exponent is %.3f, not about -1/3" % uniform_slope)
 
-    targets = TARGETS[:2] if args.quick else TARGETS
+    targets = list(TARGETS)
     adaptive = {}
     for target in targets:
         history = adaptive_sequence(boundary, target)
