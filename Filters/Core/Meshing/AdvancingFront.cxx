@@ -574,8 +574,13 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle, bool a
 
   // Max-min-angle triangulation of the polygon by dynamic programming over
   // sub-chains i..j; a triangle is usable when counter-clockwise and empty.
+  // The last resort also takes triangles flat to rounding: they fill the whole
+  // loop, so no cavity is left behind them, and a loop that is flat itself has
+  // no other filling (a channel 1.2e-6 wide at size 0.005 left the triangle of
+  // its mouth's two corners and the next node on the wall they lie on, twice
+  // its area 3e-15 of its longest side squared).
   auto usable = [&](int i, int k, int j) {
-    if (orient(p[i], p[k], p[j]) <= 0 || flat(p[i], p[k], p[j]))
+    if (orient(p[i], p[k], p[j]) <= 0 || (!anySize && flat(p[i], p[k], p[j])))
     {
       return false;
     }

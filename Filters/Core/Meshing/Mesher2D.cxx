@@ -1346,7 +1346,18 @@ MeshResult generateMeshInFrame(const BoundaryInput& in, const MesherOptions& opt
     field, domainArea, frontOptions, holeFaces, corners);
   if (!front.Ok)
   {
-    return fail(front.Error);
+    // The front's failure next to a gap left to it names the gap and the
+    // size that would have the gap resolved instead.
+    std::ostringstream msg;
+    msg << front.Error;
+    if (unresolvedGap < HUGE_VAL)
+    {
+      msg << "; two boundaries " << userLength(unresolvedGap) << " apart near "
+          << where(unresolvedAt) << " are closer than " << MinGapFraction
+          << " times the size asked there: sizes of at most "
+          << userLength(unresolvedGap / MinGapFraction) << " there resolve that gap";
+    }
+    return fail(msg.str());
   }
   result.Points = std::move(front.Points);
   result.Sizes = std::move(front.Sizes);
