@@ -1,4 +1,4 @@
-// Gaps far narrower than the size asked: two unit squares joined by a
+// Gaps far narrower than the size asked, and the angle bar. Two unit squares joined by a
 // channel, alone or next to a thin spike, at several turns. The mesh is valid
 // and the warning names the gap; a gap never stops the front with a generic
 // failure.
@@ -118,4 +118,41 @@ TEST(MesherGaps, ChannelAFiftiethOfTheSizeIsResolved)
   EXPECT_EQ(r.Validity, "");
   EXPECT_EQ(m.Warning, "");
   EXPECT_LE(r.AngleShortfall, 0.0);
+}
+
+// Where the mesher misses the angle bar (30 degrees; half the corner's angle
+// at an input corner sharper than 60) it says so, naming the worst triangle's
+// place and the sharp corner nearest to it: a 5-degree wedge meshed by the
+// front alone has triangles of about 23 degrees next to its corner.
+TEST(MesherGaps, AMissedAngleBarIsNamedInAWarning)
+{
+  const double half = 2.5 * M_PI / 180.0;
+  armtest::Shape wedge;
+  wedge.Loops = { { { 0, 0 }, { std::cos(half), -std::sin(half) }, { 1.2, 0 },
+    { std::cos(half), std::sin(half) } } };
+  arm::MesherOptions o;
+  o.TargetSize = 0.05;
+  o.OptimizePasses = 0;
+  arm::MeshResult m;
+  const armtest::Report r = armtest::meshAndCheck(wedge, o, &m);
+  ASSERT_EQ(r.Validity, "");
+  ASSERT_GT(r.AngleShortfall, 0.0) << "the wedge meets the bar: pick a shape that does not";
+  EXPECT_NE(m.Warning.find("a smallest angle below the bar of 30 degrees"), std::string::npos)
+    << m.Warning;
+  EXPECT_NE(m.Warning.find("from the input corner of 5 degrees at (0, 0)"), std::string::npos)
+    << m.Warning;
+}
+
+// A mesh that meets the bar carries no such warning.
+TEST(MesherGaps, AMetAngleBarGivesNoWarning)
+{
+  armtest::Shape square;
+  square.Loops = { armtest::rectLoop(0, 0, 1, 1, false) };
+  arm::MesherOptions o;
+  o.TargetSize = 0.1;
+  arm::MeshResult m;
+  const armtest::Report r = armtest::meshAndCheck(square, o, &m);
+  ASSERT_EQ(r.Validity, "");
+  EXPECT_LE(r.AngleShortfall, 0.0);
+  EXPECT_EQ(m.Warning, "");
 }

@@ -1,6 +1,7 @@
 // A bounded sample of the fuzz driver's cases (Testing/Fuzz/run_fuzz.sh runs
 // any count from any seed): every random valid domain must give a valid mesh,
-// checked exactly, and every bad input an error and no triangles.
+// checked exactly, that meets the angle bar or carries a warning, and every
+// bad input an error and no triangles.
 #include "FuzzCases.h"
 
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ long caseCount(long fallback)
 }
 } // namespace
 
-TEST(FuzzSample, RandomValidDomainsGiveValidMeshes)
+TEST(FuzzSample, RandomValidDomainsGiveValidMeshesThatMeetTheAngleBarOrWarn)
 {
   int failures = 0;
   long missed = 0;
@@ -38,6 +39,11 @@ TEST(FuzzSample, RandomValidDomainsGiveValidMeshes)
     {
       ++failures;
       ADD_FAILURE() << "valid seed " << seed << " (" << c.Kind << "): " << r.Failure;
+    }
+    if (!r.UnwarnedMiss.empty())
+    {
+      ++failures;
+      ADD_FAILURE() << "valid seed " << seed << " (" << c.Kind << "): " << r.UnwarnedMiss;
     }
   }
   RecordProperty("MissedAngleBar", static_cast<int>(missed));
