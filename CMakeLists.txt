@@ -27,22 +27,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 # The algorithms on plain arrays, without VTK: tests and benchmarks use this
 # library directly; the VTK module compiles the same sources into itself.
-set(ADAPTIVE_REMESHING_CORE_SOURCES
-  Filters/Core/Meshing/AdvancingFront.cxx
-  Filters/Core/Meshing/BoundaryGraph.cxx
-  Filters/Core/Meshing/FrontTree.cxx
-  Filters/Core/Meshing/Frame.cxx
-  Filters/Core/Meshing/Geometry.cxx
-  Filters/Core/Meshing/Mesher2D.cxx
-  Filters/Core/Meshing/MeshOptimizer.cxx
-  Filters/Core/Meshing/SizeField.cxx
-  Filters/Core/Location/SegmentTree.cxx
-  Filters/Core/Location/SimplexLocator.cxx
-  Filters/Core/Adaptation/AdaptiveRemesh.cxx
-  Filters/Core/Adaptation/HessianRecovery.cxx
-  Filters/Core/Adaptation/MeshBoundary.cxx
-  Filters/Core/Adaptation/PatchRemesher.cxx
-  Filters/Core/Adaptation/SizeFromSolution.cxx)
+# Every .cxx of a Core folder is part of it (a new file needs no edit here).
+file(GLOB ADAPTIVE_REMESHING_CORE_SOURCES CONFIGURE_DEPENDS
+  RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/*/*.cxx")
 add_library(AdaptiveRemeshingCore STATIC ${ADAPTIVE_REMESHING_CORE_SOURCES})
 target_include_directories(AdaptiveRemeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core")
 

@@ -17,12 +17,12 @@ void predictCounts(const std::vector<Vec2>& points,
   {
     const double area =
       0.5 * std::fabs(cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]));
-    double inv = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      inv += 1.0 / (sizes[t[k]] * sizes[t[k]]);
-    }
-    density += area * inv / 3.0;
+    // The mean of 1 / h^2 for h linear over the triangle, from its edges:
+    // along an edge it is 1 / (h_a h_b) exactly (the mean of the nodal
+    // 1 / h^2 overestimates it twice where h changes fourfold).
+    const double h0 = sizes[t[0]], h1 = sizes[t[1]], h2 = sizes[t[2]];
+    const double inv = (1.0 / (h0 * h1) + 1.0 / (h1 * h2) + 1.0 / (h2 * h0)) / 3.0;
+    density += area * inv;
   }
   pointCount = 2.0 / std::sqrt(3.0) * density;
   cellCount = 4.0 / std::sqrt(3.0) * density;

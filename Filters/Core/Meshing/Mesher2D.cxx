@@ -1,4 +1,5 @@
 #include "Meshing/Mesher2D.h"
+#include "Meshing/BackgroundSizes.h"
 #include "Meshing/Frame.h"
 
 #include "Meshing/MeshOptimizer.h"
@@ -962,6 +963,39 @@ std::string angleBarWarning(const std::vector<double>& corner, const MeshResult&
   return msg.str();
 }
 
+// What is wrong with the background mesh (empty when fine).
+std::string checkBackground(const BoundaryInput& in)
+{
+  const std::size_t n = in.BackgroundPoints.size();
+  if (in.BackgroundPointSizes.size() != n)
+  {
+    return "the background mesh needs one size per point";
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double h = in.BackgroundPointSizes[i];
+    if (!(h > 0.0) || !std::isfinite(h) || !std::isfinite(in.BackgroundPoints[i].x) ||
+      !std::isfinite(in.BackgroundPoints[i].y))
+    {
+      std::ostringstream msg;
+      msg << "background point " << i << " " << where(in.BackgroundPoints[i]) << " has size " << userLength(h)
+          << "; it needs finite coordinates and a positive finite size";
+      return msg.str();
+    }
+  }
+  for (const auto& t : in.BackgroundTriangles)
+  {
+    for (std::int32_t v : t)
+    {
+      if (v < 0 || static_cast<std::size_t>(v) >= n)
+      {
+        return "a background triangle refers to a point that does not exist";
+      }
+    }
+  }
+  return {};
+}
+
 MeshResult fail(const std::string& message)
 {
   MeshResult r;
@@ -1247,6 +1281,18 @@ MeshResult generateMeshInFrame(
     return fail(msg.str());
   }
   SizeField boundaryField(sourcePoints, sourceSizes, options.Gradation, hMax);
+  std::shared_ptr<const BackgroundSizes> background;
+  if (!in.BackgroundTriangles.empty())
+  {
+    const std::string bad = checkBackground(in);
+    if (!bad.empty())
+    {
+      return fail(bad);
+    }
+    background = std::make_shared<const BackgroundSizes>(
+      in.BackgroundPoints, in.BackgroundTriangles, in.BackgroundPointSizes);
+    boundaryField.setBackground(background);
+  }
   // Narrow gaps cap the sizes (see addGapSources); not with kept vertices,
   // where no edge can follow a gap.
   double unresolvedGap = HUGE_VAL;
@@ -1266,6 +1312,7 @@ MeshResult generateMeshInFrame(
     if (sourcePoints.size() > asked)
     {
       boundaryField = SizeField(sourcePoints, sourceSizes, options.Gradation, hMax);
+      boundaryField.setBackground(background);
     }
   }
   if (!(boundaryField.minSize() > 1e-9 * extent))
@@ -1404,6 +1451,7 @@ MeshResult generateMeshInFrame(
   nodePoints.insert(nodePoints.end(), in.ControlPoints.begin(), in.ControlPoints.end());
   nodeSizes.insert(nodeSizes.end(), in.ControlSizes.begin(), in.ControlSizes.end());
   SizeField field(std::move(nodePoints), std::move(nodeSizes), options.Gradation, hMax);
+  field.setBackground(background);
 
   // An input edge that stays whole (kept boundary vertices, or a loop kept as
   // it is) although it is much longer than the sizes at its ends carries
@@ -1659,6 +1707,14 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
     h /= frame.Scale;
   }
   for (double& h : local.ControlSizes)
+  {
+    h /= frame.Scale;
+  }
+  for (Vec2& p : local.BackgroundPoints)
+  {
+    p = frame.toLocal(p);
+  }
+  for (double& h : local.BackgroundPointSizes)
   {
     h /= frame.Scale;
   }

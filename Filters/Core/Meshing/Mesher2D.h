@@ -32,6 +32,12 @@ struct BoundaryInput
   /// Interior size control points.
   std::vector<Vec2> ControlPoints;
   std::vector<double> ControlSizes;
+  /// Optional background mesh: sizes at its points, interpolated linearly in
+  /// its triangles; the field is the smaller of these and the cones of the
+  /// boundary and control points (see BackgroundSizes.h).
+  std::vector<Vec2> BackgroundPoints;
+  std::vector<std::array<std::int32_t, 3>> BackgroundTriangles;
+  std::vector<double> BackgroundPointSizes;
 };
 
 struct MesherOptions

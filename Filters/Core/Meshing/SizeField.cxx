@@ -145,12 +145,25 @@ double SizeField::floorAt(Vec2 x) const
   return this->Floor ? -this->Floor->coneMin(x, -1, nullptr) : 0.0;
 }
 
+void SizeField::setBackground(std::shared_ptr<const BackgroundSizes> background)
+{
+  this->Background = std::move(background);
+  if (this->Background)
+  {
+    this->HMin = std::min(this->HMin, this->Background->minSize());
+  }
+}
+
 double SizeField::operator()(Vec2 x) const
 {
   double h = this->HMax; // no source, or none below the cap: one size everywhere
   if (!this->Nodes.empty() && this->HMin < this->HMax)
   {
     h = this->coneMin(x, -1, nullptr);
+  }
+  if (this->Background)
+  {
+    h = std::min(h, (*this->Background)(x));
   }
   return this->Floor ? std::max(h, this->floorAt(x)) : h;
 }

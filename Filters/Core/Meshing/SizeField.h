@@ -13,6 +13,7 @@
 // terms change by at most g - 1 per unit of distance, so h' keeps the gradation.
 #pragma once
 
+#include "Meshing/BackgroundSizes.h"
 #include "Meshing/Geometry.h"
 
 #include <cstdint>
@@ -37,12 +38,16 @@ public:
 
   double operator()(Vec2 x) const;
 
+  /// Sizes from a background mesh: the field is then the smaller of its cones
+  /// and the background's sizes where x lies in the background.
+  void setBackground(std::shared_ptr<const BackgroundSizes> background);
+
   double maxSize() const { return std::max(this->HMax, this->FloorMax); }
   /// g - 1: the field changes by at most this much per unit of distance.
   double growth() const { return this->Growth; }
   double minSize() const { return this->HMin; }
   /// Whether the field is one size everywhere.
-  bool uniform() const { return this->HMin >= this->HMax && !this->Floor; }
+  bool uniform() const { return this->HMin >= this->HMax && !this->Floor && !this->Background; }
 
 private:
   std::vector<Vec2> Points;
@@ -80,6 +85,7 @@ private:
   // max_j (F_j - (g - 1) d_j) = -min_j (-F_j + (g - 1) d_j), so the same
   // pruned cone search answers it.
   std::unique_ptr<SizeField> Floor;
+  std::shared_ptr<const BackgroundSizes> Background;
   double FloorMax = 0.0;
 };
 
