@@ -21,6 +21,7 @@
 #include "vtkStaticPointLocator.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <chrono>
 #include <cmath>
 
 vtkStandardNewMacro(vtkAdaptiveRemesher);
@@ -100,6 +101,11 @@ int vtkAdaptiveRemesher::RequestData(
   {
     vtkWarningMacro("" << r.Warning);
   }
+  this->SizeFieldSeconds = r.SizeSeconds;
+  this->BoundarySeconds = r.BoundarySeconds;
+  this->MeshSeconds = r.MeshSeconds;
+  this->MeshesMade = r.MeshesMade;
+  const auto transferStart = std::chrono::steady_clock::now();
 
   const auto n = static_cast<vtkIdType>(r.Points.size());
   vtkNew<vtkPoints> points;
@@ -237,6 +243,8 @@ int vtkAdaptiveRemesher::RequestData(
   outCD->AddArray(remeshed);
   outCD->AddArray(quality);
   outCD->AddArray(minAngle);
+  this->TransferSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - transferStart).count();
   return 1;
 }
 

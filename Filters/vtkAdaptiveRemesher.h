@@ -78,6 +78,17 @@ public:
   vtkGetMacro(OptimizationPasses, int);
   ///@}
 
+  ///@{
+  /// Wall-clock seconds of the last run's stages: the sizes, the boundary (or
+  /// the patches' selection), the meshing (every mesh made for a count) and
+  /// the transfer of the point and cell data; and the meshes made.
+  vtkGetMacro(SizeFieldSeconds, double);
+  vtkGetMacro(BoundarySeconds, double);
+  vtkGetMacro(MeshSeconds, double);
+  vtkGetMacro(TransferSeconds, double);
+  vtkGetMacro(MeshesMade, int);
+  ///@}
+
 protected:
   vtkAdaptiveRemesher();
   ~vtkAdaptiveRemesher() override = default;
@@ -90,6 +101,11 @@ protected:
   double PatchFactor = 1.5;
   double FeatureAngle = 30.0;
   int OptimizationPasses = 2;
+  double SizeFieldSeconds = 0.0;
+  double BoundarySeconds = 0.0;
+  double MeshSeconds = 0.0;
+  double TransferSeconds = 0.0;
+  int MeshesMade = 0;
 
 private:
   vtkAdaptiveRemesher(const vtkAdaptiveRemesher&) = delete;

@@ -3,6 +3,7 @@
 #include "Adaptation/PatchRemesher.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -10,6 +11,11 @@ namespace arm
 {
 namespace
 {
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 AdaptiveRemeshResult fail(const std::string& message)
 {
   AdaptiveRemeshResult r;
@@ -17,13 +23,14 @@ AdaptiveRemeshResult fail(const std::string& message)
   return r;
 }
 
-// The whole domain: the old boundary split by the new sizes, the old points
-// inside as size control points.
+// The whole domain: the old boundary split by the new sizes, the old mesh
+// as the background of the size field.
 AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
   const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<std::int32_t>& markers,
   const std::vector<double>& sizes, const AdaptiveRemeshOptions& options,
   const std::function<bool(double)>& progress)
 {
+  const auto start = std::chrono::steady_clock::now();
   std::string error;
   const MeshBoundary boundary = meshBoundary(points, triangles, markers, options.FeatureAngle, error);
   if (!error.empty())
@@ -31,26 +38,17 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
     return fail(error);
   }
   const SplitBoundary split = splitBoundary(points, boundary, sizes, markers);
+  const double boundarySeconds = secondsSince(start);
+  const auto meshStart = std::chrono::steady_clock::now();
   BoundaryInput in;
   in.Points = split.Points;
   in.Sizes = split.Sizes;
   in.Loops = split.Loops;
-  std::vector<char> onBoundary(points.size(), 0);
-  for (const auto& loop : boundary.Loops)
-  {
-    for (std::int32_t v : loop)
-    {
-      onBoundary[v] = 1;
-    }
-  }
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    if (!onBoundary[i])
-    {
-      in.ControlPoints.push_back(points[i]);
-      in.ControlSizes.push_back(sizes[i]);
-    }
-  }
+  // The old mesh with the new sizes is the background: the new mesh follows
+  // them between the old points too.
+  in.BackgroundPoints = points;
+  in.BackgroundTriangles = triangles;
+  in.BackgroundPointSizes = sizes;
   MesherOptions mo;
   mo.KeepBoundaryVertices = true; // the split above is the boundary's new spacing
   mo.Gradation = options.Size.Gradation;
@@ -63,6 +61,8 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
     return fail("meshing the new domain failed: " + mesh.Error);
   }
   AdaptiveRemeshResult r;
+  r.BoundarySeconds = boundarySeconds;
+  r.MeshSeconds = secondsSince(meshStart);
   r.Warning = mesh.Warning;
   r.Points = mesh.Points;
   r.Sizes = mesh.Sizes;
@@ -87,12 +87,70 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
   return r;
 }
 
+// Adds every cell around each vertex where the selection's boundary passes
+// more than once (two patches, or a patch and a kept island, touching at one
+// vertex), until there is none: the patch mesher needs simple loops. The
+// selection only grows, so this ends within the number of cells.
+void closePinches(const std::vector<std::array<std::int32_t, 3>>& triangles,
+  const std::vector<std::vector<std::int32_t>>& cellsAt, std::vector<char>& selected)
+{
+  for (std::size_t round = 0; round <= triangles.size(); ++round)
+  {
+    // Boundary edges of the selection: a selected cell's edge whose other
+    // cell is not selected (or absent); counted at both ends.
+    std::vector<int> passes(cellsAt.size(), 0);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      if (!selected[t])
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::int32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        bool shared = false;
+        for (std::int32_t u : cellsAt[a])
+        {
+          if (u != static_cast<std::int32_t>(t) && selected[u] &&
+            std::find(triangles[u].begin(), triangles[u].end(), b) != triangles[u].end())
+          {
+            shared = true;
+            break;
+          }
+        }
+        if (!shared)
+        {
+          ++passes[a];
+          ++passes[b];
+        }
+      }
+    }
+    bool changed = false;
+    for (std::size_t v = 0; v < cellsAt.size(); ++v)
+    {
+      if (passes[v] > 2)
+      {
+        for (std::int32_t u : cellsAt[v])
+        {
+          changed = changed || !selected[u];
+          selected[u] = 1;
+        }
+      }
+    }
+    if (!changed)
+    {
+      return;
+    }
+  }
+}
+
 // Patches: cells whose size changes by more than the factor, grown by rings.
 AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<std::int32_t>& markers,
   const std::vector<double>& sizes, const AdaptiveRemeshOptions& options,
   const std::function<bool(double)>& progress)
 {
+  const auto start = std::chrono::steady_clock::now();
   std::vector<char> selected(triangles.size(), 0);
   std::size_t count = 0;
   for (std::size_t t = 0; t < triangles.size(); ++t)
@@ -175,7 +233,12 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   {
     grow();
   }
+  const double selectSeconds = secondsSince(start);
+  const auto meshStart = std::chrono::steady_clock::now();
+  closePinches(triangles, cellsAt, selected);
   PatchInput in{ points, sizes, triangles, selected };
+  in.FeatureAngle = options.FeatureAngle;
+  in.Markers = markers;
   MesherOptions mo;
   mo.Gradation = options.Size.Gradation;
   mo.OptimizePasses = options.OptimizePasses;
@@ -193,77 +256,37 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
       break;
     }
     grow();
+    closePinches(triangles, cellsAt, selected);
   }
   if (!patch.Ok)
   {
     return fail("remeshing the patches failed: " + patch.Error);
   }
+  r.BoundarySeconds = selectSeconds;
+  r.MeshSeconds = secondsSince(meshStart);
   r.Warning = patch.Warning;
   r.Points = patch.Points;
   r.Sizes = patch.Sizes;
   r.Triangles = patch.Triangles;
   r.KeptTriangles = patch.KeptTriangles;
   const std::size_t n = r.Points.size();
+  r.From = patch.EdgeFrom;
+  r.To = patch.EdgeTo;
+  r.T = patch.EdgeT;
   r.Markers.assign(n, -1);
-  r.From.assign(n, -1);
-  r.To.assign(n, -1);
-  r.T.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n && !markers.empty(); ++i)
   {
-    const std::int32_t old = patch.InputIndex[i];
-    if (old >= 0)
+    // On an old point its marker; on an old boundary edge that of the
+    // edge's first point in the boundary's order (the side starting there).
+    if (r.From[i] >= 0)
     {
-      r.From[i] = r.To[i] = old;
-      r.Markers[i] = markers.empty() ? -1 : markers[old];
+      r.Markers[i] = markers[r.From[i]];
     }
   }
   r.KeptFrom.assign(r.Triangles.size(), -1);
   for (std::size_t t = 0; t < r.KeptTriangles; ++t)
   {
     r.KeptFrom[t] = patch.SourceTriangle[t];
-  }
-  // New points on the old boundary: on an old boundary edge between kept
-  // neighbours (found from the new boundary's edges to old points).
-  std::string error;
-  const MeshBoundary oldBoundary = meshBoundary(points, triangles, markers, 180.0, error);
-  std::vector<std::int32_t> nextOld(points.size(), -1);
-  for (const auto& loop : oldBoundary.Loops)
-  {
-    for (std::size_t k = 0; k < loop.size(); ++k)
-    {
-      nextOld[loop[k]] = loop[(k + 1) % loop.size()];
-    }
-  }
-  const MeshBoundary newBoundary = meshBoundary(r.Points, r.Triangles, {}, 180.0, error);
-  for (const auto& loop : newBoundary.Loops)
-  {
-    const std::size_t m = loop.size();
-    for (std::size_t k = 0; k < m; ++k)
-    {
-      if (r.From[loop[k]] >= 0)
-      {
-        continue;
-      }
-      // The kept old points before and after it along the new boundary.
-      std::size_t before = k, after = k;
-      for (std::size_t s = 0; s < m && r.From[loop[before]] < 0; ++s)
-      {
-        before = (before + m - 1) % m;
-      }
-      for (std::size_t s = 0; s < m && r.From[loop[after]] < 0; ++s)
-      {
-        after = (after + 1) % m;
-      }
-      const std::int32_t a = r.From[loop[before]], b = r.From[loop[after]];
-      if (a >= 0 && b >= 0 && nextOld[a] == b)
-      {
-        const double len2 = dist2(points[a], points[b]);
-        r.From[loop[k]] = a;
-        r.To[loop[k]] = b;
-        r.T[loop[k]] = std::clamp(dot(r.Points[loop[k]] - points[a], points[b] - points[a]) / len2, 0.0, 1.0);
-        r.Markers[loop[k]] = markers.empty() ? -1 : (markers[a] == markers[b] ? markers[a] : markers[b]);
-      }
-    }
   }
   return r;
 }
@@ -288,6 +311,7 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
   const int attempts = counted ? std::max(1, options.MaxCountAttempts) : 1;
   AdaptiveRemeshResult best;
   double bestMiss = HUGE_VAL;
+  double sizeSeconds = 0.0, boundarySeconds = 0.0, meshSeconds = 0.0;
   for (int attempt = 0; attempt < attempts; ++attempt)
   {
     const double from = 0.1 + 0.9 * attempt / attempts, to = 0.1 + 0.9 * (attempt + 1) / attempts;
@@ -295,7 +319,9 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
     {
       return fail("adaptive remeshing was aborted");
     }
+    const auto sizeStart = std::chrono::steady_clock::now();
     SizeFromSolutionResult field = sizeFromSolution(points, triangles, fields, sizeOptions);
+    sizeSeconds += secondsSince(sizeStart);
     if (!field.Ok && attempt > 0)
     {
       break; // the corrected count is out of reach: keep the closest mesh
@@ -319,6 +345,11 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
     r.Ok = true;
     r.SizeField = std::move(field);
     r.MeshesMade = attempt + 1;
+    boundarySeconds += r.BoundarySeconds;
+    meshSeconds += r.MeshSeconds;
+    r.SizeSeconds = sizeSeconds;
+    r.BoundarySeconds = boundarySeconds;
+    r.MeshSeconds = meshSeconds;
     if (!counted)
     {
       return r;
@@ -340,7 +371,9 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
     const double corrected = target * asked / made;
     (byPoints ? sizeOptions.TargetPoints : sizeOptions.TargetCells) = corrected;
   }
-  best.MeshesMade = std::max(best.MeshesMade, 1);
+  best.SizeSeconds = sizeSeconds;
+  best.BoundarySeconds = boundarySeconds;
+  best.MeshSeconds = meshSeconds;
   return best;
 }
 

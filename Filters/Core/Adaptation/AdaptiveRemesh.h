@@ -51,6 +51,9 @@ struct AdaptiveRemeshResult
   std::vector<std::int32_t> KeptFrom;
   std::size_t KeptTriangles = 0;
   int MeshesMade = 0;
+  /// Wall-clock seconds spent on the sizes (all attempts), on the boundary
+  /// (loops, corners and their split, or the patch selection) and on meshing.
+  double SizeSeconds = 0.0, BoundarySeconds = 0.0, MeshSeconds = 0.0;
   SizeFromSolutionResult SizeField; // on the old mesh
 };
 

@@ -1,6 +1,7 @@
 #include "Adaptation/PatchRemesher.h"
 
 #include "Location/SimplexLocator.h"
+#include "Meshing/BackgroundSizes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +25,162 @@ std::string where(Vec2 p)
   s.precision(17);
   s << "(" << p.x << ", " << p.y << ")";
   return s.str();
+}
+// Where a point of the mesher's input comes from: an input point (From =
+// To, T = 0) or a point on the input edge From-To at T.
+struct InputOrigin
+{
+  std::int32_t From = -1;
+  std::int32_t To = -1;
+  double T = 0.0;
+};
+
+// Replaces the runs of the patch's loops on the mesh's own boundary by new
+// points split by the sizes (see PatchInput::FeatureAngle); every edge of
+// the loops is then kept whole, so each boundary node's origin is known.
+// `local` maps input points to the mesher's input (-1 for a dropped vertex).
+void resplitOwnBoundary(const PatchInput& in, const std::vector<char>& usedByKept, double gradation,
+  BoundaryInput& boundary, std::vector<InputOrigin>& origin, std::vector<std::int32_t>& local)
+{
+  // The spacing of the kept edges at their ends: a run that starts or ends
+  // there grows from it by the gradation, as the mesh inside will, so its
+  // first edge is not much finer than the kept edge beside it.
+  std::vector<double> spacing(in.Points.size(), 0.0);
+  std::vector<int> keptCount(in.Points.size(), 0);
+  for (std::size_t l = 0; l < boundary.Loops.size(); ++l)
+  {
+    const auto& loop = boundary.Loops[l];
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      if (boundary.KeptLoopEdges[l][i])
+      {
+        const std::int32_t a = origin[loop[i]].From, b = origin[loop[(i + 1) % loop.size()]].From;
+        const double len = dist(in.Points[a], in.Points[b]);
+        for (std::int32_t w : { a, b })
+        {
+          spacing[w] += len;
+          ++keptCount[w];
+        }
+      }
+    }
+  }
+  for (std::size_t v = 0; v < spacing.size(); ++v)
+  {
+    spacing[v] = keptCount[v] > 0 ? spacing[v] / keptCount[v] : 0.0;
+  }
+  const double slope = gradation - 1.0;
+  BoundaryInput out;
+  std::vector<InputOrigin> outOrigin;
+  const double featureCos = std::cos(in.FeatureAngle * M_PI / 180.0);
+  auto add = [&](std::int32_t a, std::int32_t b, double t) {
+    const Vec2 p = t == 0.0 ? in.Points[a] : in.Points[a] + t * (in.Points[b] - in.Points[a]);
+    out.Points.push_back(p);
+    out.Sizes.push_back(in.Sizes[a] + t * (in.Sizes[b] - in.Sizes[a]));
+    outOrigin.push_back({ a, t == 0.0 ? a : b, t });
+    return static_cast<std::int32_t>(out.Points.size() - 1);
+  };
+  std::fill(local.begin(), local.end(), -1);
+  for (std::size_t l = 0; l < boundary.Loops.size(); ++l)
+  {
+    const auto& loop = boundary.Loops[l];
+    const auto& kept = boundary.KeptLoopEdges[l];
+    const std::size_t m = loop.size();
+    std::vector<std::int32_t> id(m); // input point of each loop vertex
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      id[i] = origin[loop[i]].From;
+    }
+    std::vector<char> stays(m, 0);
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      const std::size_t before = (i + m - 1) % m, after = (i + 1) % m;
+      const Vec2 d1 = in.Points[id[i]] - in.Points[id[before]];
+      const Vec2 d2 = in.Points[id[after]] - in.Points[id[i]];
+      const bool turns = dot(d1, d2) < featureCos * norm(d1) * norm(d2);
+      const bool markerChanges = !in.Markers.empty() &&
+        (in.Markers[id[i]] != in.Markers[id[before]] || in.Markers[id[i]] != in.Markers[id[after]]);
+      stays[i] = kept[before] || kept[i] || usedByKept[id[i]] || turns || markerChanges;
+    }
+    if (std::find(stays.begin(), stays.end(), 1) == stays.end())
+    {
+      stays[0] = 1;
+    }
+    const std::size_t first = static_cast<std::size_t>(std::find(stays.begin(), stays.end(), 1) - stays.begin());
+    std::vector<std::int32_t> newLoop;
+    std::vector<char> newKept;
+    std::size_t i = first;
+    do
+    {
+      local[id[i]] = add(id[i], id[i], 0.0);
+      newLoop.push_back(local[id[i]]);
+      if (kept[i])
+      {
+        newKept.push_back(1); // an interface edge, as it is
+        i = (i + 1) % m;
+        continue;
+      }
+      // The run of the mesh's own boundary up to the next vertex that stays.
+      std::vector<std::size_t> run{ i };
+      std::size_t j = (i + 1) % m;
+      while (!stays[j])
+      {
+        run.push_back(j);
+        j = (j + 1) % m;
+      }
+      run.push_back(j);
+      // Sizes along the run, raised near kept edges at its ends.
+      std::vector<double> along(run.size(), 0.0), size(run.size());
+      for (std::size_t k = 1; k < run.size(); ++k)
+      {
+        along[k] = along[k - 1] + dist(in.Points[id[run[k - 1]]], in.Points[id[run[k]]]);
+      }
+      for (std::size_t k = 0; k < run.size(); ++k)
+      {
+        size[k] = std::max({ in.Sizes[id[run[k]]], spacing[id[run.front()]] - slope * along[k],
+          spacing[id[run.back()]] - slope * (along.back() - along[k]) });
+      }
+      std::vector<double> integral(run.size(), 0.0);
+      for (std::size_t k = 0; k + 1 < run.size(); ++k)
+      {
+        const std::int32_t a = id[run[k]], b = id[run[k + 1]];
+        const double len = dist(in.Points[a], in.Points[b]);
+        const double ha = size[k], hb = size[k + 1];
+        integral[k + 1] = integral[k] +
+          (std::fabs(hb - ha) <= 1e-9 * ha ? len / ha : len / (hb - ha) * std::log(hb / ha));
+      }
+      const double total = integral.back();
+      const std::size_t edges = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(total)));
+      std::size_t k = 0;
+      for (std::size_t e = 1; e < edges; ++e)
+      {
+        const double F = total * static_cast<double>(e) / static_cast<double>(edges);
+        while (k + 2 < run.size() && integral[k + 1] < F)
+        {
+          ++k;
+        }
+        const std::int32_t a = id[run[k]], b = id[run[k + 1]];
+        const double len = dist(in.Points[a], in.Points[b]);
+        const double ha = size[k], hb = size[k + 1], f = F - integral[k];
+        double t = std::fabs(hb - ha) <= 1e-9 * ha ? f * ha / len : ha * std::expm1(f * (hb - ha) / len) / (hb - ha);
+        t = std::clamp(t, 0.0, 1.0);
+        newKept.push_back(1);
+        newLoop.push_back(t >= 1.0 ? add(b, b, 0.0) : add(a, b, t));
+        if (t >= 1.0)
+        {
+          local[b] = newLoop.back();
+        }
+      }
+      newKept.push_back(1);
+      i = j;
+    } while (i != first);
+    out.Loops.push_back(std::move(newLoop));
+    out.KeptLoopEdges.push_back(std::move(newKept));
+  }
+  boundary.Points = std::move(out.Points);
+  boundary.Sizes = std::move(out.Sizes);
+  boundary.Loops = std::move(out.Loops);
+  boundary.KeptLoopEdges = std::move(out.KeptLoopEdges);
+  origin = std::move(outOrigin);
 }
 } // namespace
 
@@ -176,6 +333,43 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
     boundary.Loops.push_back(std::move(loop));
     boundary.KeptLoopEdges.push_back(std::move(kept));
   }
+  // Each mesher input point's origin; with a feature angle, the runs on the
+  // mesh's own boundary split again.
+  std::vector<InputOrigin> origin(boundary.Points.size());
+  for (std::size_t v = 0; v < in.Points.size(); ++v)
+  {
+    if (local[v] >= 0)
+    {
+      origin[local[v]] = { static_cast<std::int32_t>(v), static_cast<std::int32_t>(v), 0.0 };
+    }
+  }
+  if (in.FeatureAngle >= 0.0)
+  {
+    if (!in.Markers.empty() && in.Markers.size() != in.Points.size())
+    {
+      return fail("the markers need one value per point");
+    }
+    std::vector<char> usedByKept(in.Points.size(), 0);
+    for (std::size_t t = 0; t < in.Triangles.size(); ++t)
+    {
+      if (!in.Selected[t])
+      {
+        for (std::int32_t v : in.Triangles[t])
+        {
+          usedByKept[v] = 1;
+        }
+      }
+    }
+    resplitOwnBoundary(in, usedByKept, options.Gradation, boundary, origin, local);
+    boundaryVertices.clear();
+    for (std::size_t v = 0; v < in.Points.size(); ++v)
+    {
+      if (local[v] >= 0)
+      {
+        boundaryVertices.push_back(static_cast<std::int32_t>(v));
+      }
+    }
+  }
   // Interface edges cannot be split, so their spacing is the size there: a
   // node on one gets the mean length of its interface edges. Nodes only on the
   // mesh's own boundary, whose edges the mesher may split, get the new sizes.
@@ -245,6 +439,7 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
     buckets[key(c.first, c.second)].push_back(static_cast<std::int32_t>(b));
   }
   std::vector<char> inner(in.Points.size(), 0);
+  std::vector<double> innerSize(in.Points.size(), 1.0); // read only at the patch's points
   for (const auto& tri : patch)
   {
     for (auto v : tri)
@@ -272,10 +467,22 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
           }
         }
       }
+      innerSize[v] = h;
+      // As cones too: they keep sizes asked without gradation graded.
       boundary.ControlPoints.push_back(p);
       boundary.ControlSizes.push_back(h);
     }
   }
+  // The patch with these sizes is also the mesher's background, so the mesh
+  // follows them between the points: its points inside with their raised
+  // sizes, its boundary nodes with their spacing.
+  for (std::int32_t v : boundaryVertices)
+  {
+    innerSize[v] = boundary.Sizes[local[v]];
+  }
+  boundary.BackgroundPoints = in.Points;
+  boundary.BackgroundTriangles = patch;
+  boundary.BackgroundPointSizes = std::move(innerSize);
 
   options.KeepBoundaryVertices = false; // only the interface edges stay whole
   MeshResult mesh = generateMesh(boundary, options);
@@ -295,6 +502,18 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
       result.Points.push_back(in.Points[v]);
       result.Sizes.push_back(in.Sizes[v]);
       result.InputIndex.push_back(v);
+      result.EdgeFrom.push_back(v);
+      result.EdgeTo.push_back(v);
+      result.EdgeT.push_back(0.0);
+    }
+  }
+  // The mesh's nodes that are input points of the mesher (boundary nodes).
+  std::vector<InputOrigin> nodeOrigin(mesh.Points.size());
+  for (std::size_t b = 0; b < origin.size(); ++b)
+  {
+    if (mesh.InputToMesh[b] >= 0)
+    {
+      nodeOrigin[mesh.InputToMesh[b]] = origin[b];
     }
   }
   // The patch mesh's points: its boundary nodes are the input's, exactly.
@@ -311,6 +530,9 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
       result.Points.push_back(mesh.Points[i]);
       result.Sizes.push_back(mesh.Sizes[i]);
       result.InputIndex.push_back(-1);
+      result.EdgeFrom.push_back(nodeOrigin[i].From);
+      result.EdgeTo.push_back(nodeOrigin[i].To);
+      result.EdgeT.push_back(nodeOrigin[i].T);
     }
   }
   for (std::size_t t = 0; t < in.Triangles.size(); ++t)

@@ -28,6 +28,14 @@ struct PatchInput
   std::vector<std::array<std::int32_t, 3>> Triangles;
   /// Non-zero for the triangles to remesh.
   std::vector<char> Selected;
+  /// At least 0: where the patch lies on the mesh's own boundary, its
+  /// vertices are dropped and the stretch split again by the sizes, except
+  /// vertices where the boundary turns by more than this (degrees), where
+  /// Markers (when given, one per point) changes, or that a kept triangle
+  /// uses. Negative (default): every vertex stays, and the mesher splits the
+  /// edges between them.
+  double FeatureAngle = -1.0;
+  std::vector<std::int32_t> Markers;
 };
 
 struct PatchResult
@@ -48,6 +56,11 @@ struct PatchResult
   std::vector<std::int32_t> SourceTriangle;
   /// For each output point, its index in the input, or -1 for a new point.
   std::vector<std::int32_t> InputIndex;
+  /// For each output point on an input edge: the edge From-To (in the
+  /// boundary's order) and the parameter T there; a kept point has From =
+  /// To = its input index; -1 for points inside or that the mesher added.
+  std::vector<std::int32_t> EdgeFrom, EdgeTo;
+  std::vector<double> EdgeT;
 };
 
 /// The patch must be a region bounded by simple loops that do not touch each
