@@ -1,6 +1,6 @@
 # Google Benchmark programs; never part of ctest. Build with
 #   cmake -S . -B build -DADAPTIVE_REMESHING_BENCHMARKS=ON && cmake --build build -j2
-#   ./build/bin/BenchMesher && ./build/bin/BenchLocator
+#   ./build/bin/BenchMesher && ./build/bin/BenchLocator && ./build/bin/BenchAdaptiveStep
 find_package(benchmark REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
@@ -14,3 +14,8 @@ add_executable(BenchLocator BenchLocator.cxx ../Cxx/SquareMeshes.cxx)
 target_include_directories(BenchLocator PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
 target_link_libraries(BenchLocator PRIVATE AdaptiveRemeshing::Filters AdaptiveRemeshingCore
   benchmark::benchmark VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
+
+# One adaptive step through the VTK filter, stage by stage, against the mesher.
+add_executable(BenchAdaptiveStep BenchAdaptiveStep.cxx)
+target_link_libraries(BenchAdaptiveStep PRIVATE AdaptiveRemeshing::Filters
+  VTK::CommonCore VTK::CommonDataModel)

@@ -1,0 +1,128 @@
+// One adaptive step as a user runs it (vtkAdaptiveRemesher::Update) from an
+// old mesh of about N triangles to a new one of about N, with the time of each
+// stage, against the mesher's own time (vtkAdvancingFrontMesher::Update) for a
+// mesh of the same count on the same square. The solution has a circular front
+// (tanh of width 0.02) and a smooth part, so the new sizes grade over a factor
+// of about 20.
+//   BenchAdaptiveStep [triangles (1e6)] [whole|patches]
+#include "vtkAdaptiveRemesher.h"
+#include "vtkAdvancingFrontMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> unitSquare()
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  const double corners[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  lines->InsertNextCell(5);
+  for (const auto& c : corners)
+  {
+    lines->InsertCellPoint(pts->InsertNextPoint(c[0], c[1], 0.0));
+  }
+  lines->InsertCellPoint(0);
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  return pd;
+}
+
+double seconds(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The size of an equilateral mesh of the unit square with about n triangles.
+double uniformSize(double n)
+{
+  return std::sqrt(4.0 / (std::sqrt(3.0) * n));
+}
+}
+
+int main(int argc, char** argv)
+{
+  const double n = argc > 1 ? std::atof(argv[1]) : 1e6;
+  const bool patches = argc > 2 && std::string(argv[2]) == "patches";
+  if (!(n >= 100.0))
+  {
+    std::fprintf(stderr, "usage: BenchAdaptiveStep [triangles >= 100] [whole|patches]\n");
+    return 2;
+  }
+
+  // The old mesh: uniform, with the solution on it.
+  vtkNew<vtkAdvancingFrontMesher> oldMesher;
+  oldMesher->SetInputData(unitSquare());
+  oldMesher->SetTargetSize(uniformSize(n));
+  auto t0 = std::chrono::steady_clock::now();
+  oldMesher->Update();
+  const double oldSeconds = seconds(t0);
+  auto old = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  old->ShallowCopy(oldMesher->GetOutput());
+  vtkNew<vtkDoubleArray> u;
+  u->SetName("u");
+  u->SetNumberOfValues(old->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < old->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    old->GetPoint(i, p);
+    const double r = std::hypot(p[0] - 0.5, p[1] - 0.5);
+    u->SetValue(i, std::tanh((r - 0.3) / 0.02) + 0.5 * p[0] * p[0]);
+  }
+  old->GetPointData()->AddArray(u);
+
+  vtkNew<vtkAdaptiveRemesher> step;
+  step->SetInputData(old);
+  step->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  step->SetTargetNumberOfCells(static_cast<vtkIdType>(n));
+  step->SetMode(patches ? vtkAdaptiveRemesher::PATCHES : vtkAdaptiveRemesher::WHOLE_DOMAIN);
+  t0 = std::chrono::steady_clock::now();
+  step->Update();
+  const double stepSeconds = seconds(t0);
+  const vtkIdType made = step->GetOutput()->GetNumberOfCells();
+  if (made == 0)
+  {
+    std::fprintf(stderr, "the adaptive step made no mesh\n");
+    return 1;
+  }
+
+  // The mesher alone on the same square, for a uniform mesh of the count made.
+  vtkNew<vtkAdvancingFrontMesher> mesher;
+  mesher->SetInputData(unitSquare());
+  mesher->SetTargetSize(uniformSize(static_cast<double>(made)));
+  t0 = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double meshSeconds = seconds(t0);
+  const vtkIdType uniformMade = mesher->GetOutput()->GetNumberOfCells();
+
+  std::printf("old mesh: %lld triangles (%.2f s)\n",
+    static_cast<long long>(old->GetNumberOfCells()), oldSeconds);
+  std::printf("adaptive step (%s, %lld cells asked): %lld triangles in %.2f s, %d mesh(es) made\n",
+    patches ? "patches" : "whole domain", static_cast<long long>(n), static_cast<long long>(made),
+    stepSeconds, step->GetMeshesMade());
+  std::printf("  size field %.2f s, boundary %.2f s, mesh %.2f s, transfer %.2f s, other %.2f s\n",
+    step->GetSizeFieldSeconds(), step->GetBoundarySeconds(), step->GetMeshSeconds(),
+    step->GetTransferSeconds(),
+    stepSeconds - step->GetSizeFieldSeconds() - step->GetBoundarySeconds() -
+      step->GetMeshSeconds() - step->GetTransferSeconds());
+  std::printf("mesher alone: %lld uniform triangles in %.2f s\n",
+    static_cast<long long>(uniformMade), meshSeconds);
+  const double perTriangle = (stepSeconds / made) / (meshSeconds / uniformMade);
+  std::printf("step / mesher per triangle: %.2f (step's mesh stage alone: %.2f)\n", perTriangle,
+    (step->GetMeshSeconds() / made) / (meshSeconds / uniformMade));
+  return 0;
+}
