@@ -3,14 +3,15 @@
 #include "AbortRequested.h"
 #include "Adaptation/AdaptiveRemesh.h"
 #include "PlanarTriangles.h"
-#include "vtkSegmentTreeCellLocator.h"
+#include "Location/SimplexLocator.h"
 
 #include "vtkCellData.h"
 #include "vtkCharArray.h"
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -116,26 +117,66 @@ int vtkAdaptiveRemesher::RequestData(
     points->SetPoint(i, r.Points[i].x, r.Points[i].y, old.Z);
   }
   output->SetPoints(points);
-  output->Allocate(static_cast<vtkIdType>(r.Triangles.size()));
-  for (const auto& t : r.Triangles)
   {
-    const vtkIdType tri[3] = { t[0], t[1], t[2] };
-    output->InsertNextCell(VTK_TRIANGLE, 3, tri);
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->SetNumberOfValues(static_cast<vtkIdType>(r.Triangles.size()) + 1);
+    connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(r.Triangles.size()));
+    for (std::size_t t = 0; t <= r.Triangles.size(); ++t)
+    {
+      offsets->SetValue(static_cast<vtkIdType>(t), 3 * static_cast<vtkIdType>(t));
+    }
+    for (std::size_t t = 0; t < r.Triangles.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        connectivity->SetValue(3 * static_cast<vtkIdType>(t) + k, r.Triangles[t][k]);
+      }
+    }
+    vtkNew<vtkCellArray> cells;
+    cells->SetData(offsets, connectivity);
+    output->SetCells(VTK_TRIANGLE, cells);
   }
 
   // Point data: on an old point, copied; on an old boundary edge, along it;
-  // inside, in the old cell found (the nearest old point's values where a
-  // point falls just outside the old cells, next to a curved boundary).
-  vtkNew<vtkSegmentTreeCellLocator> locator;
-  locator->SetDataSet(input);
-  locator->BuildLocator();
+  // inside, in the old triangle found (a walk from the last one found, since
+  // the mesher makes its points in front order, else the segment tree); the
+  // nearest old point's values where a point falls outside the old cells.
+  arm::TriangleLocator locator;
+  {
+    std::vector<double> xy(2 * old.Points.size());
+    for (std::size_t i = 0; i < old.Points.size(); ++i)
+    {
+      xy[2 * i] = old.Points[i].x;
+      xy[2 * i + 1] = old.Points[i].y;
+    }
+    std::vector<std::int32_t> corners(3 * old.Triangles.size());
+    for (std::size_t t = 0; t < old.Triangles.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        corners[3 * t + k] = old.Triangles[t][k];
+      }
+    }
+    locator.build(std::move(xy), std::move(corners), 0.0);
+    locator.buildNeighbors();
+  }
   vtkNew<vtkStaticPointLocator> nearest;
+  bool nearestBuilt = false;
+  const auto nearestPoint = [&](const double x[3]) {
+    if (!nearestBuilt)
+    {
+      nearest->SetDataSet(input);
+      nearest->BuildLocator();
+      nearestBuilt = true;
+    }
+    return nearest->FindClosestPoint(x);
+  };
   vtkPointData* outPD = output->GetPointData();
   outPD->InterpolateAllocate(inPD, n);
-  vtkNew<vtkGenericCell> cell;
   vtkNew<vtkIdList> ids;
-  double weights[VTK_CELL_SIZE];
-  bool nearestBuilt = false;
+  ids->SetNumberOfIds(3);
+  double weights[3];
+  std::int32_t hint = -1;
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (i % 4096 == 0)
@@ -158,19 +199,20 @@ int vtkAdaptiveRemesher::RequestData(
       outPD->InterpolateEdge(inPD, i, r.From[i], r.To[i], r.T[i]);
       continue;
     }
-    double x[3] = { r.Points[i].x, r.Points[i].y, old.Z };
-    if (locator->FindCellPoints(x, 0.0, cell, weights, ids) >= 0)
+    const double xy[2] = { r.Points[i].x, r.Points[i].y };
+    const std::int32_t c = locator.locate(xy, 0.0, hint, weights);
+    if (c >= 0)
     {
+      hint = c;
+      for (int k = 0; k < 3; ++k)
+      {
+        ids->SetId(k, locator.corners(c)[k]);
+      }
       outPD->InterpolatePoint(inPD, i, ids, weights);
       continue;
     }
-    if (!nearestBuilt)
-    {
-      nearest->SetDataSet(input);
-      nearest->BuildLocator();
-      nearestBuilt = true;
-    }
-    outPD->CopyData(inPD, nearest->FindClosestPoint(x), i);
+    const double x[3] = { xy[0], xy[1], old.Z };
+    outPD->CopyData(inPD, nearestPoint(x), i);
   }
   vtkNew<vtkDoubleArray> sizes;
   sizes->SetName("MeshSize");
@@ -194,8 +236,10 @@ int vtkAdaptiveRemesher::RequestData(
   vtkCellData* outCD = output->GetCellData();
   const auto cells = static_cast<vtkIdType>(r.Triangles.size());
   outCD->CopyAllocate(inCD, cells);
-  std::vector<vtkIdType> cellOfPoint(old.Points.size(), 0);
-  for (std::size_t t = 0; t < old.Triangles.size(); ++t)
+  // Only when there is cell data to carry: the old cells under new centroids.
+  const bool carryCells = inCD->GetNumberOfArrays() > 0;
+  std::vector<vtkIdType> cellOfPoint(carryCells ? old.Points.size() : 0, 0);
+  for (std::size_t t = 0; carryCells && t < old.Triangles.size(); ++t)
   {
     for (std::int32_t v : old.Triangles[t])
     {
@@ -211,6 +255,7 @@ int vtkAdaptiveRemesher::RequestData(
   vtkNew<vtkDoubleArray> minAngle;
   minAngle->SetName("MinAngle");
   minAngle->SetNumberOfTuples(cells);
+  hint = -1;
   for (vtkIdType t = 0; t < cells; ++t)
   {
     const auto& tri = r.Triangles[t];
@@ -218,21 +263,24 @@ int vtkAdaptiveRemesher::RequestData(
     quality->SetValue(t, arm::radiusRatio(a, b, c));
     minAngle->SetValue(t, arm::minAngleDeg(a, b, c));
     remeshed->SetValue(t, r.KeptFrom[t] >= 0 ? 0 : 1);
+    if (!carryCells)
+    {
+      continue;
+    }
     vtkIdType from = r.KeptFrom[t];
     if (from < 0)
     {
-      double x[3] = { (a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0, old.Z };
-      double pcoords[3];
-      from = locator->FindCell(x, 0.0, cell, pcoords, weights);
-      if (from < 0)
+      const double xy[2] = { (a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0 };
+      const std::int32_t found = locator.locate(xy, 0.0, hint, weights);
+      if (found >= 0)
       {
-        if (!nearestBuilt)
-        {
-          nearest->SetDataSet(input);
-          nearest->BuildLocator();
-          nearestBuilt = true;
-        }
-        from = cellOfPoint[nearest->FindClosestPoint(x)];
+        hint = found;
+        from = found;
+      }
+      else
+      {
+        const double x[3] = { xy[0], xy[1], old.Z };
+        from = cellOfPoint[nearestPoint(x)];
       }
     }
     outCD->CopyData(inCD, from, t);

@@ -9,54 +9,70 @@ namespace arm
 MeshNeighbours meshNeighbours(
   std::size_t pointCount, const std::vector<std::array<std::int32_t, 3>>& triangles)
 {
-  // Directed edges (a, b) of every triangle; an undirected edge seen once is
-  // on the boundary.
-  std::vector<std::array<std::int32_t, 2>> edges;
-  edges.reserve(triangles.size() * 3);
+  // The triangles at each node, then each node's neighbours from them in
+  // ascending order: an edge met in one triangle only is on the boundary. A
+  // sort of all edges did the same, five times slower at a million triangles.
+  std::vector<std::int32_t> cellOffsets(pointCount + 1, 0);
   for (const auto& t : triangles)
   {
-    for (int k = 0; k < 3; ++k)
+    for (std::int32_t v : t)
     {
-      const std::int32_t a = t[k], b = t[(k + 1) % 3];
-      edges.push_back({ std::min(a, b), std::max(a, b) });
+      ++cellOffsets[v + 1];
     }
-  }
-  std::sort(edges.begin(), edges.end());
-  MeshNeighbours n;
-  n.OnBoundary.assign(pointCount, 0);
-  std::vector<std::array<std::int32_t, 2>> unique;
-  unique.reserve(edges.size() / 2 + 1);
-  for (std::size_t i = 0; i < edges.size();)
-  {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i])
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      n.OnBoundary[edges[i][0]] = 1;
-      n.OnBoundary[edges[i][1]] = 1;
-    }
-    unique.push_back(edges[i]);
-    i = j;
-  }
-  n.Offsets.assign(pointCount + 1, 0);
-  for (const auto& e : unique)
-  {
-    ++n.Offsets[e[0] + 1];
-    ++n.Offsets[e[1] + 1];
   }
   for (std::size_t i = 0; i < pointCount; ++i)
   {
-    n.Offsets[i + 1] += n.Offsets[i];
+    cellOffsets[i + 1] += cellOffsets[i];
   }
-  n.Ids.resize(n.Offsets[pointCount]);
-  std::vector<std::int32_t> fill(n.Offsets.begin(), n.Offsets.end() - 1);
-  for (const auto& e : unique)
+  std::vector<std::int32_t> cells(cellOffsets[pointCount]);
   {
-    n.Ids[fill[e[0]]++] = e[1];
-    n.Ids[fill[e[1]]++] = e[0];
+    std::vector<std::int32_t> fill(cellOffsets.begin(), cellOffsets.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      for (std::int32_t v : triangles[t])
+      {
+        cells[fill[v]++] = static_cast<std::int32_t>(t);
+      }
+    }
+  }
+  MeshNeighbours n;
+  n.OnBoundary.assign(pointCount, 0);
+  n.Offsets.assign(pointCount + 1, 0);
+  n.Ids.reserve(cells.size() + pointCount);
+  std::vector<std::array<std::int32_t, 2>> around; // neighbour, triangles seen on the edge
+  for (std::size_t a = 0; a < pointCount; ++a)
+  {
+    around.clear();
+    for (std::int32_t o = cellOffsets[a]; o < cellOffsets[a + 1]; ++o)
+    {
+      for (std::int32_t b : triangles[cells[o]])
+      {
+        if (b == static_cast<std::int32_t>(a))
+        {
+          continue;
+        }
+        auto it = std::find_if(
+          around.begin(), around.end(), [b](const std::array<std::int32_t, 2>& e) { return e[0] == b; });
+        if (it == around.end())
+        {
+          around.push_back({ b, 1 });
+        }
+        else
+        {
+          ++(*it)[1];
+        }
+      }
+    }
+    std::sort(around.begin(), around.end());
+    for (const auto& e : around)
+    {
+      n.Ids.push_back(e[0]);
+      if (e[1] == 1)
+      {
+        n.OnBoundary[a] = 1;
+      }
+    }
+    n.Offsets[a + 1] = static_cast<std::int32_t>(n.Ids.size());
   }
   return n;
 }

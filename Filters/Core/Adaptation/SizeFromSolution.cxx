@@ -32,22 +32,41 @@ void limitGradation(const std::vector<Vec2>& points, const MeshNeighbours& neigh
   double gradation, std::vector<double>& sizes)
 {
   // Dijkstra from every node at once: a node's final size is the smallest
-  // cone h_j + (g - 1) d_ij over paths along edges.
+  // cone h_j + (g - 1) d_ij over paths along edges. The sources are taken in
+  // order of their own size from one sorted list, and only the sizes lowered
+  // on the way go through the heap: a node is final when it is the smallest
+  // of both. Few sizes are lowered where the field grades well, so this runs
+  // at the speed of the sort (a heap of every node was ten times slower at a
+  // million nodes, from its cache misses).
   const double growth = gradation - 1.0;
   using Item = std::pair<double, std::int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<Item> order(sizes.size());
   for (std::size_t i = 0; i < sizes.size(); ++i)
   {
-    queue.push({ sizes[i], static_cast<std::int32_t>(i) });
+    order[i] = { sizes[i], static_cast<std::int32_t>(i) };
   }
-  while (!queue.empty())
+  std::sort(order.begin(), order.end());
+  std::vector<char> done(sizes.size(), 0);
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> lowered;
+  std::size_t next = 0;
+  while (next < order.size() || !lowered.empty())
   {
-    const auto [h, i] = queue.top();
-    queue.pop();
-    if (h > sizes[i])
+    Item item;
+    if (lowered.empty() || (next < order.size() && order[next] < lowered.top()))
     {
-      continue; // a smaller size reached i first
+      item = order[next++];
     }
+    else
+    {
+      item = lowered.top();
+      lowered.pop();
+    }
+    const auto [h, i] = item;
+    if (done[i] || h > sizes[i])
+    {
+      continue; // final already, or a smaller size reached i first
+    }
+    done[i] = 1;
     for (std::int32_t o = neighbours.Offsets[i]; o < neighbours.Offsets[i + 1]; ++o)
     {
       const std::int32_t j = neighbours.Ids[o];
@@ -55,7 +74,7 @@ void limitGradation(const std::vector<Vec2>& points, const MeshNeighbours& neigh
       if (reach < sizes[j])
       {
         sizes[j] = reach;
-        queue.push({ reach, j });
+        lowered.push({ reach, j });
       }
     }
   }
@@ -236,62 +255,115 @@ SizeFromSolutionResult sizeFromSolution(const std::vector<Vec2>& points,
       predictCounts(points, triangles, sizesFor(lv), p, c);
       return byPoints ? p : c;
     };
-    // The count falls as the level rises; the bounds are where the clamps
-    // (minimum size, maximum refinement) and (maximum size, coarsening) hold
-    // everywhere.
-    double largest = 0.0;
-    for (std::size_t f = 0; f < fields.size(); ++f)
+    // First, without clamps and gradation the count is K / level, K the
+    // integral of the count's density at level 1: a guess from K, then steps
+    // by the slope measured in log-log space settle in two or three counts.
+    // The bracketed search below runs only where that does not settle.
+    const double tolerance = 1e-3 * target;
+    double K = 0.0;
+    for (const auto& t : triangles)
     {
-      for (double L : curvature[f].Largest)
+      const double area =
+        0.5 * std::fabs(cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]));
+      double density = 0.0; // mean over the corners of 1 / h^2 at level 1
+      for (std::int32_t v : t)
       {
-        largest = std::max(largest, L * InterpolationConstant / scaleOf(f));
-      }
-    }
-    if (largest <= 0.0)
-    {
-      largest = 1.0 / (extent * extent); // a linear field: every level gives hMax
-    }
-    double loLevel = 1e-30 * largest * extent * extent, hiLevel = 1e6 * largest * extent * extent;
-    const double most = count(loLevel), fewest = count(hiLevel);
-    if (target > most * 1.0000001 || target < fewest * 0.9999999)
-    {
-      std::ostringstream msg;
-      msg << "the target of " << target << (byPoints ? " points" : " cells")
-          << " cannot be met: the size bounds and the limits on refinement and coarsening allow "
-          << fewest << " to " << most;
-      return fail(msg.str());
-    }
-    // Without clamps the count is proportional to 1 / level, so a secant step
-    // in log-log space lands near the answer; bisection keeps the bracket.
-    double loCount = most, hiCount = fewest;
-    level = std::sqrt(loLevel * hiLevel);
-    for (int it = 0; it < 100 && hiLevel > loLevel * (1.0 + 1e-12); ++it)
-    {
-      double guess = std::sqrt(loLevel * hiLevel);
-      if (loCount > hiCount && it % 2 == 0)
-      {
-        const double t = std::log(loCount / target) / std::log(loCount / hiCount);
-        const double secant = loLevel * std::pow(hiLevel / loLevel, t);
-        if (secant > loLevel && secant < hiLevel)
+        double most = 0.0;
+        for (std::size_t f = 0; f < fields.size(); ++f)
         {
-          guess = secant;
+          most = std::max(most, InterpolationConstant * curvature[f].Largest[v] / scaleOf(f));
+        }
+        density += most / 3.0;
+      }
+      K += area * density * (byPoints ? 2.0 : 4.0) / std::sqrt(3.0);
+    }
+    bool settled = false;
+    if (K > 0.0 && std::isfinite(K))
+    {
+      double lv = K / target, previousLevel = 0.0, previousCount = 0.0;
+      for (int step = 0; step < 6 && !settled; ++step)
+      {
+        const double c = count(lv);
+        if (std::fabs(c - target) <= tolerance)
+        {
+          level = lv;
+          settled = true;
+          break;
+        }
+        double slope = 1.0; // -d log(count) / d log(level)
+        if (previousLevel > 0.0 && c > 0.0 && previousCount > 0.0 && c != previousCount)
+        {
+          const double measured = -std::log(c / previousCount) / std::log(lv / previousLevel);
+          slope = measured > 0.05 && measured < 3.0 ? measured : slope;
+        }
+        previousLevel = lv;
+        previousCount = c;
+        lv *= std::pow(c / target, 1.0 / slope);
+        if (!(lv > 0.0) || !std::isfinite(lv))
+        {
+          break;
         }
       }
-      const double c = count(guess);
-      level = guess;
-      if (std::fabs(c - target) <= 1e-3 * target)
+    }
+    if (!settled)
+    {
+      // The count falls as the level rises; the bounds are where the clamps
+      // (minimum size, maximum refinement) and (maximum size, coarsening) hold
+      // everywhere.
+      double largest = 0.0;
+      for (std::size_t f = 0; f < fields.size(); ++f)
       {
-        break;
+        for (double L : curvature[f].Largest)
+        {
+          largest = std::max(largest, L * InterpolationConstant / scaleOf(f));
+        }
       }
-      if (c > target)
+      if (largest <= 0.0)
       {
-        loLevel = guess;
-        loCount = c;
+        largest = 1.0 / (extent * extent); // a linear field: every level gives hMax
       }
-      else
+      double loLevel = 1e-30 * largest * extent * extent, hiLevel = 1e6 * largest * extent * extent;
+      const double most = count(loLevel), fewest = count(hiLevel);
+      if (target > most * 1.0000001 || target < fewest * 0.9999999)
       {
-        hiLevel = guess;
-        hiCount = c;
+        std::ostringstream msg;
+        msg << "the target of " << target << (byPoints ? " points" : " cells")
+            << " cannot be met: the size bounds and the limits on refinement and coarsening allow "
+            << fewest << " to " << most;
+        return fail(msg.str());
+      }
+      // Without clamps the count is proportional to 1 / level, so a secant step
+      // in log-log space lands near the answer; bisection keeps the bracket.
+      double loCount = most, hiCount = fewest;
+      level = std::sqrt(loLevel * hiLevel);
+      for (int it = 0; it < 100 && hiLevel > loLevel * (1.0 + 1e-12); ++it)
+      {
+        double guess = std::sqrt(loLevel * hiLevel);
+        if (loCount > hiCount && it % 2 == 0)
+        {
+          const double t = std::log(loCount / target) / std::log(loCount / hiCount);
+          const double secant = loLevel * std::pow(hiLevel / loLevel, t);
+          if (secant > loLevel && secant < hiLevel)
+          {
+            guess = secant;
+          }
+        }
+        const double c = count(guess);
+        level = guess;
+        if (std::fabs(c - target) <= tolerance)
+        {
+          break;
+        }
+        if (c > target)
+        {
+          loLevel = guess;
+          loCount = c;
+        }
+        else
+        {
+          hiLevel = guess;
+          hiCount = c;
+        }
       }
     }
   }
