@@ -10,8 +10,8 @@ MeshNeighbours meshNeighbours(
   std::size_t pointCount, const std::vector<std::array<std::int32_t, 3>>& triangles)
 {
   // The triangles at each node, then each node's neighbours from them in
-  // ascending order: an edge met in one triangle only is on the boundary. A
-  // sort of all edges did the same, five times slower at a million triangles.
+  // ascending order (linear time, where a sort of all edges is not): an edge
+  // met in one triangle only is on the boundary.
   std::vector<std::int32_t> cellOffsets(pointCount + 1, 0);
   for (const auto& t : triangles)
   {

@@ -36,8 +36,7 @@ void limitGradation(const std::vector<Vec2>& points, const MeshNeighbours& neigh
   // order of their own size from one sorted list, and only the sizes lowered
   // on the way go through the heap: a node is final when it is the smallest
   // of both. Few sizes are lowered where the field grades well, so this runs
-  // at the speed of the sort (a heap of every node was ten times slower at a
-  // million nodes, from its cache misses).
+  // at about the speed of the sort.
   const double growth = gradation - 1.0;
   using Item = std::pair<double, std::int32_t>;
   std::vector<Item> order(sizes.size());
