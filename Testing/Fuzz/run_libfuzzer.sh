@@ -22,7 +22,9 @@ cmake -S "$src" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang+
 cmake --build "$build" --target fuzz_mesher_bytes fuzz_poly_reader -j2
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts" "$build/fuzz-corpus/poly" "$build/fuzz-corpus/bytes"
-cp "$src"/Testing/Fuzz/corpus/poly/*.poly "$src"/Data/*.poly "$build/fuzz-corpus/poly/"
+# Two copies: a name in both folders (square_hole.poly) in one cp fails it.
+cp "$src"/Testing/Fuzz/corpus/poly/*.poly "$build/fuzz-corpus/poly/"
+cp "$src"/Data/*.poly "$build/fuzz-corpus/poly/"
 # Byte seeds: a grid square (flags 0), the same with per-point sizes (16), a
 # square with a hole and a constraint (8).
 printf '\x00\x01\x00\x00\x00\x00\x40\x00\x00\x00\x40\x00\x40\x00\x40\x00\x01\x04\x02\x03\x04\x05\x20' \
