@@ -35,23 +35,47 @@ MeshBoundary meshBoundary(const std::vector<Vec2>& points,
       directed.push_back(ccw ? std::array<std::int32_t, 2>{ a, c } : std::array<std::int32_t, 2>{ c, a });
     }
   }
-  std::vector<std::array<std::int32_t, 2>> sorted = directed;
-  std::sort(sorted.begin(), sorted.end());
-  for (std::size_t i = 1; i < sorted.size(); ++i)
+  // The directed edges leaving each vertex (a few each): a repeated one is an
+  // overlap; one whose reverse leaves its end nowhere is on the boundary.
+  std::vector<std::int32_t> offsets(points.size() + 1, 0);
+  for (const auto& e : directed)
   {
-    if (sorted[i] == sorted[i - 1])
+    ++offsets[e[0] + 1];
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    offsets[i + 1] += offsets[i];
+  }
+  std::vector<std::int32_t> ends(directed.size());
+  {
+    std::vector<std::int32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (const auto& e : directed)
     {
-      error = "the edge " + at(points[sorted[i][0]]) + " - " + at(points[sorted[i][1]]) +
-        " has more than two triangles, or triangles that overlap";
-      return b;
+      ends[fill[e[0]]++] = e[1];
     }
   }
-  // A boundary edge's reverse is not an edge of any triangle.
+  auto leaves = [&](std::int32_t from, std::int32_t to) {
+    return std::find(ends.begin() + offsets[from], ends.begin() + offsets[from + 1], to) !=
+      ends.begin() + offsets[from + 1];
+  };
+  for (std::size_t v = 0; v < points.size(); ++v)
+  {
+    for (std::int32_t o = offsets[v]; o < offsets[v + 1]; ++o)
+    {
+      if (std::find(ends.begin() + o + 1, ends.begin() + offsets[v + 1], ends[o]) !=
+        ends.begin() + offsets[v + 1])
+      {
+        error = "the edge " + at(points[v]) + " - " + at(points[ends[o]]) +
+          " has more than two triangles, or triangles that overlap";
+        return b;
+      }
+    }
+  }
   std::vector<std::int32_t> next(points.size(), -1);
   std::size_t boundaryEdges = 0;
   for (const auto& e : directed)
   {
-    if (!std::binary_search(sorted.begin(), sorted.end(), std::array<std::int32_t, 2>{ e[1], e[0] }))
+    if (!leaves(e[1], e[0]))
     {
       if (next[e[0]] >= 0)
       {
