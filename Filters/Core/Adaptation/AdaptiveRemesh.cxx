@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <queue>
 #include <sstream>
 
 namespace arm
@@ -144,6 +145,111 @@ void closePinches(const std::vector<std::array<std::int32_t, 3>>& triangles,
   }
 }
 
+// Grows the selection where the kept cells would hold the patch coarser than
+// asked: the patch mesher raises its sizes to h_b - (g - 1) d from every node
+// b on the kept cells' border, h_b the mean length of b's kept edges, so
+// wherever that floor exceeds `factor` times the size asked at a patch node,
+// the cells around the border node that set it join the patch. Distances run
+// along the patch's edges (at least the straight ones). Each round adds cells
+// or stops, so this ends within the number of cells.
+void growForGradation(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles,
+  const std::vector<std::vector<std::int32_t>>& cellsAt, const std::vector<double>& sizes,
+  double gradation, double factor, std::vector<char>& selected)
+{
+  const std::size_t n = points.size();
+  const double slope = gradation - 1.0;
+  for (std::size_t round = 0; round <= triangles.size(); ++round)
+  {
+    // Border nodes and their kept spacing; edges of the patch per node.
+    std::vector<char> inPatch(n, 0), inKept(n, 0);
+    std::vector<double> keptLength(n, 0.0);
+    std::vector<int> keptCount(n, 0);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      const auto& tri = triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        (selected[t] ? inPatch : inKept)[tri[k]] = 1;
+        if (!selected[t])
+        {
+          const double len = dist(points[tri[k]], points[tri[(k + 1) % 3]]);
+          for (std::int32_t v : { tri[k], tri[(k + 1) % 3] })
+          {
+            keptLength[v] += len;
+            ++keptCount[v];
+          }
+        }
+      }
+    }
+    using Item = std::pair<double, std::int32_t>; // floor, node (largest first)
+    std::priority_queue<Item> queue;
+    std::vector<double> floor(n, 0.0);
+    std::vector<std::int32_t> source(n, -1);
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      if (inPatch[v] && inKept[v] && keptCount[v] > 0)
+      {
+        floor[v] = keptLength[v] / keptCount[v];
+        source[v] = static_cast<std::int32_t>(v);
+        queue.push({ floor[v], static_cast<std::int32_t>(v) });
+      }
+    }
+    while (!queue.empty())
+    {
+      const auto [f, v] = queue.top();
+      queue.pop();
+      if (f < floor[v])
+      {
+        continue;
+      }
+      for (std::int32_t t : cellsAt[v])
+      {
+        if (!selected[t])
+        {
+          continue;
+        }
+        for (std::int32_t w : triangles[t])
+        {
+          const double reach = f - slope * dist(points[v], points[w]);
+          if (reach > floor[w] && reach > 0.0)
+          {
+            floor[w] = reach;
+            source[w] = source[v];
+            queue.push({ reach, w });
+          }
+        }
+      }
+    }
+    std::vector<char> violating(n, 0);
+    bool any = false;
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      if (inPatch[v] && !inKept[v] && source[v] >= 0 && floor[v] > factor * sizes[v])
+      {
+        violating[source[v]] = 1;
+        any = true;
+      }
+    }
+    bool added = false;
+    for (std::size_t v = 0; any && v < n; ++v)
+    {
+      if (violating[v])
+      {
+        for (std::int32_t t : cellsAt[v])
+        {
+          added = added || !selected[t];
+          selected[t] = 1;
+        }
+      }
+    }
+    if (!added)
+    {
+      return;
+    }
+  }
+}
+
 // Patches: cells whose size changes by more than the factor, grown by rings.
 AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<std::int32_t>& markers,
@@ -233,11 +339,16 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   {
     grow();
   }
+  growForGradation(points, triangles, cellsAt, sizes, options.Size.Gradation, options.PatchFactor, selected);
   const double selectSeconds = secondsSince(start);
   const auto meshStart = std::chrono::steady_clock::now();
   closePinches(triangles, cellsAt, selected);
   PatchInput in{ points, sizes, triangles, selected };
-  in.FeatureAngle = options.FeatureAngle;
+  // Every old boundary vertex in a patch stays (the mesher splits the edges
+  // between them): splitting the stretches again by the new sizes left edges
+  // kept whole that were longer than the sizes next to them, and their floor
+  // held the patches coarse. So a patch cannot coarsen the boundary.
+  in.FeatureAngle = -1.0;
   in.Markers = markers;
   MesherOptions mo;
   mo.Gradation = options.Size.Gradation;
@@ -287,6 +398,49 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   for (std::size_t t = 0; t < r.KeptTriangles; ++t)
   {
     r.KeptFrom[t] = patch.SourceTriangle[t];
+  }
+  // Points the mesher added on the old boundary: on the old boundary edge
+  // between the kept points before and after them along the new boundary.
+  std::string error;
+  const MeshBoundary oldBoundary = meshBoundary(points, triangles, {}, 180.0, error);
+  const MeshBoundary newBoundary = meshBoundary(r.Points, r.Triangles, {}, 180.0, error);
+  std::vector<std::int32_t> nextOld(points.size(), -1);
+  for (const auto& loop : oldBoundary.Loops)
+  {
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      nextOld[loop[k]] = loop[(k + 1) % loop.size()];
+    }
+  }
+  auto kept = [&](std::int32_t v) { return r.From[v] >= 0 && r.From[v] == r.To[v]; };
+  for (const auto& loop : newBoundary.Loops)
+  {
+    const std::size_t m = loop.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      if (r.From[loop[k]] >= 0)
+      {
+        continue;
+      }
+      std::size_t before = k, after = k;
+      for (std::size_t s = 0; s < m && !kept(loop[before]); ++s)
+      {
+        before = (before + m - 1) % m;
+      }
+      for (std::size_t s = 0; s < m && !kept(loop[after]); ++s)
+      {
+        after = (after + 1) % m;
+      }
+      const std::int32_t a = r.From[loop[before]], b = r.From[loop[after]];
+      if (kept(loop[before]) && kept(loop[after]) && nextOld[a] == b)
+      {
+        const std::int32_t v = loop[k];
+        r.From[v] = a;
+        r.To[v] = b;
+        r.T[v] = std::clamp(dot(r.Points[v] - points[a], points[b] - points[a]) / dist2(points[a], points[b]), 0.0, 1.0);
+        r.Markers[v] = markers.empty() ? -1 : markers[a];
+      }
+    }
   }
   return r;
 }
