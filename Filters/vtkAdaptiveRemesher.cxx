@@ -19,6 +19,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -27,7 +28,21 @@
 
 vtkStandardNewMacro(vtkAdaptiveRemesher);
 
-vtkAdaptiveRemesher::vtkAdaptiveRemesher() = default;
+vtkAdaptiveRemesher::vtkAdaptiveRemesher()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkAdaptiveRemesher::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
 
 vtkUnstructuredGrid* vtkAdaptiveRemesher::GetOutput()
 {
@@ -83,6 +98,27 @@ int vtkAdaptiveRemesher::RequestData(
     }
   }
   arm::AdaptiveRemeshOptions options;
+  if (vtkPolyData* curves = vtkPolyData::GetData(inputVector[1], 0))
+  {
+    vtkCellArray* lines = curves->GetLines();
+    vtkNew<vtkIdList> ids;
+    for (lines->InitTraversal(); lines->GetNextCell(ids);)
+    {
+      std::vector<arm::Vec2> line;
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        double p[3];
+        curves->GetPoint(ids->GetId(k), p);
+        line.push_back({ p[0], p[1] });
+      }
+      options.Curves.push_back(std::move(line));
+    }
+    if (options.Curves.empty())
+    {
+      vtkErrorMacro("The Curves input has no lines: give the boundary curves as polylines.");
+      return 1;
+    }
+  }
   this->FillSizeOptions(options.Size);
   options.Patches = this->Mode == PATCHES;
   options.PatchFactor = this->PatchFactor;

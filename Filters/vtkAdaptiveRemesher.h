@@ -12,9 +12,15 @@
  *   the stretches between them are split again by the new sizes along the
  *   old edges.
  * - Mode Patches: only the cells whose new size differs from their edge
- *   lengths by more than PatchFactor (either way), and one ring of cells
- *   around them, are remeshed (as vtkPatchRemesher); every other cell stays
- *   as it is, points and connectivity.
+ *   lengths by more than PatchFactor (either way), grown until the kept
+ *   cells' spacing lets the gradation reach the sizes asked, are remeshed (as
+ *   vtkPatchRemesher); every other cell stays as it is, points and
+ *   connectivity.
+ *
+ * The optional second input (port 1, "Curves") is a vtkPolyData of lines: the
+ * domain's original boundary curves, finer than the old mesh's boundary
+ * edges. The whole-domain step puts its new boundary nodes on them, so a
+ * curved boundary stays on its curve rather than on the old chords.
  *
  * With TargetNumberOfPoints (or TargetNumberOfCells) the count is met within
  * 5% on the mesh made where four meshes suffice (each corrects the error
@@ -46,6 +52,10 @@ public:
 
   /// The new mesh (hides vtkPointSetAlgorithm's vtkPointSet version).
   vtkUnstructuredGrid* GetOutput();
+
+  /// The optional boundary curves (input port 1), lines of a vtkPolyData.
+  void SetCurvesConnection(vtkAlgorithmOutput* curves) { this->SetInputConnection(1, curves); }
+  void SetCurvesData(vtkDataObject* curves) { this->SetInputData(1, curves); }
 
   enum RemeshMode
   {
@@ -95,6 +105,7 @@ protected:
 
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Mode = WHOLE_DOMAIN;

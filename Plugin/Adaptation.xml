@@ -128,14 +128,33 @@
         array of the input interpolated onto it. Whole Domain meshes the domain
         anew: its boundary is the old mesh's, with the vertices where it turns
         by more than Feature Angle or where BoundaryMarker changes kept and the
-        stretches between them split again by the new sizes. Patches remeshes
-        only the cells whose new size differs from their edge lengths by more
-        than Patch Factor, and one ring around them; every other cell stays as
-        it is. The output has the new MeshSize and BoundaryMarker point arrays,
+        stretches between them split again by the new sizes (on the Curves
+        input's lines where it is given). Patches remeshes only the cells whose
+        new size differs from their edge lengths by more than Patch Factor,
+        grown until the gradation can reach the sizes asked from the kept
+        cells; every other cell stays as it is. The output has the new MeshSize and BoundaryMarker point arrays,
         the input's cell data (a new cell takes the old cell's under its
         centroid), and cell arrays Remeshed, Quality and MinAngle. A point or
         cell target is met within 5% on the mesh made where four meshes suffice.
       </Documentation>
+      <InputProperty name="Curves" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          Optional: the domain's original boundary curves as lines, finer than
+          the mesh's boundary edges. The new boundary nodes are put on them, so
+          a curved boundary stays on its curve rather than on the old chords
+          (Whole Domain mode).
+        </Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
       <IntVectorProperty name="Mode" label="Mode" command="SetMode"
                          number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

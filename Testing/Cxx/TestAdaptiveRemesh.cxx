@@ -195,6 +195,46 @@ TEST(AdaptiveRemesh, PatchesKeepTheCellsWhoseSizeDoesNotChange)
   EXPECT_EQ(farKept, far);
 }
 
+// A disc meshed from a 24-gon: refined 4 times, its new boundary nodes lie on
+// the 24-gon's chords (up to the sagitta, 0.0085 of the radius, away from the
+// circle) unless the circle itself (a 2,000-gon) is given as the curves.
+TEST(AdaptiveRemesh, NewBoundaryNodesLieOnTheCurvesGiven)
+{
+  Shape coarse;
+  coarse.Loops = { circleLoop(0.0, 0.0, 1.0, 24, false) };
+  const arm::MeshResult old = meshOf(coarse, 0.25);
+  const std::vector<double> u = sample(old.Points, [](arm::Vec2 p) { return p.x * p.x + p.y * p.y; });
+  arm::AdaptiveRemeshOptions o;
+  o.Size.TargetPoints = 16.0 * old.Points.size();
+  o.Size.MaximumRefinement = 8.0;
+  auto worstOffCircle = [](const arm::AdaptiveRemeshResult& r) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < r.Points.size(); ++i)
+    {
+      if (r.From[i] >= 0)
+      {
+        worst = std::max(worst, std::fabs(std::hypot(r.Points[i].x, r.Points[i].y) - 1.0));
+      }
+    }
+    return worst;
+  };
+  const auto chords = arm::adaptiveRemesh(old.Points, old.Triangles, {}, { u }, o);
+  ASSERT_TRUE(chords.Ok) << chords.Error;
+  EXPECT_GT(worstOffCircle(chords), 0.004);
+  std::vector<arm::Vec2> circle = circleLoop(0.0, 0.0, 1.0, 2000, false);
+  circle.push_back(circle.front());
+  o.Curves = { circle };
+  const auto curved = arm::adaptiveRemesh(old.Points, old.Triangles, {}, { u }, o);
+  ASSERT_TRUE(curved.Ok) << curved.Error;
+  EXPECT_LT(worstOffCircle(curved), 2e-6); // the 2,000-gon's sagitta is 1.2e-6
+  EXPECT_NEAR(area(curved.Points, curved.Triangles), M_PI, 2e-3);
+  EXPECT_NEAR(double(curved.Points.size()), o.Size.TargetPoints, 0.1 * o.Size.TargetPoints);
+  // A bad curve is refused with its index.
+  o.Curves = { { { 0.0, 0.0 } } };
+  EXPECT_NE(arm::adaptiveRemesh(old.Points, old.Triangles, {}, { u }, o).Error.find("curve 0"),
+    std::string::npos);
+}
+
 TEST(AdaptiveRemesh, BadInputIsRefused)
 {
   const arm::MeshResult old = meshOf(lShape(), 0.3);

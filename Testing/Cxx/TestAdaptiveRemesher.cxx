@@ -322,6 +322,43 @@ TEST(AdaptiveRemesher, PatchesKeepUnchangedCells)
   EXPECT_EQ(found, far);
 }
 
+// The Curves input: a disc meshed from a 16-gon and refined, its new boundary
+// on the circle given as a 1,000-gon (area within the 1,000-gon's 2e-5 of pi)
+// instead of on the 16-gon's chords (area 3.06).
+TEST(AdaptiveRemesher, CurvesKeepTheBoundaryOnTheCircle)
+{
+  auto circle = [](int n) {
+    std::vector<std::array<double, 2>> c;
+    for (int i = 0; i < n; ++i)
+    {
+      c.push_back({ std::cos(2.0 * M_PI * i / n), std::sin(2.0 * M_PI * i / n) });
+    }
+    return c;
+  };
+  vtkSmartPointer<vtkUnstructuredGrid> mesh =
+    meshWith(circle(16), 0.3, [](double x, double y) { return x * x + y * y; });
+  vtkNew<vtkAdaptiveRemesher> remesh;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(remesh);
+  remesh->SetInputData(mesh);
+  remesh->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  remesh->SetTargetNumberOfPoints(2000);
+  remesh->SetMaximumRefinement(10.0);
+  remesh->Update();
+  ASSERT_EQ(errors->Messages, "");
+  EXPECT_LT(areaOf(remesh->GetOutput()), 3.07);
+  remesh->SetCurvesData(polygon(circle(1000)));
+  remesh->Update();
+  ASSERT_EQ(errors->Messages, "");
+  EXPECT_NEAR(areaOf(remesh->GetOutput()), M_PI, 2e-3);
+  // Curves without lines: an error and an empty output.
+  vtkNew<vtkPolyData> empty;
+  remesh->SetCurvesData(empty);
+  remesh->Update();
+  EXPECT_NE(errors->Messages.find("no lines"), std::string::npos) << errors->Messages;
+  EXPECT_EQ(remesh->GetOutput()->GetNumberOfCells(), 0);
+}
+
 TEST(AdaptiveRemesher, BadInputGivesAnErrorAndAnEmptyOutput)
 {
   auto mesh = meshWith(Square, 0.2, [](double x, double y) { return x * y; });

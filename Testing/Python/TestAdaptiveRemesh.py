@@ -47,4 +47,20 @@ patches = AdaptiveRemesh(Input=mesh, SolutionArray=["POINTS", "u"], TargetError=
 p = servermanager.Fetch(patches)
 r = p.GetCellData().GetArray("Remeshed").GetRange()
 assert r == (0.0, 1.0), "patches mode keeps some cells and remeshes others: %r" % (r,)
+# The Curves input in pvpython: a disc from a 12-gon, refined onto the circle
+# given as a closed 1,000-point polyline.
+def ngon(n):
+    return PolyLineSource(Closed=1, Points=[v for k in range(n) for v in
+                                            (math.cos(2 * math.pi * k / n), math.sin(2 * math.pi * k / n), 0.0)])
+
+
+disc = AdvancingFrontMesher(Input=ngon(12), SizeArray=["POINTS", "None"], TargetSize=0.3)
+disc_u = Calculator(Input=disc, ResultArrayName="u", Function="coordsX^2+coordsY^2")
+on_curve = AdaptiveRemesh(Input=disc_u, Curves=ngon(1000), SolutionArray=["POINTS", "u"],
+                          TargetNumberOfPoints=1000, MaximumRefinement=10)
+c = servermanager.Fetch(on_curve)
+far = max(abs(math.hypot(*c.GetPoint(i)[:2]) - 1.0)
+          for i in range(c.GetNumberOfPoints()) if c.GetPointData().GetArray("BoundaryMarker").GetValue(i) >= 0)
+assert far < 1e-4, "a boundary node lies %g off the circle" % far
+
 print("adaptive remesh test passed: %d points (target %d), worst carried error %.3g" % (n, N, worst))

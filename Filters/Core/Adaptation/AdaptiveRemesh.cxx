@@ -1,5 +1,6 @@
 #include "Adaptation/AdaptiveRemesh.h"
 
+#include "Adaptation/BoundaryCurves.h"
 #include "Adaptation/PatchRemesher.h"
 
 #include <algorithm>
@@ -38,7 +39,11 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
   {
     return fail(error);
   }
-  const SplitBoundary split = splitBoundary(points, boundary, sizes, markers);
+  SplitBoundary split = splitBoundary(points, boundary, sizes, markers);
+  if (!options.Curves.empty())
+  {
+    projectOntoCurves(split, points, BoundaryCurves(options.Curves));
+  }
   const double boundarySeconds = secondsSince(start);
   const auto meshStart = std::chrono::steady_clock::now();
   BoundaryInput in;
@@ -457,6 +462,10 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
   if (!(options.PatchFactor > 1.0) || !std::isfinite(options.PatchFactor))
   {
     return fail("the patch factor must be a finite number larger than 1");
+  }
+  if (const std::string bad = checkCurves(options.Curves); !bad.empty())
+  {
+    return fail(bad);
   }
   SizeFromSolutionOptions sizeOptions = options.Size;
   const bool byPoints = sizeOptions.TargetPoints > 0.0;

@@ -25,6 +25,11 @@ struct AdaptiveRemeshOptions
   /// Boundary vertices turning by more than this (degrees) stay.
   double FeatureAngle = 30.0;
   int OptimizePasses = 2;
+  /// Optional: the domain's original boundary curves, finer than the old
+  /// mesh's boundary edges. The whole-domain step puts its new boundary nodes
+  /// on them (the nearest point within a quarter of the old edge), so a
+  /// curved boundary stays on its curve rather than on the old chords.
+  std::vector<std::vector<Vec2>> Curves;
   /// When a point or cell count is asked, at most this many meshes are made
   /// to bring the count within CountTolerance of it (each corrects the error
   /// level by the ratio of the count asked to the count made).
