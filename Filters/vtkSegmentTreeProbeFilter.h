@@ -25,6 +25,19 @@
  * The points are processed in parallel with vtkSMPTools; the result does not
  * depend on the thread count. Bad input (no source, an empty source, cells of
  * dimension 0 or 1, non-finite coordinates) gives an error and an empty output.
+ *
+ * Under MPI (the global vtkMultiProcessController has K > 1 processes and the
+ * pipeline asks for K pieces, as pvbatch --symmetric and pvserver do) Input
+ * and Source may both be distributed: each rank takes its own piece of the
+ * source, locates its input points there, and sends the points it misses to
+ * the ranks whose source bounds hold them; of several ranks that find a point
+ * the lowest gives the values. Every input point is thus found wherever its
+ * cell lives, as in a serial probe of the whole source (the tolerance, too,
+ * comes from the whole source's diagonal). All ranks must execute the filter
+ * together; an empty source piece is fine, a source empty on every rank is an
+ * error. Without VTK::ParallelCore, with one process, or when the pipeline
+ * asks for one piece, the probe is serial and needs the whole source.
+ * GetLocator() is then built on this rank's piece only.
  */
 #ifndef vtkSegmentTreeProbeFilter_h
 #define vtkSegmentTreeProbeFilter_h
