@@ -32,6 +32,9 @@ file(GLOB ADAPTIVE_REMESHING_CORE_SOURCES CONFIGURE_DEPENDS
   RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/*/*.cxx")
 add_library(AdaptiveRemeshingCore STATIC ${ADAPTIVE_REMESHING_CORE_SOURCES})
 target_include_directories(AdaptiveRemeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core")
+# Filters/Core/Parallel meshes subdomains on a std::thread pool of its own.
+find_package(Threads REQUIRED)
+target_link_libraries(AdaptiveRemeshingCore PUBLIC Threads::Threads)
 
 if (ADAPTIVE_REMESHING_PARAVIEW)
   find_package(ParaView REQUIRED)

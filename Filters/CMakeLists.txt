@@ -18,3 +18,5 @@ vtk_module_add_module(AdaptiveRemeshing::Filters
   SOURCES ${core_sources})
 # Core's headers are included by their folder ("Meshing/Mesher2D.h").
 vtk_module_include(AdaptiveRemeshing::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
+# The Core compiled in uses std::thread (Core/Parallel).
+vtk_module_link(AdaptiveRemeshing::Filters PRIVATE Threads::Threads)

@@ -2,6 +2,7 @@
 
 #include "Meshing/BoundaryGraph.h"
 #include "Meshing/Mesher2D.h"
+#include "Parallel/ParallelMesher.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -289,7 +290,15 @@ int vtkAdvancingFrontMesher::RequestData(
   options.OptimizePasses = this->OptimizationPasses;
   options.Front.Progress = arm_vtk::progressReporter(this);
 
-  const arm::MeshResult mesh = arm::generateMesh(boundary, options);
+  arm::ParallelOptions parallel;
+  parallel.Threads = this->NumberOfThreads;
+  // With all cores (0) a mesh is cut into parts only above 20,000 predicted
+  // triangles: below, one thread takes about 0.06 s, of which the second pass
+  // of the input checks, the decomposition, the threads' start and the seams'
+  // optimisation would take back much of what the threads save; and small
+  // meshes (the test shapes, users' first tries) stay the one-thread meshes.
+  parallel.MinTriangles = this->NumberOfThreads == 0 ? 20000.0 : 0.0;
+  const arm::MeshResult mesh = arm::generateMeshInParallel(boundary, options, parallel);
   if (!mesh.Ok)
   {
     vtkErrorMacro("Meshing failed: " << mesh.Error);
@@ -364,6 +373,7 @@ void vtkAdvancingFrontMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepBoundaryVertices: " << this->KeepBoundaryVertices << "\n";
   os << indent << "SineTolerance: " << this->SineTolerance << "\n";
   os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ControlSizeArrayName: "
      << (this->ControlSizeArrayName ? this->ControlSizeArrayName : "(none)") << "\n";
 }

@@ -111,6 +111,23 @@ public:
   vtkGetStringMacro(ControlSizeArrayName);
   ///@}
 
+  ///@{
+  /// Threads to mesh with. Default 0: all cores. With more than one thread
+  /// the domain is cut by straight lines into one part per thread, the parts
+  /// are meshed at the same time and joined at shared nodes, and the
+  /// optimizer reworks a band along the seams (Core/Parallel/ParallelMesher.h);
+  /// the mesh then depends on the thread count (and is the same for a given
+  /// count). With 0, only meshes predicted above 20,000 triangles are cut, so
+  /// small meshes are the one-thread meshes; 1 meshes on one thread, exactly
+  /// as before. Where the domain cannot be cut (or with KeepBoundaryVertices)
+  /// one thread meshes it, with a warning when a cut was tried and failed.
+  /// The threads are the Core's own std::threads: vtkSMPTools runs on its
+  /// Sequential backend in ParaView 5.11 on Debian unless the environment
+  /// variable VTK_SMP_BACKEND_IN_USE names another.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
   /// Connect the optional size control points (input port 1).
   void SetSourceConnection(vtkAlgorithmOutput* output);
 
@@ -130,6 +147,7 @@ protected:
   bool KeepBoundaryVertices = false;
   double SineTolerance = 0.1;
   int OptimizationPasses = 2;
+  int NumberOfThreads = 0;
   char* ControlSizeArrayName = nullptr;
 
 private:

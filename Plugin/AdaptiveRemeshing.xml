@@ -147,6 +147,24 @@
           still need the passes).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>
+          Threads to mesh with; 0 (the default) uses all cores. With more than
+          one thread the domain is cut by straight lines into one part per
+          thread, the parts are meshed at the same time and joined at shared
+          nodes, and the optimizer reworks a band of triangles along the seams.
+          The mesh then depends on the thread count (the same count gives the
+          same mesh). With 0, only meshes predicted above 20,000 triangles are
+          cut, so small meshes are those of one thread; 1 always meshes on one
+          thread. Where no cut meets the boundary well, or with Keep Boundary
+          Vertices, one thread meshes the whole domain. The threads are the
+          plugin's own (ParaView's SMP backend is Sequential on Debian unless
+          VTK_SMP_BACKEND_IN_USE is set).
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Adaptive Remeshing"/>
       </Hints>
