@@ -9,9 +9,7 @@
 // never go and only slide along straight input edges, so the mesh still
 // conforms. Every "smallest angle" here leaves out an angle between two input
 // edges (a sharp corner's own triangle): nothing can change it, and counting
-// it stopped every move around the corner (next to an 8-degree corner where a
-// constraint meets a wall, the smallest other angle went from 30.5 to 35.3
-// degrees when it was left out).
+// it would stop every move around the corner (see docs/design.md).
 #pragma once
 
 #include "Meshing/Geometry.h"
@@ -55,15 +53,11 @@ OptimizeStats optimizeMesh(std::vector<Vec2>& points,
 /// at its mid-point, with the triangle beyond it, before the post-pass smooths
 /// the new node. One triangle at a right-angled corner has angles 45-45-90
 /// (radius ratio 0.83); two have 45 degrees at the corner and, once smoothed,
-/// radius ratios of about 0.92 (the two are level at about 82 degrees). Only
-/// where the corner's sides have about the size asked (at most 1.5 times it)
-/// and the edge across is at least CornerSplitLength times it (sides of 0.85
-/// of the size, as graded corners of the contraction and the comb's teeth
-/// have, gained nothing), and only where one of the two nodes at the sides'
-/// other ends has more than the three triangles of a straight wall: with
-/// three each, the corner's region lost (comb: shortfall 1 - quality summed
-/// around three such corners up by 0.66-0.85 each, down by 0.06-0.24 around
-/// the other three). Not at a corner
+/// radius ratios of about 0.92. Only where the corner's sides have about the
+/// size asked (at most 1.5 times it) and the edge across is at least
+/// CornerSplitLength times it, and only where one of the two nodes at the
+/// sides' other ends has more than the three triangles of a straight wall
+/// (elsewhere the split loses, see docs/design.md). Not at a corner
 /// with a side in `keptEdges` (edges kept whole), nor across an edge in
 /// `fixedEdges` (a constraint) or on the boundary. `boundaryNodes` are the
 /// first nodes; new nodes are appended to `points` and `sizes` (at
