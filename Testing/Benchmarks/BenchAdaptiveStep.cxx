@@ -3,7 +3,9 @@
 // stage, against the mesher's own time (vtkAdvancingFrontMesher::Update) for a
 // mesh of the same count on the same square. The solution has a circular front
 // (tanh of width 0.02) and a smooth part, so the new sizes grade over a factor
-// of about 20.
+// of about 20. The step is serial, so the mesher runs on one thread, and
+// processor seconds are reported beside wall seconds (they hold when other
+// work shares the machine).
 //   BenchAdaptiveStep [triangles (1e6)] [whole|patches]
 #include "vtkAdaptiveRemesher.h"
 #include "vtkAdvancingFrontMesher.h"
@@ -19,6 +21,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -47,6 +50,11 @@ double seconds(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double cpuSince(std::clock_t start)
+{
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
 // The size of an equilateral mesh of the unit square with about n triangles.
 double uniformSize(double n)
 {
@@ -68,6 +76,7 @@ int main(int argc, char** argv)
   vtkNew<vtkAdvancingFrontMesher> oldMesher;
   oldMesher->SetInputData(unitSquare());
   oldMesher->SetTargetSize(uniformSize(n));
+  oldMesher->SetNumberOfThreads(1);
   auto t0 = std::chrono::steady_clock::now();
   oldMesher->Update();
   const double oldSeconds = seconds(t0);
@@ -91,8 +100,10 @@ int main(int argc, char** argv)
   step->SetTargetNumberOfCells(static_cast<vtkIdType>(n));
   step->SetMode(patches ? vtkAdaptiveRemesher::PATCHES : vtkAdaptiveRemesher::WHOLE_DOMAIN);
   t0 = std::chrono::steady_clock::now();
+  std::clock_t c0 = std::clock();
   step->Update();
   const double stepSeconds = seconds(t0);
+  const double stepCpu = cpuSince(c0);
   const vtkIdType made = step->GetOutput()->GetNumberOfCells();
   if (made == 0)
   {
@@ -104,25 +115,30 @@ int main(int argc, char** argv)
   vtkNew<vtkAdvancingFrontMesher> mesher;
   mesher->SetInputData(unitSquare());
   mesher->SetTargetSize(uniformSize(static_cast<double>(made)));
+  mesher->SetNumberOfThreads(1);
   t0 = std::chrono::steady_clock::now();
+  c0 = std::clock();
   mesher->Update();
   const double meshSeconds = seconds(t0);
+  const double meshCpu = cpuSince(c0);
   const vtkIdType uniformMade = mesher->GetOutput()->GetNumberOfCells();
 
   std::printf("old mesh: %lld triangles (%.2f s)\n",
     static_cast<long long>(old->GetNumberOfCells()), oldSeconds);
-  std::printf("adaptive step (%s, %lld cells asked): %lld triangles in %.2f s, %d mesh(es) made\n",
+  std::printf("adaptive step (%s, %lld cells asked): %lld triangles in %.2f s (%.2f s of processor), "
+              "%d mesh(es) made\n",
     patches ? "patches" : "whole domain", static_cast<long long>(n), static_cast<long long>(made),
-    stepSeconds, step->GetMeshesMade());
+    stepSeconds, stepCpu, step->GetMeshesMade());
   std::printf("  size field %.2f s, boundary %.2f s, mesh %.2f s, transfer %.2f s, other %.2f s\n",
     step->GetSizeFieldSeconds(), step->GetBoundarySeconds(), step->GetMeshSeconds(),
     step->GetTransferSeconds(),
     stepSeconds - step->GetSizeFieldSeconds() - step->GetBoundarySeconds() -
       step->GetMeshSeconds() - step->GetTransferSeconds());
-  std::printf("mesher alone: %lld uniform triangles in %.2f s\n",
-    static_cast<long long>(uniformMade), meshSeconds);
+  std::printf("mesher alone: %lld uniform triangles in %.2f s (%.2f s of processor)\n",
+    static_cast<long long>(uniformMade), meshSeconds, meshCpu);
   const double perTriangle = (stepSeconds / made) / (meshSeconds / uniformMade);
-  std::printf("step / mesher per triangle: %.2f (step's mesh stage alone: %.2f)\n", perTriangle,
+  std::printf("step / mesher per triangle: %.2f wall, %.2f processor (step's mesh stage alone: %.2f wall)\n",
+    perTriangle, (stepCpu / made) / (meshCpu / uniformMade),
     (step->GetMeshSeconds() / made) / (meshSeconds / uniformMade));
   return 0;
 }
