@@ -16,8 +16,14 @@ nodes at most 0.020 (FreeFEM's isotropic adaptmesh: 0.0198 with 1,602
 vertices; uniform meshes need about 56,000 for that), and each target's last
 mesh within 10% of its point count.
 
+FreeFEM's points in the plot are the quoted numbers above unless --freefem
+names a CSV of its own run (Testing/Benchmarks/FreeFem/lshape_adapt.edp,
+columns sequence,target,step,nodes,h1_error; run_lshape.sh there makes it and
+calls this script with it); then the plot shows FreeFEM's uniform sequence
+and the last adaptmesh step of each target, and --csv gets its rows too.
+
 usage: pvpython --force-offscreen-rendering lshape_convergence.py <plugin>
-           <plot.png> [--csv numbers.csv]
+           <plot.png> [--csv numbers.csv] [--freefem freefem.csv]
 (about 40 seconds on two cores)
 """
 import argparse
@@ -42,6 +48,12 @@ CORNERS = [(-1.0, -1.0), (0.0, -1.0), (0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (-1.0,
 TARGETS = {400: 0.2, 1600: 0.1, 6400: 0.05, 25600: 0.025}
 ADAPTIVE_STEPS = 6
 COARSE_SIZE = 0.2
+
+# FreeFEM's numbers quoted when no CSV of a FreeFEM run is given: isotropic
+# adaptmesh at 1,602 vertices, and the uniform mesh that reaches about that
+# error.
+QUOTED_FREEFEM_ADAPTIVE = (1602, 0.0198)
+QUOTED_FREEFEM_UNIFORM = (56000, 0.0186)
 
 # Bars the adaptive loop must pass.
 MAX_EXPONENT = -0.47
@@ -282,9 +294,32 @@ def adaptive_sequence(boundary, target):
     return history
 
 
+# ------------------------------------------------------------------ FreeFEM
+
+def read_freefem(path):
+    """FreeFEM's uniform sequence [(nodes, error)] and adaptive sequences
+    {target: [(nodes, error)]} from lshape_adapt.edp's CSV."""
+    uniform, adaptive = [], {}
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        if header != ["sequence", "target", "step", "nodes", "h1_error"]:
+            raise RuntimeError("%s: the header is %s, not sequence,target,step,nodes,h1_error"
+                               % (path, ",".join(header)))
+        for line in f:
+            sequence, target, _, nodes, error = line.strip().split(",")
+            point = (int(nodes), float(error))
+            if sequence == "uniform":
+                uniform.append(point)
+            elif sequence == "adaptive":
+                adaptive.setdefault(int(target), []).append(point)
+    if not uniform or not adaptive:
+        raise RuntimeError("%s: no uniform or no adaptive rows" % path)
+    return uniform, adaptive
+
+
 # ---------------------------------------------------------------------- main
 
-def write_plot(path, uniform, adaptive, uniform_slope, adaptive_slope):
+def write_plot(path, uniform, adaptive, uniform_slope, adaptive_slope, freefem=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -300,9 +335,21 @@ def write_plot(path, uniform, adaptive, uniform_slope, adaptive_slope):
     ln, le = zip(*last)
     ax.loglog(ln, le, "s-", color="tab:red",
               label="adaptive (last of %d steps), slope %.2f" % (ADAPTIVE_STEPS, adaptive_slope))
-    ax.loglog([1602], [0.0198], "^", color="tab:green", label="FreeFEM adaptmesh (1,602, 0.0198)")
-    ax.loglog([56000], [0.0186], "v", color="tab:green", markerfacecolor="none",
-              label="FreeFEM uniform (56,000, 0.0186)")
+    if freefem is None:
+        (an, ae), (un, ue) = QUOTED_FREEFEM_ADAPTIVE, QUOTED_FREEFEM_UNIFORM
+        ax.loglog([an], [ae], "^", color="tab:green",
+                  label="FreeFEM adaptmesh, quoted (%s, %.4g)" % (f"{an:,}", ae))
+        ax.loglog([un], [ue], "v", color="tab:green", markerfacecolor="none",
+                  label="FreeFEM uniform, quoted (%s, %.4g)" % (f"{un:,}", ue))
+    else:
+        ff_uniform, ff_adaptive = freefem
+        n, e = zip(*ff_uniform)
+        ax.loglog(n, e, "v--", color="tab:green", markerfacecolor="none",
+                  label="FreeFEM uniform, slope %.2f" % fitted_exponent(n, e))
+        n, e = zip(*[history[-1] for history in ff_adaptive.values()])
+        ax.loglog(n, e, "^-", color="tab:green",
+                  label="FreeFEM adaptmesh iso (last of %d steps), slope %.2f"
+                  % (len(next(iter(ff_adaptive.values()))) - 1, fitted_exponent(n, e)))
     ax.set_xlabel("nodes N")
     ax.set_ylabel("|u - u_h|_1")
     ax.set_title("L-shape, u = r^(2/3) sin(2t/3), linear elements")
@@ -313,7 +360,9 @@ def write_plot(path, uniform, adaptive, uniform_slope, adaptive_slope):
     plt.close(fig)
 
 
-def write_csv(path, uniform, adaptive):
+def write_csv(path, uniform, adaptive, freefem=None):
+    """The plot's numbers; FreeFEM's, when read from a CSV, as the sequences
+    freefem_uniform and freefem_adaptive."""
     with open(path, "w") as f:
         f.write("sequence,target,step,nodes,h1_error\n")
         for step, (n, e) in enumerate(uniform):
@@ -321,6 +370,13 @@ def write_csv(path, uniform, adaptive):
         for target, history in adaptive.items():
             for step, (n, e) in enumerate(history):
                 f.write("adaptive,%d,%d,%d,%.6g\n" % (target, step, n, e))
+        if freefem is not None:
+            ff_uniform, ff_adaptive = freefem
+            for step, (n, e) in enumerate(ff_uniform):
+                f.write("freefem_uniform,,%d,%d,%.6g\n" % (step, n, e))
+            for target, history in ff_adaptive.items():
+                for step, (n, e) in enumerate(history):
+                    f.write("freefem_adaptive,%d,%d,%d,%.6g\n" % (target, step, n, e))
 
 
 def main():
@@ -328,7 +384,11 @@ def main():
     parser.add_argument("plugin")
     parser.add_argument("plot")
     parser.add_argument("--csv")
+    parser.add_argument("--freefem", metavar="CSV",
+                        help="FreeFEM's points from this CSV (lshape_adapt.edp's) instead of "
+                        "the quoted numbers")
     args = parser.parse_args()
+    freefem = read_freefem(args.freefem) if args.freefem else None
     LoadPlugin(args.plugin, remote=False, ns=globals())
 
     boundary = polygon_source(CORNERS, COARSE_SIZE)
@@ -367,18 +427,33 @@ def main():
     for target, (n, e) in zip(targets, last):
         print("  %8d %8d %10.5f" % (target, n, e))
     print("  fitted exponent %.3f (bar %.2f; N^-0.5 is optimal)" % (adaptive_slope, MAX_EXPONENT))
+    if freefem is not None:
+        ff_uniform, ff_adaptive = freefem
+        print("FreeFEM (%s)\n  %8s %8s %10s" % (args.freefem, "target", "nodes", "|e|_1"))
+        for target, history in ff_adaptive.items():
+            print("  %8d %8d %10.5f" % ((target,) + history[-1]))
+        print("  adaptmesh exponent %.3f, uniform exponent %.3f"
+              % (fitted_exponent(*zip(*[h[-1] for h in ff_adaptive.values()])),
+                 fitted_exponent(*zip(*ff_uniform))))
     if adaptive_slope > MAX_EXPONENT:
         failures.append("the adaptive exponent %.3f is above %.2f" % (adaptive_slope, MAX_EXPONENT))
     error_1600 = adaptive[1600][-1][1]
-    print("  error at %d nodes: %.5f (bar %.3f; FreeFEM adaptmesh 0.0198 at 1,602)"
-          % (adaptive[1600][-1][0], error_1600, MAX_ERROR_AT_1600))
+    if freefem is None:
+        peer = "FreeFEM adaptmesh %.4g at %s, quoted" % (QUOTED_FREEFEM_ADAPTIVE[1],
+                                                       f"{QUOTED_FREEFEM_ADAPTIVE[0]:,}")
+    else:
+        peer = "FreeFEM adaptmesh in this run: %s" % ", ".join(
+            "%.4g at %s" % (history[-1][1], f"{history[-1][0]:,}")
+            for history in freefem[1].values())
+    print("  error at %d nodes: %.5f (bar %.3f; %s)"
+          % (adaptive[1600][-1][0], error_1600, MAX_ERROR_AT_1600, peer))
     if error_1600 > MAX_ERROR_AT_1600:
         failures.append("the error at %d nodes is %.5f, above %.3f"
                         % (adaptive[1600][-1][0], error_1600, MAX_ERROR_AT_1600))
 
-    write_plot(args.plot, uniform, adaptive, uniform_slope, adaptive_slope)
+    write_plot(args.plot, uniform, adaptive, uniform_slope, adaptive_slope, freefem)
     if args.csv:
-        write_csv(args.csv, uniform, adaptive)
+        write_csv(args.csv, uniform, adaptive, freefem)
     for failure in failures:
         print("FAILED:", failure)
     return 1 if failures else 0
