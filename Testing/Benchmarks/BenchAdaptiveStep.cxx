@@ -3,7 +3,9 @@
 // stage, against the mesher's own time (vtkAdvancingFrontMesher::Update) for a
 // mesh of the same count on the same square. The solution has a circular front
 // (tanh of width 0.02) and a smooth part, so the new sizes grade over a factor
-// of about 20.
+// of about 20. The step's time is given as wall time and as the process's CPU
+// time (std::clock), which a shared machine disturbs less; the last line,
+// "RESULT key=value ...", is for FreeFem/run_adaptive_step.sh.
 //   BenchAdaptiveStep [triangles (1e6)] [whole|patches]
 #include "vtkAdaptiveRemesher.h"
 #include "vtkAdvancingFrontMesher.h"
@@ -21,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 namespace
@@ -45,6 +48,11 @@ vtkSmartPointer<vtkPolyData> unitSquare()
 double seconds(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double cpuSeconds(std::clock_t start)
+{
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
 }
 
 // The size of an equilateral mesh of the unit square with about n triangles.
@@ -91,7 +99,9 @@ int main(int argc, char** argv)
   step->SetTargetNumberOfCells(static_cast<vtkIdType>(n));
   step->SetMode(patches ? vtkAdaptiveRemesher::PATCHES : vtkAdaptiveRemesher::WHOLE_DOMAIN);
   t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   step->Update();
+  const double stepCpuSeconds = cpuSeconds(c0);
   const double stepSeconds = seconds(t0);
   const vtkIdType made = step->GetOutput()->GetNumberOfCells();
   if (made == 0)
@@ -114,6 +124,7 @@ int main(int argc, char** argv)
   std::printf("adaptive step (%s, %lld cells asked): %lld triangles in %.2f s, %d mesh(es) made\n",
     patches ? "patches" : "whole domain", static_cast<long long>(n), static_cast<long long>(made),
     stepSeconds, step->GetMeshesMade());
+  std::printf("  CPU %.2f s\n", stepCpuSeconds);
   std::printf("  size field %.2f s, boundary %.2f s, mesh %.2f s, transfer %.2f s, other %.2f s\n",
     step->GetSizeFieldSeconds(), step->GetBoundarySeconds(), step->GetMeshSeconds(),
     step->GetTransferSeconds(),
@@ -124,5 +135,12 @@ int main(int argc, char** argv)
   const double perTriangle = (stepSeconds / made) / (meshSeconds / uniformMade);
   std::printf("step / mesher per triangle: %.2f (step's mesh stage alone: %.2f)\n", perTriangle,
     (step->GetMeshSeconds() / made) / (meshSeconds / uniformMade));
+  std::printf("RESULT old_triangles=%lld triangles=%lld vertices=%lld seconds=%.4f "
+              "cpu_seconds=%.4f size_field_seconds=%.4f boundary_seconds=%.4f "
+              "mesh_seconds=%.4f transfer_seconds=%.4f\n",
+    static_cast<long long>(old->GetNumberOfCells()), static_cast<long long>(made),
+    static_cast<long long>(step->GetOutput()->GetNumberOfPoints()), stepSeconds, stepCpuSeconds,
+    step->GetSizeFieldSeconds(), step->GetBoundarySeconds(), step->GetMeshSeconds(),
+    step->GetTransferSeconds());
   return 0;
 }

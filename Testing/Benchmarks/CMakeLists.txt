@@ -1,6 +1,8 @@
 # Google Benchmark programs; never part of ctest. Build with
 #   cmake -S . -B build -DADAPTIVE_REMESHING_BENCHMARKS=ON && cmake --build build -j2
 #   ./build/bin/BenchMesher && ./build/bin/BenchLocator && ./build/bin/BenchAdaptiveStep
+# FreeFem/run_adaptive_step.sh runs BenchAdaptiveStep against FreeFEM's adaptmesh
+# and FreeFem/run_lshape.sh the L-shape convergence against it (FreeFem++).
 find_package(benchmark REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
