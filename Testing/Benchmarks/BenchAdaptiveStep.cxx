@@ -4,8 +4,9 @@
 // mesh of the same count on the same square. The solution has a circular front
 // (tanh of width 0.02) and a smooth part, so the new sizes grade over a factor
 // of about 20. The step's time is given as wall time and as the process's CPU
-// time (std::clock), which a shared machine disturbs less; the last line,
-// "RESULT key=value ...", is for FreeFem/run_adaptive_step.sh.
+// time (std::clock), which a shared machine disturbs less, and the new mesh's
+// smallest angle and mean 2r/R; the last line, "RESULT key=value ...", is for
+// FreeFem/run_adaptive_step.sh.
 //   BenchAdaptiveStep [triangles (1e6)] [whole|patches]
 #include "vtkAdaptiveRemesher.h"
 #include "vtkAdvancingFrontMesher.h"
@@ -19,6 +20,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -53,6 +55,48 @@ double seconds(std::chrono::steady_clock::time_point start)
 double cpuSeconds(std::clock_t start)
 {
   return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
+// The smallest angle (degrees) and the mean 2r/R of a mesh's triangles, by
+// the same formulas as FreeFem/mesh_quality.py for FreeFEM's meshes.
+void quality(vtkUnstructuredGrid* mesh, double& minAngle, double& meanQuality)
+{
+  minAngle = 180.0;
+  double sum = 0.0;
+  vtkIdType triangles = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType count;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, count, ids);
+    if (count != 3)
+    {
+      continue;
+    }
+    double p[3][3];
+    for (int i = 0; i < 3; ++i)
+    {
+      mesh->GetPoint(ids[i], p[i]);
+    }
+    double side[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      side[i] =
+        std::hypot(p[(i + 1) % 3][0] - p[(i + 2) % 3][0], p[(i + 1) % 3][1] - p[(i + 2) % 3][1]);
+    }
+    const double area = 0.5 * std::abs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) -
+                                       (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]));
+    const double s = 0.5 * (side[0] + side[1] + side[2]);
+    sum += 8.0 * area * area / (s * side[0] * side[1] * side[2]);
+    for (int i = 0; i < 3; ++i)
+    {
+      const double a = side[i], b = side[(i + 1) % 3], d = side[(i + 2) % 3];
+      const double cosine = std::max(-1.0, std::min(1.0, (b * b + d * d - a * a) / (2.0 * b * d)));
+      minAngle = std::min(minAngle, std::acos(cosine) * 180.0 / 3.14159265358979323846);
+    }
+    ++triangles;
+  }
+  meanQuality = triangles ? sum / triangles : 0.0;
 }
 
 // The size of an equilateral mesh of the unit square with about n triangles.
@@ -135,12 +179,16 @@ int main(int argc, char** argv)
   const double perTriangle = (stepSeconds / made) / (meshSeconds / uniformMade);
   std::printf("step / mesher per triangle: %.2f (step's mesh stage alone: %.2f)\n", perTriangle,
     (step->GetMeshSeconds() / made) / (meshSeconds / uniformMade));
+  double minAngle, meanQuality;
+  quality(step->GetOutput(), minAngle, meanQuality);
+  std::printf("new mesh: min angle %.2f degrees, mean quality (2r/R) %.5f\n", minAngle,
+    meanQuality);
   std::printf("RESULT old_triangles=%lld triangles=%lld vertices=%lld seconds=%.4f "
               "cpu_seconds=%.4f size_field_seconds=%.4f boundary_seconds=%.4f "
-              "mesh_seconds=%.4f transfer_seconds=%.4f\n",
+              "mesh_seconds=%.4f transfer_seconds=%.4f min_angle=%.3f mean_quality=%.5f\n",
     static_cast<long long>(old->GetNumberOfCells()), static_cast<long long>(made),
     static_cast<long long>(step->GetOutput()->GetNumberOfPoints()), stepSeconds, stepCpuSeconds,
     step->GetSizeFieldSeconds(), step->GetBoundarySeconds(), step->GetMeshSeconds(),
-    step->GetTransferSeconds());
+    step->GetTransferSeconds(), minAngle, meanQuality);
   return 0;
 }

@@ -5,7 +5,8 @@
 # mesh) on the same case, at 1e5 and 1e6 triangles unless other counts are
 # given. For each count FreeFEM's err is searched once (a few adaptmesh tries
 # from the same old mesh), then the two programs run REPEATS times (default
-# 3), interleaved, and the table takes the median CPU seconds of each.
+# 3), interleaved, and the table takes the median CPU seconds of each, with
+# the smallest angle and the mean quality 2r/R of the meshes of the last run.
 #
 #   Testing/Benchmarks/FreeFem/run_adaptive_step.sh [build dir] [count ...]
 #
@@ -28,6 +29,11 @@ bench=$build/bin/BenchAdaptiveStep
   "-DADAPTIVE_REMESHING_BENCHMARKS=ON and build BenchAdaptiveStep)" >&2; exit 1; }
 command -v FreeFem++ >/dev/null || { echo "run_adaptive_step.sh: FreeFem++ is not installed" \
   "(Debian package freefem++)" >&2; exit 1; }
+
+# mesh_quality.py needs numpy: Debian's is in the system python3, and another
+# python3 may come first on PATH.
+python=python3
+"$python" -c "import numpy" 2>/dev/null || python=/usr/bin/python3
 
 log=$build/adaptive_step_freefem.log
 : > "$log"
@@ -70,8 +76,11 @@ for n in "${counts[@]}"; do
       cat "$work/out" >> "$log"
       echo "run_adaptive_step.sh: BenchAdaptiveStep failed (see $log)" >&2; exit 1; }
     record "ours n=$n run=$r" "$work/out"
-    freefem -n "$n" -err "$err" -tries 1
+    freefem -n "$n" -err "$err" -tries 1 -save "$work/new.msh"
     record "freefem n=$n run=$r" "$work/out"
+    # The quality of FreeFEM's new mesh (written after its timings).
+    "$python" "$here/mesh_quality.py" "$work/new.msh" > "$work/quality"
+    sed -i "\$s/\$/ $(cat "$work/quality")/" "$results"
   done
   last=$n
 done
@@ -106,9 +115,9 @@ print("CPU seconds, median of %s interleaved runs; triangles/s = triangles made 
       % repeats)
 print("ours / FreeFEM = our triangles/s over FreeFEM's.")
 print()
-print("| triangles asked | old mesh | program | triangles made | vertices | CPU s | triangles/s "
-      "| ours / FreeFEM |")
-print("|---|---|---|---|---|---|---|---|")
+print("| triangles asked | old mesh | program | triangles made | vertices | min angle "
+      "| mean 2r/R | CPU s | triangles/s | ours / FreeFEM |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 notes = []
 for n in sorted({n for n, _ in runs}):
     ours, ff = runs[(n, "ours")], runs[(n, "freefem")]
@@ -123,19 +132,20 @@ for n in sorted({n for n, _ in runs}):
     whole = statistics.median(
         float(r["adaptmesh_seconds"]) + float(r["interpolation_seconds"]) for r in ff)
     rate = made / step
-    print("| %s | %s | vtkAdaptiveRemesher (size field, mesh, transfer) | %s | %s | %.2f | %s "
-          "| %.2f |" % (f"{n:,}", f"{int(ours[-1]['old_triangles']):,}", f"{made:,}",
-                        f"{int(ours[-1]['vertices']):,}", step, f"{rate:,.0f}",
-                        rate / (ff_made / whole)))
-    print("| | %s | FreeFEM adaptmesh + u interpolated | %s | %s | %.2f | %s | |"
+    print("| %s | %s | vtkAdaptiveRemesher (size field, mesh, transfer) | %s | %s | %.1f | %.4f "
+          "| %.2f | %s | %.2f |"
+          % (f"{n:,}", f"{int(ours[-1]['old_triangles']):,}", f"{made:,}",
+             f"{int(ours[-1]['vertices']):,}", float(ours[-1]["min_angle"]),
+             float(ours[-1]["mean_quality"]), step, f"{rate:,.0f}", rate / (ff_made / whole)))
+    print("| | %s | FreeFEM adaptmesh + u interpolated | %s | %s | %.1f | %.4f | %.2f | %s | |"
           % (f"{int(ff[-1]['old_triangles']):,}", f"{ff_made:,}", f"{int(ff[-1]['vertices']):,}",
-             whole, f"{ff_made / whole:,.0f}"))
+             float(ff[-1]["min_angle"]), float(ff[-1]["mean_quality"]), whole,
+             f"{ff_made / whole:,.0f}"))
     no_transfer = step * (1.0 - transfer_share)
-    print("| | | vtkAdaptiveRemesher without the transfer (*) | %s | | %.2f | %s | %.2f |"
-          % (f"{made:,}", no_transfer, f"{made / no_transfer:,.0f}",
-             (made / no_transfer) / (ff_made / adapt)))
-    print("| | | FreeFEM adaptmesh alone | %s | | %.2f | %s | |"
-          % (f"{ff_made:,}", adapt, f"{ff_made / adapt:,.0f}"))
+    print("| | | vtkAdaptiveRemesher without the transfer (*) | | | | | %.2f | %s | %.2f |"
+          % (no_transfer, f"{made / no_transfer:,.0f}", (made / no_transfer) / (ff_made / adapt)))
+    print("| | | FreeFEM adaptmesh alone | | | | | %.2f | %s | |"
+          % (adapt, f"{ff_made / adapt:,.0f}"))
     notes.append("%s: our step's wall time %.2f s (transfer %.0f%% of it); FreeFEM's "
                  "interpolation %.3f s; adaptmesh err=%s" % (f"{n:,}", wall, 100 * transfer_share,
                                                           interp, ff[-1]["err"]))
