@@ -3,6 +3,7 @@
 #include "Meshing/BoundaryGraph.h"
 #include "Meshing/Mesher2D.h"
 #include "Parallel/ParallelMesher.h"
+#include "Parallel/ThreadPool.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -19,7 +20,11 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
+#include "MeshPieces.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 #include <limits>
@@ -97,6 +102,135 @@ void appendCellEdges(vtkCellArray* cells, bool closed, vtkIdType firstCell,
     }
   }
 }
+
+// The output of one rank under MPI: the triangles of its piece of the whole
+// mesh (trianglePieces), and with ghost levels the rings of other pieces'
+// triangles around it, marked in vtkGhostType as duplicate cells (and their
+// points owned by a lower piece as duplicate points). Point and cell global
+// ids are the whole mesh's indices, so they agree on every rank.
+void keepPiece(const arm::MeshResult& mesh, double z0, int piece, int pieces, int ghostLevels,
+  vtkUnstructuredGrid* output)
+{
+  const std::vector<int> owner = arm_vtk::trianglePieces(mesh.Points, mesh.Triangles, pieces);
+  const std::size_t nTri = mesh.Triangles.size();
+  const std::size_t nPts = mesh.Points.size();
+  // Level of each triangle in this output: 0 its own, k a ghost ring, -1 out.
+  std::vector<int> level(nTri, -1);
+  for (std::size_t t = 0; t < nTri; ++t)
+  {
+    level[t] = owner[t] == piece ? 0 : -1;
+  }
+  if (ghostLevels > 0)
+  {
+    std::vector<std::vector<std::int32_t>> cellsAt(nPts);
+    for (std::size_t t = 0; t < nTri; ++t)
+    {
+      for (std::int32_t v : mesh.Triangles[t])
+      {
+        cellsAt[v].push_back(static_cast<std::int32_t>(t));
+      }
+    }
+    for (int ring = 1; ring <= ghostLevels; ++ring)
+    {
+      std::vector<std::int32_t> added;
+      for (std::size_t t = 0; t < nTri; ++t)
+      {
+        if (level[t] != ring - 1)
+        {
+          continue;
+        }
+        for (std::int32_t v : mesh.Triangles[t])
+        {
+          for (std::int32_t u : cellsAt[v])
+          {
+            if (level[u] < 0)
+            {
+              added.push_back(u);
+            }
+          }
+        }
+      }
+      for (std::int32_t u : added)
+      {
+        level[u] = ring;
+      }
+    }
+  }
+  // The points used, in the whole mesh's order; a point's owner is the lowest
+  // piece among its triangles.
+  std::vector<int> pointOwner(nPts, pieces);
+  std::vector<vtkIdType> local(nPts, -1);
+  for (std::size_t t = 0; t < nTri; ++t)
+  {
+    for (std::int32_t v : mesh.Triangles[t])
+    {
+      pointOwner[v] = std::min(pointOwner[v], owner[t]);
+      if (level[t] >= 0)
+      {
+        local[v] = 0;
+      }
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkIdTypeArray> pointIds;
+  pointIds->SetName("GlobalIds");
+  vtkNew<vtkDoubleArray> meshSize;
+  meshSize->SetName("MeshSize");
+  vtkNew<vtkIntArray> marker;
+  marker->SetName("BoundaryMarker");
+  vtkNew<vtkUnsignedCharArray> pointGhosts;
+  pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (std::size_t v = 0; v < nPts; ++v)
+  {
+    if (local[v] < 0)
+    {
+      continue;
+    }
+    local[v] = points->InsertNextPoint(mesh.Points[v].x, mesh.Points[v].y, z0);
+    pointIds->InsertNextValue(static_cast<vtkIdType>(v));
+    meshSize->InsertNextValue(mesh.Sizes[v]);
+    marker->InsertNextValue(mesh.Markers[v]);
+    pointGhosts->InsertNextValue(pointOwner[v] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName("GlobalIds");
+  vtkNew<vtkDoubleArray> quality;
+  quality->SetName("Quality");
+  vtkNew<vtkDoubleArray> minAngle;
+  minAngle->SetName("MinAngle");
+  vtkNew<vtkUnsignedCharArray> cellGhosts;
+  cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (std::size_t t = 0; t < nTri; ++t)
+  {
+    if (level[t] < 0)
+    {
+      continue;
+    }
+    const auto& tri = mesh.Triangles[t];
+    const vtkIdType ids[3] = { local[tri[0]], local[tri[1]], local[tri[2]] };
+    cells->InsertNextCell(3, ids);
+    cellIds->InsertNextValue(static_cast<vtkIdType>(t));
+    const arm::Vec2 a = mesh.Points[tri[0]], b = mesh.Points[tri[1]], c = mesh.Points[tri[2]];
+    quality->InsertNextValue(arm::radiusRatio(a, b, c));
+    minAngle->InsertNextValue(arm::minAngleDeg(a, b, c));
+    cellGhosts->InsertNextValue(level[t] == 0 ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+  }
+  output->SetPoints(points);
+  output->SetCells(VTK_TRIANGLE, cells);
+  output->GetPointData()->AddArray(meshSize);
+  output->GetPointData()->AddArray(marker);
+  output->GetPointData()->SetGlobalIds(pointIds);
+  output->GetCellData()->AddArray(quality);
+  output->GetCellData()->AddArray(minAngle);
+  output->GetCellData()->SetGlobalIds(cellIds);
+  if (ghostLevels > 0)
+  {
+    output->GetPointData()->AddArray(pointGhosts);
+    output->GetCellData()->AddArray(cellGhosts);
+  }
+}
 } // namespace
 
 bool vtkAdvancingFrontMesher::FindSizeArray(
@@ -107,12 +241,16 @@ bool vtkAdvancingFrontMesher::FindSizeArray(
   if (info && !info->Has(vtkDataObject::FIELD_NAME()) &&
     info->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
   {
-    // Chosen by attribute type (active scalars, say): used when present.
-    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    sizes = this->GetInputArrayToProcess(0, inputVector, association);
-    if (sizes && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    // Chosen by attribute type (active scalars, say): used when present. Read
+    // from `input` itself, which under MPI is the boundary gathered from all
+    // ranks, so every rank chooses the same array.
+    (void)inputVector;
+    const int type = info->Get(vtkDataObject::FIELD_ATTRIBUTE_TYPE());
+    sizes = input->GetPointData()->GetAttribute(type);
+    vtkDataArray* onCells = sizes ? nullptr : input->GetCellData()->GetAttribute(type);
+    if (onCells)
     {
-      vtkErrorMacro("The size array \"" << (sizes->GetName() ? sizes->GetName() : "")
+      vtkErrorMacro("The size array \"" << (onCells->GetName() ? onCells->GetName() : "")
                                         << "\" is not a point array: sizes belong to points.");
       return false;
     }
@@ -173,6 +311,40 @@ int vtkAdvancingFrontMesher::RequestData(
   vtkPointSet* controls = vtkPointSet::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   output->Initialize();
+  // Under MPI (one piece per rank) every rank meshes the boundary gathered
+  // from all ranks and keeps its piece (see MeshPieces.h).
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    : 0;
+  const int ghostLevels = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  void* ranks = arm_vtk::distributedController(pieces);
+  vtkNew<vtkPolyData> wholeInput, wholeControls;
+  int threads = this->NumberOfThreads;
+  if (ranks)
+  {
+    vtkNew<vtkPolyData> localControls;
+    if (controls)
+    {
+      localControls->SetPoints(controls->GetPoints());
+      localControls->GetPointData()->ShallowCopy(controls->GetPointData());
+    }
+    if (!arm_vtk::gatherOnAll(ranks, input, wholeInput) ||
+      !arm_vtk::gatherOnAll(ranks, localControls, wholeControls))
+    {
+      vtkErrorMacro("Gathering the boundary from the MPI ranks failed.");
+      return 1;
+    }
+    input = wholeInput;
+    controls = wholeControls->GetNumberOfPoints() > 0 ? wholeControls.GetPointer() : nullptr;
+    // The same parts, hence the same mesh, on every rank.
+    threads = arm_vtk::fromRankZero(ranks, threads == 0 ? arm::resolveThreadCount(0) : threads);
+  }
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("The input has no points: connect closed boundary polylines to input 0.");
@@ -291,7 +463,7 @@ int vtkAdvancingFrontMesher::RequestData(
   options.Front.Progress = arm_vtk::progressReporter(this);
 
   arm::ParallelOptions parallel;
-  parallel.Threads = this->NumberOfThreads;
+  parallel.Threads = threads;
   // With all cores (0) a mesh is cut into parts only above 20,000 predicted
   // triangles: below, one thread takes about 0.06 s, of which the second pass
   // of the input checks, the decomposition, the threads' start and the seams'
@@ -307,6 +479,12 @@ int vtkAdvancingFrontMesher::RequestData(
   if (!mesh.Warning.empty())
   {
     vtkWarningMacro("" << mesh.Warning);
+  }
+
+  if (ranks)
+  {
+    keepPiece(mesh, z0, piece, pieces, ghostLevels, output);
+    return 1;
   }
 
   vtkNew<vtkPoints> points;

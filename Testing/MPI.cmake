@@ -1,6 +1,7 @@
 # Tests under MPI: Segment Tree Probe and Resample With Dataset (Segment Tree
 # locator) between distributed meshes in `pvbatch --symmetric` on 2 and 3
-# ranks, and the probe on a 2-rank pvserver with pvpython as the client.
+# ranks, the probe on a 2-rank pvserver with pvpython as the client, and the
+# mesher's pieces on 2 and 3 ranks.
 # Where mpirun, pvbatch or pvserver is missing the tests are still listed and
 # report themselves skipped (SKIP_REGULAR_EXPRESSION), so the gap shows in
 # ctest's summary, and configuring says why.
@@ -24,18 +25,24 @@ if (MPIRUN_EXECUTABLE)
 endif ()
 
 set(_mpi_python "${CMAKE_CURRENT_SOURCE_DIR}/Python")
-set(_mpi_tests mpi.Probe2Ranks mpi.Probe3Ranks mpi.ProbeServer2Ranks)
+set(_mpi_tests mpi.Probe2Ranks mpi.Probe3Ranks mpi.ProbeServer2Ranks mpi.Mesher2Ranks mpi.Mesher3Ranks)
 if (MPIRUN_EXECUTABLE AND PVBATCH_EXECUTABLE)
   foreach (ranks 2 3)
     add_test(NAME mpi.Probe${ranks}Ranks
       COMMAND "${MPIRUN_EXECUTABLE}" ${_mpi_options} -np ${ranks}
         "${PVBATCH_EXECUTABLE}" --symmetric "${_mpi_python}/MPIProbe.py"
         "$<TARGET_FILE:AdaptiveRemeshing>")
+    add_test(NAME mpi.Mesher${ranks}Ranks
+      COMMAND "${MPIRUN_EXECUTABLE}" ${_mpi_options} -np ${ranks}
+        "${PVBATCH_EXECUTABLE}" --symmetric "${_mpi_python}/MPIMesher.py"
+        "$<TARGET_FILE:AdaptiveRemeshing>" "${PROJECT_SOURCE_DIR}/Data")
   endforeach ()
 else ()
-  message(STATUS "MPI tests: mpirun or pvbatch not found; mpi.Probe*Ranks are skipped")
+  message(STATUS "MPI tests: mpirun or pvbatch not found; mpi.Probe*Ranks and mpi.Mesher*Ranks are skipped")
   foreach (ranks 2 3)
     add_test(NAME mpi.Probe${ranks}Ranks
+      COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: mpirun or pvbatch not found")
+    add_test(NAME mpi.Mesher${ranks}Ranks
       COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: mpirun or pvbatch not found")
   endforeach ()
 endif ()
