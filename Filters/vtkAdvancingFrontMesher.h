@@ -37,6 +37,14 @@
  * points off the plane, non-finite coordinates, bad sizes) gives an error
  * message and an empty output.
  *
+ * Under MPI (one piece per rank, as in pvbatch --symmetric and pvserver) the
+ * boundary is gathered from the ranks that hold it, every rank meshes the
+ * whole domain (the same mesh: rank 0's thread count is used everywhere) and
+ * outputs its piece, a compact region of about 1/K of the triangles, with
+ * point and cell "GlobalIds" of the whole mesh and, when ghost levels are
+ * asked, rings of the neighbours' triangles marked in "vtkGhostType". The
+ * meshing itself is not divided among the ranks.
+ *
  * The class derives from vtkUnstructuredGridAlgorithm rather than
  * vtkPolyDataAlgorithm so that GetOutput() returns the vtkUnstructuredGrid it
  * produces; its input is still vtkPolyData.
