@@ -19,3 +19,8 @@ target_link_libraries(BenchLocator PRIVATE AdaptiveRemeshing::Filters AdaptiveRe
 add_executable(BenchAdaptiveStep BenchAdaptiveStep.cxx)
 target_link_libraries(BenchAdaptiveStep PRIVATE AdaptiveRemeshing::Filters
   VTK::CommonCore VTK::CommonDataModel)
+
+# One thread against two on the unit square, through the Core and the VTK filter.
+add_executable(BenchParallelMesher BenchParallelMesher.cxx)
+target_link_libraries(BenchParallelMesher PRIVATE AdaptiveRemeshing::Filters AdaptiveRemeshingCore
+  VTK::CommonCore VTK::CommonDataModel)

@@ -252,8 +252,8 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
       abort.store(true);
     }
   };
+  ThreadPool pool(static_cast<int>(std::min<std::size_t>(nParts, stats.Threads)));
   {
-    ThreadPool pool(static_cast<int>(std::min<std::size_t>(nParts, stats.Threads)));
     pool.run(
       nParts,
       [&](std::size_t i) {
@@ -363,14 +363,39 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
     }
   }
   const auto nLoops = static_cast<std::int32_t>(in.Loops.size());
-  std::size_t totalTriangles = 0;
-  for (const MeshResult& r : results)
-  {
-    totalTriangles += r.Triangles.size();
-  }
-  out.Triangles.reserve(totalTriangles);
+  // Each part's own nodes and its triangles go to ranges of their own, so the
+  // parts are copied at the same time; the shared nodes' sizes (the smaller
+  // of the parts') are merged after.
+  std::vector<std::size_t> nodeStart(nParts + 1, out.Points.size());
+  std::vector<std::size_t> triangleStart(nParts + 1, 0);
+  bool partsMissTheBar = false;
   for (std::size_t k = 0; k < nParts; ++k)
   {
+    const MeshResult& r = results[k];
+    std::size_t shared = 0;
+    for (std::int32_t m : r.InputToMesh)
+    {
+      shared += m >= 0 ? 1 : 0;
+    }
+    nodeStart[k + 1] = nodeStart[k] + r.Points.size() - shared;
+    triangleStart[k + 1] = triangleStart[k] + r.Triangles.size();
+    partsMissTheBar = partsMissTheBar || withoutAngleBar(r.Warning) != r.Warning;
+    out.DomainArea += r.DomainArea;
+    const std::string w = withoutAngleBar(r.Warning);
+    if (!w.empty() && out.Warning.find(w) == std::string::npos)
+    {
+      out.Warning = joined(out.Warning, w);
+    }
+  }
+  const std::size_t nOut = nodeStart[nParts];
+  out.Points.resize(nOut);
+  out.Sizes.resize(nOut);
+  out.Markers.resize(nOut, -1);
+  slide.resize(nOut, { 0.0, 0.0 });
+  seam.resize(nOut, 0);
+  out.Triangles.resize(triangleStart[nParts]);
+  std::vector<std::vector<std::pair<std::int32_t, double>>> sharedSizes(nParts);
+  pool.run(nParts, [&](std::size_t k) {
     const Subdomain& part = dec.Parts[k];
     MeshResult& r = results[k];
     std::vector<std::int32_t> inputOf(r.Points.size(), -1);
@@ -386,36 +411,38 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
     boundaryOwners(part, r, inputOf, owner, partSlide);
     const auto subLoops = static_cast<std::int32_t>(part.Input.Loops.size());
     std::vector<std::int32_t> map(r.Points.size());
+    auto next = static_cast<std::int32_t>(nodeStart[k]);
     for (std::size_t m = 0; m < r.Points.size(); ++m)
     {
       if (inputOf[m] >= 0)
       {
-        const std::int32_t o = sharedOut[part.GlobalPoint[inputOf[m]]];
-        map[m] = o;
-        out.Sizes[o] = std::min(out.Sizes[o], r.Sizes[m]);
+        map[m] = sharedOut[part.GlobalPoint[inputOf[m]]];
+        sharedSizes[k].emplace_back(map[m], r.Sizes[m]);
         continue;
       }
-      map[m] = static_cast<std::int32_t>(out.Points.size());
-      out.Points.push_back(r.Points[m]);
-      out.Sizes.push_back(r.Sizes[m]);
+      const std::int32_t o = next++;
+      map[m] = o;
+      out.Points[o] = r.Points[m];
+      out.Sizes[o] = r.Sizes[m];
       const std::int32_t marker = r.Markers[m];
-      out.Markers.push_back(marker < 0 ? -1
-          : marker < subLoops          ? owner[m]
-                                       : nLoops + part.ConstraintOwner[marker - subLoops]);
-      slide.push_back(marker >= 0 && marker < subLoops ? partSlide[m] : Vec2{ 0.0, 0.0 });
-      seam.push_back(0);
+      out.Markers[o] = marker < 0 ? -1
+        : marker < subLoops       ? owner[m]
+                                  : nLoops + part.ConstraintOwner[marker - subLoops];
+      slide[o] = marker >= 0 && marker < subLoops ? partSlide[m] : Vec2{ 0.0, 0.0 };
     }
-    for (const auto& t : r.Triangles)
+    std::size_t t = triangleStart[k];
+    for (const auto& tri : r.Triangles)
     {
-      out.Triangles.push_back({ map[t[0]], map[t[1]], map[t[2]] });
+      out.Triangles[t++] = { map[tri[0]], map[tri[1]], map[tri[2]] };
     }
-    out.DomainArea += r.DomainArea;
-    const std::string w = withoutAngleBar(r.Warning);
-    if (!w.empty() && out.Warning.find(w) == std::string::npos)
+    r = MeshResult(); // its memory goes as soon as it is copied
+  });
+  for (const auto& list : sharedSizes)
+  {
+    for (const auto& [o, h] : list)
     {
-      out.Warning = joined(out.Warning, w);
+      out.Sizes[o] = std::min(out.Sizes[o], h);
     }
-    r = MeshResult(); // its memory goes before the next part's is copied
   }
   out.InputToMesh.assign(in.Points.size(), -1);
   for (std::size_t i = 0; i < in.Points.size() && i < dec.InputPoints; ++i)
@@ -433,7 +460,6 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
   // The band along the seams: the triangles within SeamRings rings of a seam
   // node, reworked by the optimizer with the band's rim and the input's
   // boundary and constraints fixed (no collapses: the node count stays).
-  const std::size_t nOut = out.Points.size();
   std::vector<std::uint8_t> ring(nOut, 255);
   for (std::size_t v = 0; v < nOut; ++v)
   {
@@ -587,8 +613,14 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
   double worstAngle = 0.0;
   double worstBar = AngleBar;
   Vec2 worstAt{ 0.0, 0.0 };
+  // Outside the band the triangles are the parts' own: when no part warned
+  // of the bar, only the band's need a look.
   for (std::size_t t = 0; t < out.Triangles.size(); ++t)
   {
+    if (!partsMissTheBar && !inBand[t])
+    {
+      continue;
+    }
     const auto& tri = out.Triangles[t];
     double bar = AngleBar;
     for (std::int32_t v : tri)

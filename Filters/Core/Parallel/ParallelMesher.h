@@ -13,6 +13,11 @@
 // never a wrong mesh. The result depends only on the thread count (the cuts
 // depend on it, the meshes of the parts do not depend on the timing).
 //
+// Nothing mutable is shared between the threads: each part's generateMesh
+// builds its own size field and background (BackgroundSizes keeps a mutable
+// walk hint, so one instance must not serve two threads), and the
+// decomposition's own field is used on the calling thread only.
+//
 // Progress: the subdomains' callbacks only store their fraction (an atomic
 // per part) and read an abort flag; the calling thread reports the work-
 // weighted sum through MesherOptions::Front.Progress every 50 ms, so a VTK
