@@ -565,3 +565,30 @@ TEST(ParallelMesher, FilterNumberOfThreads)
   EXPECT_GE(minAngle->GetRange()[0], 30.0);
   ASSERT_NE(parallelFine->GetPointData()->GetArray("BoundaryMarker"), nullptr);
 }
+
+// Constraints that the cuts cross (one from a wall's vertex, one free inside,
+// one bent), with the post-pass and with the front alone (which has no
+// post-pass for the seams: where a seam misses the bar the serial mesher
+// meshes the whole, so parts are not asked of it).
+TEST(ParallelMesher, ConstraintsCrossedByCutsStayConforming)
+{
+  arm::BoundaryInput in;
+  in.Points = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, // the square
+    { 0.15, 0.3 }, { 0.85, 0.75 },                      // a free segment
+    { 0.3, 0.1 }, { 0.62, 0.35 }, { 0.9, 0.2 },         // a bent polyline
+    { 0.7, 0.95 } };                                    // from (0, 1) to here
+  in.Loops = { { 0, 1, 2, 3 } };
+  in.Constraints = { { 4, 5 }, { 6, 7, 8 }, { 3, 9 } };
+  arm::MesherOptions options;
+  options.TargetSize = 0.01;
+  for (const int passes : { 2, 0 })
+  {
+    options.OptimizePasses = passes;
+    for (const int threads : { 2, 4 })
+    {
+      const bool inParts = expectLikeSerial(
+        "constraints, " + std::to_string(passes) + " passes", in, options, threads, false, passes > 0);
+      EXPECT_TRUE(inParts || passes == 0);
+    }
+  }
+}
