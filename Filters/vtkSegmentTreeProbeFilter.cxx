@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -133,14 +134,13 @@ public:
   bool MaxInPlace(int* values, int n) const
   {
 #if ARM_PROBE_PARALLEL
-    std::vector<int> sent(values, values + n);
-    return !this->Controller ||
-      this->Controller->AllReduce(sent.data(), values, n, vtkCommunicator::MAX_OP) != 0;
-#else
-    (void)values;
-    (void)n;
-    return true;
+    if (this->Controller)
+    {
+      std::vector<int> sent(values, values + n);
+      return this->Controller->AllReduce(sent.data(), values, n, vtkCommunicator::MAX_OP) != 0;
+    }
 #endif
+    return values != nullptr || n == 0;
   }
 
   /// Each rank's n values, in rank order.
@@ -208,8 +208,8 @@ T* address(std::vector<T>& buffer)
 
 // The arrays every rank samples: those of the lowest rank whose source piece
 // has cells that the other pieces with cells have too (same kind, type and
-// components). A rank with an empty piece may lack them all. Arrays that are
-// dropped are named in `dropped`.
+// components), in its order. A rank with an empty piece may lack them all.
+// The arrays of some pieces only are named in `dropped`.
 bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout>& layout,
   std::vector<std::string>& dropped)
 {
@@ -232,11 +232,16 @@ bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout
     offsets[r] = offsets[r - 1] + lengths[r - 1];
   }
   std::vector<char> all(static_cast<size_t>(offsets[size - 1] + lengths[size - 1]));
-  if (!ranks.Controller->AllGatherV(mine.data(), address(all), length, lengths.data(), offsets.data()))
+  if (!ranks.Controller->AllGatherV(
+        mine.data(), address(all), length, lengths.data(), offsets.data()))
   {
     return false;
   }
-  std::vector<std::vector<std::string>> entries; // of the ranks with cells
+  // How many ranks with cells have each entry, and the entries in the order
+  // they first appear (rank order, so the lowest such rank's order).
+  std::map<std::string, int> count;
+  std::vector<std::string> order;
+  int withCells = 0;
   for (int r = 0; r < size; ++r)
   {
     const std::string text(all.data() + offsets[r], static_cast<size_t>(lengths[r]));
@@ -244,37 +249,31 @@ bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout
     {
       continue;
     }
-    entries.emplace_back();
+    ++withCells;
     for (size_t at = 1; at < text.size();)
     {
       const size_t end = text.find('\0', at);
-      entries.back().push_back(text.substr(at, end - at));
+      const std::string entry = text.substr(at, end - at);
+      if (count[entry]++ == 0)
+      {
+        order.push_back(entry);
+      }
       at = end + 1;
     }
   }
   layout.clear();
-  if (entries.empty())
+  for (const std::string& entry : order)
   {
-    return true;
-  }
-  for (const std::string& entry : entries[0])
-  {
-    bool everywhere = true;
-    for (size_t r = 1; r < entries.size() && everywhere; ++r)
-    {
-      everywhere = std::find(entries[r].begin(), entries[r].end(), entry) != entries[r].end();
-    }
     // "K type components name": the name may hold spaces.
     const size_t a = entry.find(' '), b = entry.find(' ', a + 1), c = entry.find(' ', b + 1);
-    ArrayLayout parsed{ entry[0] == 'C', std::stoi(entry.substr(a + 1, b - a - 1)),
-      std::stoi(entry.substr(b + 1, c - b - 1)), entry.substr(c + 1) };
-    if (everywhere)
+    if (count[entry] == withCells)
     {
-      layout.push_back(parsed);
+      layout.push_back({ entry[0] == 'C', std::stoi(entry.substr(a + 1, b - a - 1)),
+        std::stoi(entry.substr(b + 1, c - b - 1)), entry.substr(c + 1) });
     }
     else
     {
-      dropped.push_back(parsed.Name);
+      dropped.push_back(entry.substr(c + 1));
     }
   }
   return true;
@@ -361,7 +360,6 @@ void storeValues(const std::vector<Sampled>& sampled, vtkIdType i, const double*
 // The problem with the inputs of this rank, or an empty string.
 std::string localProblem(vtkDataSet* input, vtkDataSet* source)
 {
-  std::ostringstream problem;
   if (!input)
   {
     return "No input: connect the geometry to sample at to input 0.";
@@ -370,15 +368,23 @@ std::string localProblem(vtkDataSet* input, vtkDataSet* source)
   {
     return "No source: connect the data set that carries the data to input 1 (Source).";
   }
-  for (vtkIdType p = 0; p < source->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    source->GetPoint(p, x);
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+  std::ostringstream problem;
+  auto nonFinite = [&problem](vtkDataSet* ds, const char* what) {
+    for (vtkIdType p = 0; p < ds->GetNumberOfPoints(); ++p)
     {
-      problem << "Source point " << p << " has a non-finite coordinate.";
-      return problem.str();
+      double x[3];
+      ds->GetPoint(p, x);
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        problem << what << " point " << p << " has a non-finite coordinate.";
+        return true;
+      }
     }
+    return false;
+  };
+  if (nonFinite(source, "Source"))
+  {
+    return problem.str();
   }
   for (vtkIdType c = 0; c < source->GetNumberOfCells(); ++c)
   {
@@ -392,17 +398,8 @@ std::string localProblem(vtkDataSet* input, vtkDataSet* source)
       return problem.str();
     }
   }
-  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    input->GetPoint(p, x);
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-    {
-      problem << "Input point " << p << " has a non-finite coordinate.";
-      return problem.str();
-    }
-  }
-  return std::string();
+  nonFinite(input, "Input");
+  return problem.str();
 }
 
 #if ARM_PROBE_PARALLEL
@@ -494,8 +491,8 @@ std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCha
       continue;
     }
     layOut(d, 3);
-    if (!ranks.Controller->GatherV(address(sentXyz[d]), address(askedXyz), 3 * mine[d], lengths.data(),
-          offsets.data(), d))
+    if (!ranks.Controller->GatherV(address(sentXyz[d]), address(askedXyz), 3 * mine[d],
+          lengths.data(), offsets.data(), d))
     {
       return "The points to locate could not be sent to rank " + std::to_string(d) + ".";
     }
@@ -514,8 +511,8 @@ std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCha
     }
     layOut(d, stride);
     replies[d].resize(static_cast<size_t>(stride) * mine[d]);
-    if (!ranks.Controller->ScatterV(address(answers), address(replies[d]), lengths.data(), offsets.data(),
-          stride * mine[d], d))
+    if (!ranks.Controller->ScatterV(address(answers), address(replies[d]), lengths.data(),
+          offsets.data(), stride * mine[d], d))
     {
       return "The answers of rank " + std::to_string(d) + " could not be sent back.";
     }
@@ -631,7 +628,6 @@ int vtkSegmentTreeProbeFilter::RequestData(
   // Every rank's source bounds (an empty piece as an inverted box): where the
   // points not found here may be, and the whole source's diagonal.
   const int nRanks = ranks.Size();
-  const int me = ranks.Rank();
   std::vector<double> boxes(6 * static_cast<size_t>(nRanks));
   {
     double bounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
@@ -673,13 +669,11 @@ int vtkSegmentTreeProbeFilter::RequestData(
       vtkErrorMacro(<< where << "The ranks could not share their source arrays.");
       return 1;
     }
-    for (const std::string& name : dropped)
+    for (size_t k = 0; k < dropped.size() && ranks.Rank() == 0; ++k)
     {
-      if (me == 0)
-      {
-        vtkWarningMacro("Source array '" << name << "' is not on every rank's piece with the "
-                                            "same type and components; it is not sampled.");
-      }
+      vtkWarningMacro("Source array '" << dropped[k]
+                                       << "' is not on every rank's piece with the same type "
+                                          "and components; it is not sampled.");
     }
   }
 #endif
@@ -740,8 +734,9 @@ int vtkSegmentTreeProbeFilter::RequestData(
     {
       double x[3];
       pointAt(i, x);
-      const vtkIdType c =
-        nCells > 0 ? this->Locator->FindCellPoints(x, tol2, cell, weights.data(), ids, previous) : -1;
+      const vtkIdType c = nCells > 0
+        ? this->Locator->FindCellPoints(x, tol2, cell, weights.data(), ids, previous)
+        : -1;
       previous = c;
       sampleValues(sampled, c, weights.data(), ids, nullValue, values.data());
       found(i, c, values.data());

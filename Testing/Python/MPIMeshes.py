@@ -13,7 +13,8 @@ The ProgrammableSources of the tests call fill() with a mode:
 - "sectors": piece k of K holds the cells whose centroid's angle around the
   square's centre lies in the k-th of K equal sectors, so the pieces are cut
   across those of RedistributeDataSet and many points have their source cell
-  on another rank.
+  on another rank;
+- "sectors-nan-last": the same with a NaN coordinate on the last piece.
 """
 import math
 import random
@@ -101,15 +102,41 @@ def fill(algorithm, mode, n, seed):
     """For a ProgrammableSource's script: its output for the piece asked."""
     info = algorithm.GetOutputInformation(0)
     sddp = vtkStreamingDemandDrivenPipeline
-    piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
-    pieces = info.Get(sddp.UPDATE_NUMBER_OF_PIECES()) if info.Has(sddp.UPDATE_NUMBER_OF_PIECES()) else 1
+    has = info.Has
+    piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if has(sddp.UPDATE_PIECE_NUMBER()) else 0
+    pieces = info.Get(sddp.UPDATE_NUMBER_OF_PIECES()) if has(sddp.UPDATE_NUMBER_OF_PIECES()) else 1
     output = algorithm.GetOutput()
     if mode == "first":
         output.ShallowCopy(square_mesh(n, seed) if piece == 0 else vtkUnstructuredGrid())
-    elif mode == "sectors":
-        output.ShallowCopy(sector_piece(square_mesh(n, seed), piece, pieces))
+    elif mode in ("sectors", "sectors-nan-last"):
+        mesh = sector_piece(square_mesh(n, seed), piece, pieces)
+        if mode == "sectors-nan-last" and piece == pieces - 1:
+            # Bad input on one rank only: its first point is not a number.
+            points = vtkPoints()
+            points.DeepCopy(mesh.GetPoints())
+            points.SetPoint(0, math.nan, 0.5, 0.0)
+            mesh.SetPoints(points)
+        output.ShallowCopy(mesh)
     else:
         raise ValueError("unknown mode " + mode)
+
+
+def add_partial_array(algorithm):
+    """For a ProgrammableFilter's script: the input, with a point array
+    "partial" on the last piece only (a probe must not sample it)."""
+    info = algorithm.GetOutputInformation(0)
+    sddp = vtkStreamingDemandDrivenPipeline
+    piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
+    has = info.Has
+    pieces = info.Get(sddp.UPDATE_NUMBER_OF_PIECES()) if has(sddp.UPDATE_NUMBER_OF_PIECES()) else 1
+    output = algorithm.GetOutput()
+    output.ShallowCopy(algorithm.GetInput())
+    if piece == pieces - 1:
+        partial = vtkDoubleArray()
+        partial.SetName("partial")
+        partial.SetNumberOfTuples(output.GetNumberOfPoints())
+        partial.Fill(1.0)
+        output.GetPointData().AddArray(partial)
 
 
 def source_script(folder, mode, n, seed):
@@ -166,7 +193,8 @@ def check_probe(result, whole_source, label):
         assert abs(f.GetValue(i) - expected) <= 1e-9 * max(1.0, abs(expected)), (label, i, x)
         if cid is not None:
             cell = whole_source.GetCell(int(cid.GetValue(i)))
-            assert holds(cell, x), "%s: point %d %s not in its cell %d" % (label, i, x, cid.GetValue(i))
+            assert holds(cell, x), "%s: point %d %s not in its cell %d" % (
+                label, i, x, cid.GetValue(i))
     return found
 
 

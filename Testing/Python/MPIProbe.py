@@ -15,7 +15,12 @@ pieces of all ranks:
 - the distributed result equals a serial probe of all input pieces in all
   source pieces (mask identical, f and g within 1e-12);
 - Resample With Dataset with CellLocator "Segment Tree" finds every point
-  with the probe's values.
+  with the probe's values;
+- with the whole source on rank 0 (empty pieces elsewhere) the probe gives
+  the same values;
+- an array on the last rank's source piece only is sampled on no rank;
+- a NaN in the last rank's input gives an error and an empty output on every
+  rank (no rank waits for the others).
 Any failure ends all ranks with exit code 1 (os._exit, so that mpirun stops
 the others instead of leaving them waiting).
 """
@@ -69,21 +74,37 @@ def run():
     probe = SegmentTreeProbe(Input=target, Source=source)
     resample = ResampleWithDataset(SourceDataArrays=source, DestinationMesh=target)
     resample.CellLocator = "Segment Tree"
+    # The source on rank 0 only: every other rank's points go there.
+    probe_rank0 = SegmentTreeProbe(Input=target, Source=whole_source)
+    # An array on the last rank's source piece only: not sampled anywhere.
+    partial = ProgrammableFilter(Input=source, Script="import sys\nsys.path.insert(0, %r)\n"
+                                 "import MPIMeshes\nMPIMeshes.add_partial_array(self)\n" % folder)
+    probe_partial = SegmentTreeProbe(Input=target, Source=partial)
+    # A NaN on the last rank's input: an error, and no output on any rank.
+    bad = SegmentTreeProbe(Input=programmable("sectors-nan-last", 41, 2), Source=source)
 
     # Collective: every rank takes part in each update and fetch.
     source_pieces, target_pieces = pieces(source), pieces(target)
     probe_pieces, resample_pieces = pieces(probe), pieces(resample)
-    first_piece = pieces(whole_source)
+    first_piece, rank0_pieces = pieces(whole_source), pieces(probe_rank0)
+    partial_pieces = pieces(probe_partial)
+    if rank == 0:
+        print("A warning about the array 'partial' above and an error about a non-finite "
+              "input point on rank %d below are expected:" % (ranks - 1), flush=True)
+    bad_pieces = pieces(bad)
     if rank != 0:
         return 0
+    assert builtins.all(p.GetNumberOfPoints() == 0 for p in bad_pieces), \
+        "bad input on one rank: %s points out" % [p.GetNumberOfPoints() for p in bad_pieces]
     mesh = first_piece[0]
     assert builtins.all(p.GetNumberOfCells() > 0 for p in source_pieces), "a source piece is empty"
     assert builtins.sum(p.GetNumberOfCells() for p in source_pieces) == mesh.GetNumberOfCells()
     total = builtins.sum(p.GetNumberOfPoints() for p in target_pieces)
-    found = builtins.sum(MPIMeshes.check_probe(p, mesh, "probe rank %d" % r) for r, p in enumerate(probe_pieces))
+    found = builtins.sum(MPIMeshes.check_probe(p, mesh, "probe rank %d" % r)
+                         for r, p in enumerate(probe_pieces))
     assert found == total, "probe: %d of %d points found" % (found, total)
     misses = [MPIMeshes.local_misses(t, s) for t, s in zip(target_pieces, source_pieces)]
-    assert builtins.sum(misses) > 0, "no point needs another rank: the test does not test the exchange"
+    assert builtins.sum(misses) > 0, "no point needs another rank: the exchange is not tested"
 
     # A serial probe on rank 0 with the plugin's own class: a plain Update()
     # asks for one piece, so the filter does not exchange points.
@@ -93,18 +114,25 @@ def run():
     serial_probe.Update()
     serial = serial_probe.GetOutputDataObject(0)
     distributed = MPIMeshes.appended(probe_pieces)
-    MPIMeshes.same_values(distributed, serial, ["vtkValidPointMask", "f", "g"], "distributed vs serial")
+    MPIMeshes.same_values(distributed, serial, ["vtkValidPointMask", "f", "g"],
+                          "distributed vs serial")
     g_distributed = distributed.GetPointData().GetArray("g")
     g_serial = serial.GetPointData().GetArray("g")
     identical = builtins.sum(1 for i in range(serial.GetNumberOfPoints())
                     if g_distributed.GetValue(i) == g_serial.GetValue(i))
 
-    for r, (p, s) in enumerate(zip(probe_pieces, resample_pieces)):
+    for r, p in enumerate(partial_pieces):
+        assert p.GetPointData().GetArray("partial") is None, "rank %d sampled 'partial'" % r
+        assert p.GetPointData().GetArray("f") is not None, "rank %d lacks f" % r
+    for r, (p, s, z) in enumerate(zip(probe_pieces, resample_pieces, rank0_pieces)):
         MPIMeshes.check_probe(s, mesh, "resample rank %d" % r)
         MPIMeshes.same_values(s, p, ["f", "g"], "resample vs probe, rank %d" % r)
+        MPIMeshes.check_probe(z, mesh, "source on rank 0, rank %d" % r)
+        MPIMeshes.same_values(z, p, ["f", "g"], "source on rank 0 vs spread, rank %d" % r)
     print("MPI probe test passed on %d ranks: %d input points, all found; %s of them in no "
           "source cell of their own rank; g bit-identical to the serial probe at %d of %d "
-          "points (the rest within 1e-12); Resample With Dataset (Segment Tree) agrees"
+          "points (the rest within 1e-12); Resample With Dataset (Segment Tree) and a source on "
+          "rank 0 only agree; bad input on one rank stops all"
           % (ranks, total, "+".join(map(str, misses)), identical, total), flush=True)
     return 0
 
