@@ -3,8 +3,10 @@
 // generateMeshInParallel) and through what a user runs, the VTK filter's
 // Update (vtkAdvancingFrontMesher with NumberOfThreads 1 and 2): time,
 // triangles per second, the ratio of two threads to one in the same run, and
-// peak memory per triangle (the heap through the allocation functions, and
-// the process's peak resident set, reset before each run).
+// peak memory per triangle: the heap through the allocation functions (all of
+// the Core's memory; VTK's arrays are allocated with malloc and not counted
+// there, so the VTK rows also give the output's own size per triangle, which
+// is held after the Core's arrays are freed).
 //
 //   ./build/bin/BenchParallelMesher [--triangles 1e6,1e7] [--repeat n]
 //
@@ -90,27 +92,6 @@ void operator delete[](void* p, std::size_t, std::align_val_t a) noexcept
 
 namespace
 {
-// A line of /proc/self/status ("VmHWM:", "VmRSS:") in bytes.
-std::size_t statusBytes(const char* key)
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-  {
-    if (line.rfind(key, 0) == 0)
-    {
-      return static_cast<std::size_t>(std::atoll(line.c_str() + std::string(key).size())) * 1024;
-    }
-  }
-  return 0;
-}
-
-// Resets the peak resident set to the current one (Linux: clear_refs 5).
-void resetPeakResident()
-{
-  std::ofstream("/proc/self/clear_refs") << "5";
-}
-
 std::string machine()
 {
   std::ifstream cpuinfo("/proc/cpuinfo");
@@ -134,11 +115,12 @@ struct Run
   double Seconds = HUGE_VAL;
   std::size_t Triangles = 0;
   double HeapPerTriangle = 0.0;
-  double ResidentPerTriangle = 0.0;
+  double OutputPerTriangle = 0.0;
   int Parts = 1;
 };
 
-// The fastest of `repeat` runs of `mesh` (which returns the triangle count).
+// The fastest of `repeat` runs of `mesh` (which returns the triangle count
+// and sets the parts and the VTK output's bytes).
 template <typename F>
 Run measure(int repeat, F mesh)
 {
@@ -147,20 +129,18 @@ Run measure(int repeat, F mesh)
   {
     const std::size_t heapBefore = g_current.load();
     g_peak.store(heapBefore);
-    resetPeakResident();
-    const std::size_t residentBefore = statusBytes("VmRSS:");
     const auto start = std::chrono::steady_clock::now();
     int parts = 1;
-    const std::size_t triangles = mesh(parts);
+    double outputBytes = 0.0;
+    const std::size_t triangles = mesh(parts, outputBytes);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double heap = static_cast<double>(g_peak.load() - heapBefore);
-    const double resident = static_cast<double>(statusBytes("VmHWM:") - residentBefore);
     if (seconds < best.Seconds)
     {
       best.Seconds = seconds;
       best.Triangles = triangles;
       best.HeapPerTriangle = heap / std::max<std::size_t>(1, triangles);
-      best.ResidentPerTriangle = resident / std::max<std::size_t>(1, triangles);
+      best.OutputPerTriangle = outputBytes / std::max<std::size_t>(1, triangles);
       best.Parts = parts;
     }
   }
@@ -197,7 +177,7 @@ int main(int argc, char** argv)
   }
   std::printf("Machine: %s\n\n", machine().c_str());
   std::printf("| triangles asked | path | threads | parts | triangles | time (s) | triangles/s | "
-              "2 threads / 1 | peak heap B/triangle | peak RSS B/triangle |\n");
+              "2 threads / 1 | peak heap B/triangle | VTK output B/triangle |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const double count : counts)
   {
@@ -228,7 +208,7 @@ int main(int argc, char** argv)
       double oneThread = 0.0;
       for (const int threads : { 1, 2 })
       {
-        const Run run = measure(runs, [&](int& parts) -> std::size_t {
+        const Run run = measure(runs, [&](int& parts, double& outputBytes) -> std::size_t {
           if (core)
           {
             arm::ParallelOptions parallel;
@@ -251,6 +231,7 @@ int main(int argc, char** argv)
           mesher->SetNumberOfThreads(threads);
           mesher->Update();
           parts = threads;
+          outputBytes = 1024.0 * static_cast<double>(mesher->GetOutput()->GetActualMemorySize());
           return static_cast<std::size_t>(mesher->GetOutput()->GetNumberOfCells());
         });
         if (threads == 1)
@@ -264,7 +245,7 @@ int main(int argc, char** argv)
         }
         std::printf("| %.0e | %s | %d | %d | %zu | %.2f | %.0f | %s | %.0f | %.0f |\n", count, path, threads,
           run.Parts, run.Triangles, run.Seconds, run.Triangles / run.Seconds, ratio, run.HeapPerTriangle,
-          run.ResidentPerTriangle);
+          run.OutputPerTriangle);
         std::fflush(stdout);
       }
     }

@@ -1183,6 +1183,20 @@ std::string Decomposer::buildParts()
       {
         return "the boundary of a part does not close into simple loops";
       }
+      // The loop starts after its last cut edge, at an input edge: the serial
+      // mesher's front starts at the first faces, and starting along the cut
+      // it took a third longer on half of the unit square (docs/benchmarks.md).
+      for (std::size_t i = 0; i < owner.size(); ++i)
+      {
+        if (owner[i] < 0 && owner[(i + 1) % owner.size()] >= 0)
+        {
+          const auto first = static_cast<std::ptrdiff_t>((i + 1) % owner.size());
+          std::rotate(loop.begin(), loop.begin() + first, loop.end());
+          std::rotate(kept.begin(), kept.begin() + first, kept.end());
+          std::rotate(owner.begin(), owner.begin() + first, owner.end());
+          break;
+        }
+      }
       part.Input.Loops.push_back(std::move(loop));
       part.Input.KeptLoopEdges.push_back(std::move(kept));
       part.LoopEdgeOwner.push_back(std::move(owner));
