@@ -24,6 +24,12 @@ namespace front
 {
 
 constexpr int MaxLevel = 5; // a face that fails this many times stops the run
+// The front's fixed rules (see docs/design.md, "Advancing front"):
+constexpr double MaxDeviation = 0.7; // first attempt: front points this near the ideal (sides)
+constexpr double AcceptAngle = 30.0; // smallest angle (degrees) to take a front point at once
+constexpr double MaxStretch = 2.0;   // the ideal triangle's sides are at most this times its base
+constexpr double RangeFactor = 1.5;  // a range's half-width around the ideal point (local sizes)
+constexpr double SpiralSlack = 1.1;  // next face from the last range while this near the shortest
 // A point moved by moveCrowdingPoint keeps this share of the ideal point's
 // clearances from the front points and faces around it.
 constexpr double MoveGap = 0.7;
@@ -200,7 +206,7 @@ private:
   std::vector<std::int32_t> NextCorner;
   std::vector<std::int32_t> Fan;
   std::int64_t ActiveCount = 0;
-  std::vector<std::array<std::int32_t, 2>> FanEdges; // see FrontOptions::TipFans
+  std::vector<std::array<std::int32_t, 2>> FanEdges; // see fanCorner
   // Scratch space of one attempt.
   std::vector<std::int32_t> Range;
   std::vector<std::int32_t> RangePoints;

@@ -166,7 +166,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       {
         if (this->Faces[g].Active && this->Faces[g].Level == 0)
         {
-          if (this->keyOf(g) <= this->Options.SpiralSlack * shortest)
+          if (this->keyOf(g) <= SpiralSlack * shortest)
           {
             next = g;
           }
@@ -241,6 +241,28 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
 }
 
 } // namespace front
+
+namespace
+{
+// The front alone's clearances (see FrontOptions::PointClearance) and its
+// edge bar for taking an existing point at once (sqrt 2, the edges' band).
+constexpr double AlonePointClearance = 0.8;
+constexpr double AloneFaceClearance = 0.5;
+constexpr double AloneAcceptLength = 1.41;
+} // namespace
+
+FrontOptions FrontOptions::frontAlone() const
+{
+  FrontOptions alone = *this;
+  alone.PointClearance = std::max(alone.PointClearance, AlonePointClearance);
+  alone.FaceClearance = std::max(alone.FaceClearance, AloneFaceClearance);
+  alone.MoveCrowdingPoints = true;
+  alone.AcceptLength = AloneAcceptLength;
+  alone.DeferPoorFallbacks = true;
+  alone.SpreadBoundaryFaces = true;
+  alone.CapSpreadRatio = 0.0;
+  return alone;
+}
 
 FrontResult advanceFront(std::vector<Vec2> points, std::vector<double> sizes,
   const std::vector<std::array<std::int32_t, 2>>& faces, const SizeField& field, double domainArea,

@@ -14,7 +14,8 @@ namespace mesher
 const char* const TooManyBoundaryNodes =
   "the boundary would need more than ten million nodes; check the sizes";
 
-bool SegmentSplitter::split(Vec2 a, Vec2 b, double ha, double hb, const SizeField& field, bool halfShift)
+bool SegmentSplitter::split(
+  Vec2 a, Vec2 b, double ha, double hb, const SizeField& field, bool halfShift)
 {
   this->Params.clear();
   this->Sizes.clear();
@@ -57,7 +58,8 @@ bool SegmentSplitter::split(Vec2 a, Vec2 b, double ha, double hb, const SizeFiel
   return true;
 }
 
-bool SegmentSplitter::split(const Segment& sg, Vec2 a, Vec2 b, double ha, double hb, const SizeField& field)
+bool SegmentSplitter::split(
+  const Segment& sg, Vec2 a, Vec2 b, double ha, double hb, const SizeField& field)
 {
   if (sg.GuardU <= 0.0 && sg.GuardV <= 0.0)
   {
@@ -98,7 +100,8 @@ bool SegmentSplitter::split(const Segment& sg, Vec2 a, Vec2 b, double ha, double
   return true;
 }
 
-double SegmentSplitter::sizeAlong(Vec2 a, Vec2 b, double ha, double hb, const SizeField& field, double t)
+double SegmentSplitter::sizeAlong(
+  Vec2 a, Vec2 b, double ha, double hb, const SizeField& field, double t)
 {
   return std::min(ha + (hb - ha) * t, field(a + t * (b - a)));
 }

@@ -30,7 +30,7 @@ bool Front::fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previo
   const Vec2 centre = (1.0 / 3.0) * (a + b + c);
   // As in tryFace: the range reaches over half the longest face nearby.
   const double reach = std::max({ dist(a, b), dist(b, c), dist(c, a), this->Field(centre) });
-  const double halfWidth = this->Options.RangeFactor * reach;
+  const double halfWidth = RangeFactor * reach;
   const double lo[2] = { centre.x - halfWidth, centre.y - halfWidth };
   const double hi[2] = { centre.x + halfWidth, centre.y + halfWidth };
   this->gatherRange(lo, hi);
@@ -59,15 +59,17 @@ void Front::fillCorners(const std::vector<std::array<std::int32_t, 3>>& corners)
   }
 }
 
-// The fans of a sharp corner (see FrontOptions::TipFans): from each face along
-// a side of the corner on its far side (the reverses of its two sides), one
-// fan step after another while they succeed, at most MaxFanSteps.
+// The fans of a sharp corner. At a corner whose sides have the domain beyond
+// them too (a constraint's bend, a constraint meeting a wall or a hole's
+// vertex), the far side's faces along the guards are as long as the corner's
+// size while the nodes after them are as far apart as the wedge is wide: a
+// jump of 1 / angle that no triangle of 30 degrees can bridge. A fan takes
+// the jump with thin triangles at the corner itself, where the angle bar is
+// half the corner's angle, and its nodes grow with the field: from each face
+// along a side of the corner on its far side (the reverses of its two sides),
+// one fan step after another while they succeed, at most MaxFanSteps.
 void Front::fanCorner(std::int32_t apex, std::int32_t next, std::int32_t previous)
 {
-  if (!this->Options.TipFans)
-  {
-    return;
-  }
   constexpr int MaxFanSteps = 256;
   for (const std::uint64_t key : { edgeKey(next, apex), edgeKey(apex, previous) })
   {

@@ -136,8 +136,10 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
   return corners;
 }
 
-std::vector<std::array<std::int32_t, 3>> frontCorners(const std::vector<SharpCornerAt>& sharpCorners,
-  const std::vector<std::vector<std::int32_t>>& chains, const std::vector<std::int32_t>& inputToMesh)
+std::vector<std::array<std::int32_t, 3>> frontCorners(
+  const std::vector<SharpCornerAt>& sharpCorners,
+  const std::vector<std::vector<std::int32_t>>& chains,
+  const std::vector<std::int32_t>& inputToMesh)
 {
   std::vector<std::array<std::int32_t, 3>> corners;
   for (const SharpCornerAt& c : sharpCorners)

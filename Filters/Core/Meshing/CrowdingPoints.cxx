@@ -94,7 +94,7 @@ bool Front::moveCrowdingPoint(std::int32_t f, std::int32_t ip, Vec2 ideal, doubl
       hi[0] = std::max(hi[0], p.x);
       hi[1] = std::max(hi[1], p.y);
     }
-    this->gatherRange(lo, hi, this->Options.RangeFactor * reach);
+    this->gatherRange(lo, hi, RangeFactor * reach);
   }
   // When f's triangle closes the fan (f runs from its last node to its first),
   // ip ends inside: the angles around it add up to a full turn.
@@ -134,7 +134,7 @@ bool Front::moveCrowdingPoint(std::int32_t f, std::int32_t ip, Vec2 ideal, doubl
   };
   // The fan's triangles keep their smallest angle, or AcceptAngle: a move that
   // only passes a bad angle on to them gains nothing.
-  double keep = this->Options.AcceptAngle;
+  double keep = AcceptAngle;
   for (std::size_t i = 0; i < k; ++i)
   {
     keep =

@@ -27,11 +27,11 @@ bool Front::tryFace(std::int32_t f)
   // The size where the new point will go, not only at the base: first guess
   // the apex from the base's size, then average the two sizes.
   const double hMid = this->Field(mid);
-  const double guessSide = std::clamp(hMid, 0.6 * len, this->Options.MaxStretch * len);
+  const double guessSide = std::clamp(hMid, 0.6 * len, MaxStretch * len);
   const double guessHeight = std::sqrt(std::max(guessSide * guessSide - 0.25 * len * len, 0.09 * len * len));
   const double h = this->Field.uniform() ? hMid
                                           : 0.5 * (hMid + this->Field(mid + guessHeight * normal));
-  const double side = std::clamp(h, 0.6 * len, this->Options.MaxStretch * len);
+  const double side = std::clamp(h, 0.6 * len, MaxStretch * len);
   const double heightScale = level >= 2 ? 0.5 : 1.0;
   const double height =
     heightScale * std::sqrt(std::max(side * side - 0.25 * len * len, 0.09 * len * len));
@@ -41,7 +41,7 @@ bool Front::tryFace(std::int32_t f)
   // Faces follow the size field, which changes by a bounded ratio, so the local
   // size bounds them even where the front itself has become finer.
   const double reach = std::max({ side, len, h });
-  const double halfWidth = this->Options.RangeFactor * reach * (level >= 3 ? (1 << (level - 2)) : 1);
+  const double halfWidth = RangeFactor * reach * (level >= 3 ? (1 << (level - 2)) : 1);
 
   const double rangeLo[2] = { ideal.x - halfWidth, ideal.y - halfWidth };
   const double rangeHi[2] = { ideal.x + halfWidth, ideal.y + halfWidth };
@@ -61,7 +61,7 @@ bool Front::tryFace(std::int32_t f)
   }
 
   static const double fallbackFloor[MaxLevel + 1] = { 20.0, 15.0, 10.0, 0.0, 0.0, 0.0 };
-  if (this->closeSmallLoop(f, h, level == 0 ? this->Options.AcceptAngle : fallbackFloor[level]))
+  if (this->closeSmallLoop(f, h, level == 0 ? AcceptAngle : fallbackFloor[level]))
   {
     return true;
   }
@@ -72,7 +72,7 @@ bool Front::tryFace(std::int32_t f)
   // to a point at the edge could cross a face whose mid-point lies just outside
   // the range, which the checks below do not see (found by a random polygon
   // with a spike 0.003 wide: the front leaked out through its wall).
-  const double candidateReach = halfWidth / this->Options.RangeFactor;
+  const double candidateReach = halfWidth / RangeFactor;
   this->Candidates.clear();
   double nearest = HUGE_VAL;
   std::int32_t nearestPoint = -1;
@@ -89,7 +89,7 @@ bool Front::tryFace(std::int32_t f)
       nearest = d;
       nearestPoint = iq;
     }
-    if (orient(a, b, q) > 0 && d <= (level > 0 ? candidateReach : this->Options.MaxDeviation * side))
+    if (orient(a, b, q) > 0 && d <= (level > 0 ? candidateReach : MaxDeviation * side))
     {
       this->Candidates.emplace_back(d, iq);
     }
@@ -117,20 +117,20 @@ bool Front::tryFace(std::int32_t f)
     const Vec2 c = this->Points[ic];
     double angle = minAngleDeg(a, b, c);
     const double longest = this->Options.AcceptLength;
-    if (longest > 0.0 && angle >= this->Options.AcceptAngle &&
+    if (longest > 0.0 && angle >= AcceptAngle &&
       (dist(a, c) > longest * 0.5 * (this->Sizes[face.A] + this->Sizes[ic]) ||
         dist(b, c) > longest * 0.5 * (this->Sizes[face.B] + this->Sizes[ic])))
     {
       // A fallback, ahead of every worse-shaped one (see `poor` below).
-      angle = std::nextafter(this->Options.AcceptAngle, 0.0);
+      angle = std::nextafter(AcceptAngle, 0.0);
     }
-    if (angle <= fallbackAngle && angle < this->Options.AcceptAngle)
+    if (angle <= fallbackAngle && angle < AcceptAngle)
     {
       continue;
     }
     if (this->triangleIsValid(face.A, face.B, ic, c, tol))
     {
-      if (angle >= this->Options.AcceptAngle)
+      if (angle >= AcceptAngle)
       {
         return accept(ic);
       }
@@ -142,9 +142,9 @@ bool Front::tryFace(std::int32_t f)
   // point or face. Each failure eases the clearances: after one, to at most
   // the deviation (and half of it for faces), after two to 0.3 and 0.15.
   const double pointFactor = level == 0 ? this->Options.PointClearance
-    : level == 1 ? std::min(this->Options.PointClearance, this->Options.MaxDeviation) : 0.3;
+    : level == 1 ? std::min(this->Options.PointClearance, MaxDeviation) : 0.3;
   const double faceFactor = level == 0 ? this->Options.FaceClearance
-    : level == 1 ? std::min(this->Options.FaceClearance, 0.5 * this->Options.MaxDeviation) : 0.15;
+    : level == 1 ? std::min(this->Options.FaceClearance, 0.5 * MaxDeviation) : 0.15;
   const double pointClearance = pointFactor * side;
   const double faceClearance = faceFactor * side;
   // Where the ideal point is refused, an existing point is taken below the
@@ -153,7 +153,7 @@ bool Front::tryFace(std::int32_t f)
   // moveCrowdingPoint) when that beats the fallback. A poor triangle on a
   // first attempt (DeferPoorFallbacks) is not made: the face waits for the
   // front around it to move, unless a merge gives AcceptAngle.
-  const double poor = std::nextafter(this->Options.AcceptAngle, 0.0);
+  const double poor = std::nextafter(AcceptAngle, 0.0);
   const bool defer = this->Options.DeferPoorFallbacks && level == 0;
   auto useFallback = [&]() {
     const double toBeat =
@@ -223,7 +223,7 @@ Vec2 Front::spreadIdealPoint(const Face& face, double len, Vec2 ideal, double si
       q = p;
     }
   }
-  if (!(nearest > this->Options.MaxDeviation * side && nearest < side))
+  if (!(nearest > MaxDeviation * side && nearest < side))
   {
     return ideal; // a candidate already, or far enough
   }

@@ -20,13 +20,6 @@ namespace mesher
 namespace
 {
 
-// The front's clearances when it makes the mesh alone (see
-// FrontOptions::PointClearance), and its edge bar for taking existing points
-// at once with the three rules of the front alone (sqrt 2).
-constexpr double AlonePointClearance = 0.8;
-constexpr double AloneFaceClearance = 0.5;
-constexpr double AloneAcceptLength = 1.41;
-
 // The caller's progress callback for a part of the work spanning [from, to].
 std::function<bool(double)> progressPart(const MesherOptions& options, double from, double to)
 {
@@ -50,21 +43,9 @@ double frontShare(const MesherOptions& options)
 // the front alone (no flips will mend its defects).
 FrontOptions frontOptionsFor(const MesherOptions& options)
 {
-  FrontOptions frontOptions = options.Front;
+  FrontOptions frontOptions =
+    options.OptimizePasses == 0 ? options.Front.frontAlone() : options.Front;
   frontOptions.Progress = progressPart(options, 0.0, frontShare(options));
-  if (options.OptimizePasses == 0)
-  {
-    // New points farther from a closing front (see
-    // FrontOptions::PointClearance), its three rules for the front alone, its
-    // first row spread where the sizes grow and no more spread under the cap.
-    frontOptions.PointClearance = std::max(frontOptions.PointClearance, AlonePointClearance);
-    frontOptions.FaceClearance = std::max(frontOptions.FaceClearance, AloneFaceClearance);
-    frontOptions.MoveCrowdingPoints = true;
-    frontOptions.AcceptLength = AloneAcceptLength;
-    frontOptions.DeferPoorFallbacks = true;
-    frontOptions.SpreadBoundaryFaces = true;
-    frontOptions.CapSpreadRatio = 0.0;
-  }
   return frontOptions;
 }
 
@@ -112,7 +93,7 @@ std::string optimize(const BoundaryInput& in, const MesherOptions& options,
     }
   }
   // The fans at sharp corners stay as the front made them (see
-  // FrontOptions::TipFans): the post-pass, which judges each triangle by
+  // CornerFans.cxx): the post-pass, which judges each triangle by
   // its smallest angle, would move their points toward the corner (see
   // docs/design.md, "Sharp corners"). Their points stay and their edges to
   // the corner are fixed, so a fan's triangles keep their thin angle there,
@@ -215,13 +196,15 @@ MeshResult generateMeshInFrame(
     interior, gap, result, fanEdges);
   if (error.empty() && options.OptimizePasses > 0)
   {
-    error = optimize(in, options, boundary, chains, initial, fanEdges, boundaryNodes, interior, result);
+    error =
+      optimize(in, options, boundary, chains, initial, fanEdges, boundaryNodes, interior, result);
   }
   if (!error.empty())
   {
     return fail(error);
   }
-  cornerAngle = cornerAngles(in, nesting.Area, nesting.Depth, result.InputToMesh, result.Points.size());
+  cornerAngle =
+    cornerAngles(in, nesting.Area, nesting.Depth, result.InputToMesh, result.Points.size());
   result.Ok = true;
   return result;
 }

@@ -50,16 +50,11 @@ struct MesherOptions
   /// it; without it, the boundary's own narrow gaps cap the sizes.
   bool KeepBoundaryVertices = false;
   /// Rounds of collapses, flips, guarded smoothing and compass search after the
-  /// front closes (0: none). With 0 the front keeps its new points farther from
-  /// a closing front (FrontOptions::PointClearance), uses its three rules for
-  /// the front alone (FrontOptions::MoveCrowdingPoints), spreads the
-  /// boundary's own faces (FrontOptions::SpreadBoundaryFaces) and not the
-  /// capped ones further (FrontOptions::CapSpreadRatio): it meets 30 degrees on
-  /// every test shape, with mean qualities of 0.92-0.997. On by default, since
-  /// the front alone still misses the bars at very sharp wedges and constraint
-  /// corners, and keeps 95-99.9% of edges within sqrt 2 on the test shapes
-  /// where two rounds keep 98.7-100% and lift every Data shape above 35
-  /// degrees (see README).
+  /// front closes (0: none). With 0 the front runs with the rules of the front
+  /// alone (FrontOptions::frontAlone(), whatever Front asks for them). On by
+  /// default: the front alone misses the bars at very sharp wedges and
+  /// constraint corners and keeps fewer edges within sqrt 2 of their sizes
+  /// (see docs/design.md, "The front alone").
   int OptimizePasses = 2;
   FrontOptions Front;
 };

@@ -128,13 +128,15 @@ void segmentBox(Vec2 a, Vec2 b, double* box);
 
 /// Checks the options, loops, constraints and points; fills `boundary`.
 /// Returns an error, or an empty string.
-std::string checkInput(const BoundaryInput& in, const MesherOptions& options, CheckedBoundary& boundary);
+std::string checkInput(
+  const BoundaryInput& in, const MesherOptions& options, CheckedBoundary& boundary);
 /// What is wrong with the background mesh (empty when fine).
 std::string checkBackground(const BoundaryInput& in);
 
 /// Finds the holes and the domain's area and checks that every constraint
 /// lies inside the domain. Returns an error, or an empty string.
-std::string nestLoops(const BoundaryInput& in, const CheckedBoundary& boundary, LoopNesting& nesting);
+std::string nestLoops(
+  const BoundaryInput& in, const CheckedBoundary& boundary, LoopNesting& nesting);
 /// Whether the domain lies left of loop l's edges in their input order: an
 /// outer loop (even nesting depth) drawn counter-clockwise, or a hole drawn
 /// clockwise.
@@ -154,7 +156,8 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
 /// The guarded corners as the front takes them: (apex, next, previous) mesh
 /// nodes, the guards' end nodes beside the apex.
 std::vector<std::array<std::int32_t, 3>> frontCorners(const std::vector<SharpCornerAt>& corners,
-  const std::vector<std::vector<std::int32_t>>& chains, const std::vector<std::int32_t>& inputToMesh);
+  const std::vector<std::vector<std::int32_t>>& chains,
+  const std::vector<std::int32_t>& inputToMesh);
 
 /// The narrow gap pass (GapPass.cxx): sources of the gaps' widths join
 /// `sources` and `field` is rebuilt with them. Returns an error, or an empty string.

@@ -58,10 +58,8 @@ private:
   // A static k-d tree over the sources, each node with its box and the
   // smallest size below it, so a query prunes every subtree whose lower bound
   // min size + (g - 1) * distance to the box cannot beat the best cone found.
-  // A bucket grid did this before; with sources only on the boundary and a
-  // gradation near 1 (the cones reach far) a query visited hundreds of empty
-  // cells: 57,000 triangles a second on a square graded 1000 times toward a
-  // corner at gradation 1.005.
+  // A bucket grid visits hundreds of empty cells a query where the sources lie
+  // on the boundary only and the gradation is near 1 (see docs/design.md).
   struct Node
   {
     double Lo[2];

@@ -348,7 +348,7 @@ bool Front::closeCavity(std::int32_t f)
     if (this->Faces[cur].B == this->Faces[f].A)
     {
       // The loop is closed: gather every face around it, then triangulate it.
-      this->gatherRange(lo, hi, this->Options.RangeFactor * longest);
+      this->gatherRange(lo, hi, RangeFactor * longest);
       return this->closeSmallLoop(f, 0.0, 0.0, true);
     }
     // The face leaving the tip: within twice the size there, or a long face.
