@@ -322,7 +322,7 @@ TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
 // the 8 degree hole corner when that corner was not filled with its hole).
 // Guarded, the far side's faces along the guards are 1 / angle times longer
 // than the nodes after them are apart: without the corners' fans
-// (FrontOptions::TipFans) the post-pass left 28.8 degrees next to a 5 degree
+// (Meshing/CornerFans.cxx) the post-pass left 28.8 degrees next to a 5 degree
 // bend, 24.8 at 3 and 18.0 at 2, and the front alone 6.8-8.7 degrees next to
 // the 8 and 10 degree bends. With the post-pass every triangle clears its bar
 // by 3 degrees, or by 45% of the corner's angle below 6.7 degrees (the
