@@ -1,0 +1,357 @@
+#include "Parallel/WorkEstimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace arm
+{
+namespace parallel
+{
+namespace
+{
+
+double signedArea(const std::vector<Vec2>& pts, const std::vector<std::int32_t>& loop)
+{
+  double sum = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    sum += cross(pts[loop[i]], pts[loop[(i + 1) % loop.size()]]);
+  }
+  return 0.5 * sum;
+}
+
+// Exact crossing-number test; p must not lie on the loop.
+bool insideLoop(const std::vector<Vec2>& pts, const std::vector<std::int32_t>& loop, Vec2 p)
+{
+  bool inside = false;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    const Vec2 u = pts[loop[i]];
+    const Vec2 v = pts[loop[(i + 1) % loop.size()]];
+    if ((u.y > p.y) != (v.y > p.y))
+    {
+      const int o = orient(u, v, p);
+      if ((v.y > u.y && o > 0) || (v.y < u.y && o < 0))
+      {
+        inside = !inside;
+      }
+    }
+  }
+  return inside;
+}
+
+} // namespace
+
+std::vector<double> cornersOf(const BoundaryInput& in, const std::vector<char>& domainLeft)
+{
+  auto direction = [](Vec2 from, Vec2 to) { return std::atan2(to.y - from.y, to.x - from.x); };
+  const std::vector<Vec2>& pts = in.Points;
+  std::map<std::int32_t, std::vector<double>> rays;
+  std::map<std::int32_t, std::pair<double, double>> loopSector; // from, width (radians)
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    const auto& loop = in.Loops[l];
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const Vec2 v = pts[loop[i]];
+      Vec2 u = pts[loop[(i + loop.size() - 1) % loop.size()]];
+      Vec2 w = pts[loop[(i + 1) % loop.size()]];
+      if (!domainLeft[l])
+      {
+        std::swap(u, w);
+      }
+      double width = std::atan2(cross(w - v, u - v), dot(w - v, u - v));
+      width = width < 0.0 ? width + 2.0 * M_PI : width;
+      loopSector[loop[i]] = { direction(v, w), width };
+      rays[loop[i]].insert(rays[loop[i]].end(), { direction(v, w), direction(v, u) });
+    }
+  }
+  for (const auto& line : in.Constraints)
+  {
+    for (std::size_t i = 0; i < line.size(); ++i)
+    {
+      auto& around = rays[line[i]];
+      if (i > 0)
+      {
+        around.push_back(direction(pts[line[i]], pts[line[i - 1]]));
+      }
+      if (i + 1 < line.size())
+      {
+        around.push_back(direction(pts[line[i]], pts[line[i + 1]]));
+      }
+    }
+  }
+  std::vector<double> corner(pts.size(), 360.0);
+  for (auto& [id, around] : rays)
+  {
+    std::sort(around.begin(), around.end());
+    const auto sector = loopSector.find(id);
+    double smallest = 2.0 * M_PI;
+    for (std::size_t k = 0; k < around.size() && around.size() > 1; ++k)
+    {
+      const double from = around[k];
+      const double width = (k + 1 < around.size() ? around[k + 1] : around[0] + 2.0 * M_PI) - from;
+      if (sector != loopSector.end())
+      {
+        double offset = from - sector->second.first; // inside the loop's angle only
+        for (int turn = 0; turn < 4 && offset < -1e-12; ++turn)
+        {
+          offset += 2.0 * M_PI;
+        }
+        if (offset + width > sector->second.second + 1e-9)
+        {
+          continue;
+        }
+      }
+      smallest = std::min(smallest, width);
+    }
+    corner[id] = smallest * 180.0 / M_PI;
+  }
+  return corner;
+}
+
+// Which loops have the domain on their left, from their nesting.
+std::vector<char> domainLeftOfLoops(const BoundaryInput& in)
+{
+  const std::vector<Vec2>& pts = in.Points;
+  std::vector<std::array<double, 4>> box(in.Loops.size(), { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL });
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    for (std::int32_t id : in.Loops[l])
+    {
+      auto& b = box[l];
+      b = { std::min(b[0], pts[id].x), std::max(b[1], pts[id].x), std::min(b[2], pts[id].y),
+        std::max(b[3], pts[id].y) };
+    }
+  }
+  std::vector<char> left(in.Loops.size(), 1);
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    int depth = 0;
+    const Vec2 probe = pts[in.Loops[l][0]];
+    for (std::size_t m = 0; m < in.Loops.size(); ++m)
+    {
+      const auto& b = box[m];
+      const bool inBox = probe.x >= b[0] && probe.x <= b[1] && probe.y >= b[2] && probe.y <= b[3];
+      if (m != l && inBox && insideLoop(pts, in.Loops[m], probe))
+      {
+        ++depth;
+      }
+    }
+    left[l] = (signedArea(pts, in.Loops[l]) > 0.0) == (depth % 2 == 0);
+  }
+  return left;
+}
+
+std::string buildDomain(const BoundaryInput& in, const MesherOptions& options, Domain& d)
+{
+  d.In = &in;
+  const std::vector<Vec2>& pts = in.Points;
+  const bool hasSizes = !in.Sizes.empty();
+  d.NLoops = static_cast<std::int32_t>(in.Loops.size());
+  d.Used.assign(pts.size(), 0);
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    const auto& loop = in.Loops[l];
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const bool keep = options.KeepBoundaryVertices ||
+        (l < in.KeptLoopEdges.size() && i < in.KeptLoopEdges[l].size() && in.KeptLoopEdges[l][i] != 0);
+      d.Segs.push_back({ loop[i], loop[(i + 1) % loop.size()], static_cast<std::int32_t>(l), keep });
+      d.Used[loop[i]] = 1;
+    }
+  }
+  for (std::size_t c = 0; c < in.Constraints.size(); ++c)
+  {
+    const auto& line = in.Constraints[c];
+    for (std::size_t i = 0; i < line.size(); ++i)
+    {
+      d.Used[line[i]] = 1;
+      if (i + 1 < line.size())
+      {
+        d.Segs.push_back({ line[i], line[i + 1], d.NLoops + static_cast<std::int32_t>(c),
+          options.KeepBoundaryVertices });
+      }
+    }
+  }
+  d.InputSize.assign(pts.size(), HUGE_VAL);
+  for (const Segment& s : d.Segs)
+  {
+    const double len = dist(pts[s.U], pts[s.V]);
+    d.InputSize[s.U] = std::min(d.InputSize[s.U], len);
+    d.InputSize[s.V] = std::min(d.InputSize[s.V], len);
+  }
+  d.HMax = hasSizes ? 0.0 : options.TargetSize;
+  bool first = true;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    if (!d.Used[i])
+    {
+      continue;
+    }
+    d.UsedIds.push_back(static_cast<std::int32_t>(i));
+    const double asked = hasSizes ? in.Sizes[i] : options.TargetSize;
+    d.InputSize[i] = std::min(d.InputSize[i], asked);
+    d.HMax = std::max(d.HMax, asked);
+    d.Lo = first ? pts[i] : Vec2{ std::min(d.Lo.x, pts[i].x), std::min(d.Lo.y, pts[i].y) };
+    d.Hi = first ? pts[i] : Vec2{ std::max(d.Hi.x, pts[i].x), std::max(d.Hi.y, pts[i].y) };
+    first = false;
+  }
+  if (d.UsedIds.empty())
+  {
+    return "the input has no loop";
+  }
+  d.DomainLeft = domainLeftOfLoops(in);
+  d.Corner = cornersOf(in, d.DomainLeft);
+
+  // The field: the input's vertices and control points, then samples along
+  // the edges at the sizes the boundary is split by (interpolated between
+  // the ends, limited by the field), as the serial mesher's boundary nodes.
+  std::vector<Vec2> sourcePoints;
+  std::vector<double> sourceSizes;
+  for (std::int32_t id : d.UsedIds)
+  {
+    sourcePoints.push_back(pts[id]);
+    sourceSizes.push_back(d.InputSize[id]);
+  }
+  sourcePoints.insert(sourcePoints.end(), in.ControlPoints.begin(), in.ControlPoints.end());
+  sourceSizes.insert(sourceSizes.end(), in.ControlSizes.begin(), in.ControlSizes.end());
+  if (!in.BackgroundTriangles.empty())
+  {
+    d.Background = std::make_shared<const BackgroundSizes>(
+      in.BackgroundPoints, in.BackgroundTriangles, in.BackgroundPointSizes);
+  }
+  SizeField vertexField(sourcePoints, sourceSizes, options.Gradation, d.HMax);
+  vertexField.setBackground(d.Background);
+  for (const Segment& s : d.Segs)
+  {
+    if (s.Keep)
+    {
+      continue;
+    }
+    const Vec2 a = pts[s.U];
+    const Vec2 b = pts[s.V];
+    const double len = dist(a, b);
+    const double ha = std::min(d.InputSize[s.U], vertexField(a));
+    const double hb = std::min(d.InputSize[s.V], vertexField(b));
+    double t = 0.0;
+    for (std::size_t step = 0; t < 1.0; ++step)
+    {
+      const Vec2 p = a + t * (b - a);
+      const double h = std::min(ha + (hb - ha) * t, vertexField(p));
+      if (step > 0)
+      {
+        sourcePoints.push_back(p);
+        sourceSizes.push_back(h);
+      }
+      if (sourcePoints.size() > MaxSamples)
+      {
+        return "the boundary would need more than twenty million nodes";
+      }
+      t += 0.5 * h / len;
+    }
+  }
+  d.Field = std::make_unique<SizeField>(sourcePoints, sourceSizes, options.Gradation, d.HMax);
+  d.Field->setBackground(d.Background);
+  d.PointSize.assign(pts.size(), 0.0);
+  for (std::int32_t id : d.UsedIds)
+  {
+    d.PointSize[id] = (*d.Field)(pts[id]);
+  }
+  return {};
+}
+
+void WorkGrid::build(const Domain& d, int cells)
+{
+  const double extent = std::max(d.Hi.x - d.Lo.x, d.Hi.y - d.Lo.y);
+  this->Lo = d.Lo;
+  this->Cell = extent / cells;
+  this->Nx = std::max(1, static_cast<int>(std::ceil((d.Hi.x - d.Lo.x) / this->Cell)));
+  this->Ny = std::max(1, static_cast<int>(std::ceil((d.Hi.y - d.Lo.y) / this->Cell)));
+  this->Work.assign(static_cast<std::size_t>(this->Nx) * this->Ny, 0.0);
+  const std::vector<Vec2>& pts = d.In->Points;
+  const SizeField& field = *d.Field;
+  std::vector<double> xs;
+  for (int j = 0; j < this->Ny; ++j)
+  {
+    const double yc = this->Lo.y + (j + 0.5) * this->Cell;
+    xs.clear();
+    for (const Segment& s : d.Segs)
+    {
+      const Vec2 u = pts[s.U];
+      const Vec2 v = pts[s.V];
+      if (s.Owner < d.NLoops && (u.y > yc) != (v.y > yc))
+      {
+        xs.push_back(u.x + (yc - u.y) * (v.x - u.x) / (v.y - u.y));
+      }
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2)
+    {
+      const int i0 = std::clamp(static_cast<int>((xs[k] - this->Lo.x) / this->Cell), 0, this->Nx - 1);
+      const int i1 = std::clamp(static_cast<int>((xs[k + 1] - this->Lo.x) / this->Cell), 0, this->Nx - 1);
+      for (int i = i0; i <= i1; ++i)
+      {
+        const double x0 = std::max(xs[k], this->Lo.x + i * this->Cell);
+        const double x1 = std::min(xs[k + 1], this->Lo.x + (i + 1) * this->Cell);
+        if (x1 <= x0)
+        {
+          continue;
+        }
+        const Vec2 mid{ 0.5 * (x0 + x1), yc };
+        const double h = field(mid);
+        double inverse = 1.0 / (h * h);
+        if (h < 2.0 * this->Cell)
+        {
+          inverse = 0.0;
+          for (int a = -1; a <= 1; ++a)
+          {
+            for (int b = -1; b <= 1; ++b)
+            {
+              const double hh = field({ mid.x + a * (x1 - x0) / 3.0, yc + b * this->Cell / 3.0 });
+              inverse += 1.0 / (9.0 * hh * hh);
+            }
+          }
+        }
+        this->Work[static_cast<std::size_t>(j) * this->Nx + i] += (x1 - x0) * this->Cell * inverse;
+      }
+    }
+  }
+  this->Total = 0.0;
+  for (double w : this->Work)
+  {
+    this->Total += w;
+  }
+}
+
+double WorkGrid::in(const std::array<double, 4>& box) const
+{
+  const int i0 = std::clamp(static_cast<int>(std::floor((box[0] - this->Lo.x) / this->Cell)), 0, this->Nx - 1);
+  const int i1 = std::clamp(static_cast<int>(std::floor((box[1] - this->Lo.x) / this->Cell)), 0, this->Nx - 1);
+  const int j0 = std::clamp(static_cast<int>(std::floor((box[2] - this->Lo.y) / this->Cell)), 0, this->Ny - 1);
+  const int j1 = std::clamp(static_cast<int>(std::floor((box[3] - this->Lo.y) / this->Cell)), 0, this->Ny - 1);
+  double sum = 0.0;
+  for (int j = j0; j <= j1; ++j)
+  {
+    const double y0 = this->Lo.y + j * this->Cell;
+    const double fy = (std::min(box[3], y0 + this->Cell) - std::max(box[2], y0)) / this->Cell;
+    if (fy <= 0.0)
+    {
+      continue;
+    }
+    for (int i = i0; i <= i1; ++i)
+    {
+      const double x0 = this->Lo.x + i * this->Cell;
+      const double fx = (std::min(box[1], x0 + this->Cell) - std::max(box[0], x0)) / this->Cell;
+      if (fx > 0.0)
+      {
+        sum += this->Work[static_cast<std::size_t>(j) * this->Nx + i] * fx * std::min(1.0, fy);
+      }
+    }
+  }
+  return sum;
+}
+
+} // namespace parallel
+} // namespace arm
