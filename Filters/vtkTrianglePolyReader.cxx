@@ -86,6 +86,19 @@ bool isCount(double v)
 {
   return v >= 0 && v == std::floor(v) && v < 1e9;
 }
+
+// A whole number an int holds (a marker): checked before the conversion,
+// which is undefined for values out of range.
+bool isMarker(double v)
+{
+  return v == std::floor(v) && std::fabs(v) <= 2147483647.0;
+}
+
+// 0 or 1 (a flag).
+bool isFlag(double v)
+{
+  return v == 0.0 || v == 1.0;
+}
 } // namespace
 
 int vtkTrianglePolyReader::CanReadFile(const char* fileName)
@@ -133,6 +146,10 @@ int vtkTrianglePolyReader::RequestData(
   {
     return fail("the vertex count must be a whole number and the dimension 2");
   }
+  if ((v.size() > 2 && !(isCount(v[2]) && v[2] <= 64)) || (v.size() > 3 && !isFlag(v[3])))
+  {
+    return fail("bad attribute or marker count");
+  }
   const auto nVertices = static_cast<vtkIdType>(v[0]);
   const int nAttributes = v.size() > 2 ? static_cast<int>(v[2]) : 0;
   const int hasMarkers = v.size() > 3 ? static_cast<int>(v[3]) : 0;
@@ -172,11 +189,11 @@ int vtkTrianglePolyReader::RequestData(
     }
     if (firstIndex < 0)
     {
-      firstIndex = static_cast<int>(v[0]);
-      if (firstIndex != 0 && firstIndex != 1)
+      if (!isFlag(v[0]))
       {
         return fail("vertices must be numbered from 0 or 1");
       }
+      firstIndex = static_cast<int>(v[0]);
     }
     if (v[0] != static_cast<double>(i + firstIndex))
     {
@@ -193,6 +210,10 @@ int vtkTrianglePolyReader::RequestData(
     }
     if (hasMarkers)
     {
+      if (!isMarker(v[3 + nAttributes]))
+      {
+        return fail("a vertex marker must be a whole number of at most 2^31 - 1");
+      }
       pointMarkers->SetValue(i, static_cast<int>(v[3 + nAttributes]));
     }
   }
@@ -200,6 +221,10 @@ int vtkTrianglePolyReader::RequestData(
   if (!lines.next(v) || v.size() < 1 || !isCount(v[0]))
   {
     return fail("expected '<#segments> [<#markers>]'");
+  }
+  if (v.size() > 1 && !isFlag(v[1]))
+  {
+    return fail("the segment marker count must be 0 or 1");
   }
   const auto nSegments = static_cast<vtkIdType>(v[0]);
   const int segmentMarkers = v.size() > 1 ? static_cast<int>(v[1]) : 0;
@@ -226,6 +251,10 @@ int vtkTrianglePolyReader::RequestData(
         return fail("a segment refers to a vertex that does not exist");
       }
       ids[k] = static_cast<vtkIdType>(id);
+    }
+    if (segmentMarkers && !isMarker(v[3]))
+    {
+      return fail("a segment marker must be a whole number of at most 2^31 - 1");
     }
     segments->InsertNextCell(2, ids);
     cellMarkers->InsertNextValue(segmentMarkers ? static_cast<int>(v[3]) : 0);
