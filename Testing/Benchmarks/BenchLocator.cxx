@@ -763,7 +763,7 @@ std::vector<MeshCase> meshCases()
   // Graded everywhere, as adaptive FEM grades toward a corner singularity:
   // h grows from 4.05e-6 at (0, 0) in proportion to the distance (gradation
   // 1.005) up to 4.05e-3, a ratio of 1000 across the whole square (just over
-  // 1e6 cells, as the issue asks).
+  // 1e6 cells, the size of the targets).
   cases.push_back({ "graded h~r", []() { return frontMesh(0.00405, 1000.0, 1.005, 0.0, 0.0); },
     [](vtkDataSet* ds) {
       auto second = frontMesh(0.0037, 1000.0, 1.005, 0.0, 0.0);

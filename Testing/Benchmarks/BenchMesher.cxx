@@ -211,7 +211,7 @@ void quality(const std::vector<arm::Vec2>& p, const std::vector<std::array<std::
 }
 
 // The fraction of edges whose length is within a factor sqrt 2 of the size
-// asked at their mid-point (the bar), so that quality is compared at
+// asked at their mid-point (the edge bar), so that quality is compared at
 // the same fidelity to the size field.
 template <class Index>
 void sizeFidelity(const std::vector<arm::Vec2>& p, const std::vector<std::array<Index, 3>>& t,

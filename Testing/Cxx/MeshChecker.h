@@ -43,7 +43,7 @@ QualityStats qualityOf(const std::vector<arm::Vec2>& points,
 /// point; an edge's target is the mean at its ends).
 struct EdgeSizeStats
 {
-  /// The edge bar: the share of edges within a factor sqrt 2 of it.
+  /// The edge bar: the share of edges within a factor sqrt 2 of it.
   double FractionInBand = 0.0;
   /// Mean |ln(length / target)| over the edges.
   double MeanLogDeviation = 0.0;

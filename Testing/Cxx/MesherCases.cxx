@@ -127,7 +127,7 @@ Report meshAndCheck(const Shape& shape, const arm::MesherOptions& options, arm::
     }
   }
   // At a vertex that a constraint touches, the corners are the sectors between
-  // neighbouring input edges around it that lie in the domain (the issue's
+  // neighbouring input edges around it that lie in the domain (the quality bars'
   // "input corner"): a constraint's bend on either side, the angles between
   // a constraint and the loop it meets. A constraint's free end has one edge
   // (a sector of 360 degrees). Loop vertices keep the domain's side of their

@@ -144,7 +144,7 @@ class DataFiles : public ::testing::TestWithParam<DataCase>
 };
 } // namespace
 
-// The issue's three bars on every Data shape, with the default post-pass and
+// The three quality bars on every Data shape, with the default post-pass and
 // with the front alone (OptimizationPasses 0).
 TEST_P(DataFiles, MeshesValidlyWithGoodQuality)
 {
@@ -255,7 +255,7 @@ vtkSmartPointer<vtkPolyData> polylines(const std::vector<std::array<double, 3>>&
   return boundary;
 }
 
-// Each bad input of the issue, through the filter: a vtkErrorMacro that says
+// Each kind of bad input, through the filter: a vtkErrorMacro that says
 // what is wrong, and an empty output.
 struct BadBoundary
 {

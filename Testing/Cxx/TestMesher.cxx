@@ -13,7 +13,7 @@ using armtest::Shape;
 
 namespace
 {
-// The quality bars: smallest angle 30 degrees (half the corner at input
+// The quality bars: smallest angle 30 degrees (half the corner at input
 // corners sharper than 60), mean quality 0.90, 95% of edges within a factor
 // sqrt 2 of the target size at their mid-point.
 armtest::Report expectGoodMesh(const Shape& shape, const arm::MesherOptions& options)
@@ -124,7 +124,7 @@ TEST(Mesher, RightAngledCornersGetTwoTriangles)
   }
 }
 
-// The benchmark target: mean quality at least Gmsh Frontal-Delaunay's
+// The benchmark's target: mean quality at least Gmsh Frontal-Delaunay's
 // on the unit square. Its meshes of the benchmark's sizes (about 1,000 and
 // 10,000 triangles) have 0.99338 and 0.99773 (Gmsh 4.8, measured beside ours
 // in Testing/Benchmarks). Most of what ours lose is on the seams where the
