@@ -11,6 +11,7 @@ add_executable(CoreTests
   Cxx/TestFaceHeap.cxx
   Cxx/TestSizeField.cxx
   Cxx/TestMesher.cxx
+  Cxx/TestMesherFeatures.cxx
   Cxx/TestPatchRemesher.cxx
   Cxx/TestMesherErrors.cxx
   Cxx/TestSegmentTree.cxx

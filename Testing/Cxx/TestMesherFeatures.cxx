@@ -1,0 +1,341 @@
+// The mesher at sharp corners, narrow gaps and constraints: the angle bars at
+// wedges, hole corners and constraint bends, gaps too narrow to resolve,
+// cavities, and constraints that almost touch a wall.
+#include "MesherBars.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+using armtest::circleLoop;
+using armtest::expectGoodMesh;
+using armtest::rectLoop;
+using armtest::Shape;
+using armtest::square;
+using armtest::withSize;
+
+namespace
+{
+// Two blocks joined by a channel 0.6 long and w wide, meshed at 0.1: no input
+// edge is short, so only the distance across the channel tells the size.
+Shape channel(double w)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 0.2, 0 }, { 0.2, 0.5 - w / 2 }, { 0.8, 0.5 - w / 2 }, { 0.8, 0 },
+    { 1, 0 }, { 1, 1 }, { 0.8, 1 }, { 0.8, 0.5 + w / 2 }, { 0.2, 0.5 + w / 2 }, { 0.2, 1 },
+    { 0, 1 } } };
+  return s;
+}
+} // namespace
+
+// The walls of a channel 20 times narrower than the size are split to the
+// channel's width. Before gaps were measured, the channel held one row of
+// triangles 0.1 long and 0.005 high: a minimum angle of 4.2 degrees.
+TEST(Mesher, NarrowChannelIsMeshedAcrossItsWidth)
+{
+  expectGoodMesh(channel(0.005), withSize(0.1));
+}
+
+// Wedges of 10, 5 and 2 degrees, 1 long, at size 0.05: the corner's sides
+// face each other across the domain, so from a guard next to the corner on
+// the sides are sized to the width between them, and one triangle fills the
+// corner. Before, the sides kept the size asked until the width was far below
+// it (24.8 degrees next to the 10 degree corner, 15.4 next to the 5 degree
+// one) and the 2 degree wedge failed the angle bar by 24 degrees.
+TEST(Mesher, SharpWedgesMeetTheAngleBars)
+{
+  for (const double degrees : { 10.0, 5.0, 2.0 })
+  {
+    const double t = std::tan(0.5 * degrees * M_PI / 180.0);
+    Shape s;
+    s.Loops = { { { 0, 0 }, { 1, -t }, { 1.5, -t }, { 1.5, t }, { 1, t } } };
+    for (const int passes : { 2, 0 })
+    {
+      arm::MesherOptions o = withSize(0.05);
+      o.OptimizePasses = passes;
+      const armtest::Report r = armtest::meshAndCheck(s, o);
+      ASSERT_EQ(r.Validity, "") << degrees << " degrees";
+      std::printf("  %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), "
+                  "mean quality %.4f\n",
+        degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
+      // The front alone misses them at 5 degrees (see the README's limits).
+      // At 2 degrees its mean quality was 0.82 while the wedge's sides were
+      // staggered only outside their guards; staggered whole, 0.96.
+      if (passes > 0 || degrees != 5.0)
+      {
+        EXPECT_LE(r.AngleShortfall, 0.0) << degrees << " degrees";
+        EXPECT_GE(r.Quality.MeanQuality, 0.90) << degrees << " degrees";
+      }
+    }
+  }
+}
+
+// The same for a hole's corner: a notch of 5 degrees cut into a square hole,
+// so the domain reaches into the hole as a sharp wedge. A hole joins the front
+// only when the front reaches it, and its corner is filled then (before, the
+// front cut this corner in two triangles of half its angle, 2.5 degrees).
+TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
+{
+  const double t = 0.3 * std::tan(0.5 * 5.0 * M_PI / 180.0);
+  std::vector<arm::Vec2> hole = { { 0.3, 0.3 }, { 0.7, 0.3 }, { 0.7, 0.7 }, { 0.5 + t, 0.7 },
+    { 0.5, 0.4 }, { 0.5 - t, 0.7 }, { 0.3, 0.7 } };
+  std::reverse(hole.begin(), hole.end());
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false), hole };
+  for (const int passes : { 2, 0 })
+  {
+    arm::MesherOptions o = withSize(0.05);
+    o.OptimizePasses = passes;
+    const armtest::Report r = armtest::meshAndCheck(s, o);
+    ASSERT_EQ(r.Validity, "");
+    std::printf("  %d passes: min angle %.2f (shortfall %.2f), mean quality %.4f\n", passes,
+      r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
+    EXPECT_LT(r.AngleShortfall, -1.0) << passes << " passes, min angle " << r.Quality.MinAngle;
+    EXPECT_GE(r.Quality.MeanQuality, 0.90) << passes << " passes";
+  }
+}
+
+// Constraints have the domain on both sides, and their corners are guarded
+// too: a bend of a crack, a crack meeting a wall and one meeting a hole's
+// corner, each at 10, 8, 5, 3 and 2 degrees. Unguarded, the sides kept the
+// size asked until they were far closer together than that (25.7 degrees next
+// to the 8 degree bend, 26.7 next to the 8 degree wall corner, 30.0 next to
+// the 8 degree hole corner when that corner was not filled with its hole).
+// Guarded, the far side's faces along the guards are 1 / angle times longer
+// than the nodes after them are apart: without the corners' fans
+// (Meshing/CornerFans.cxx) the post-pass left 28.8 degrees next to a 5 degree
+// bend, 24.8 at 3 and 18.0 at 2, and the front alone 6.8-8.7 degrees next to
+// the 8 and 10 degree bends. With the post-pass every triangle clears its bar
+// by 3 degrees, or by 45% of the corner's angle below 6.7 degrees (the
+// triangles at the corner, whose bar is half its angle, have about the
+// corner's angle; the fans' thin triangles there too): its smallest
+// angles leave out the corners' own (see MeshOptimizer.h); counting them, the
+// 8 and 10 degree wall corners kept 30.5.
+TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
+{
+  for (const double degrees : { 10.0, 8.0, 5.0, 3.0, 2.0 })
+  {
+    const double t = degrees * M_PI / 180.0;
+    Shape bend;
+    bend.Loops = { rectLoop(0, 0, 1, 1, false) };
+    bend.Constraints = { { { 0.3 + 0.5 * std::cos(t / 2), 0.5 + 0.5 * std::sin(t / 2) },
+      { 0.3, 0.5 }, { 0.3 + 0.5 * std::cos(t / 2), 0.5 - 0.5 * std::sin(t / 2) } } };
+    Shape wall;
+    wall.Loops = { { { 0, 0 }, { 0.2, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } };
+    wall.Constraints = { { { 0.2, 0 }, { 0.2 + 0.6 * std::cos(t), 0.6 * std::sin(t) } } };
+    Shape hole;
+    hole.Loops = { rectLoop(0, 0, 1, 1, false), rectLoop(0.4, 0.4, 0.6, 0.6, true) };
+    hole.Constraints = { { { 0.6, 0.4 }, { 0.6 + 0.3 * std::sin(t), 0.4 + 0.3 * std::cos(t) } } };
+    const char* names[] = { "bend", "wall", "hole" };
+    const Shape* shapes[] = { &bend, &wall, &hole };
+    for (int k = 0; k < 3; ++k)
+    {
+      for (const int passes : { 0, 2 })
+      {
+        arm::MesherOptions o = withSize(0.05);
+        o.OptimizePasses = passes;
+        const armtest::Report r = armtest::meshAndCheck(*shapes[k], o);
+        ASSERT_EQ(r.Validity, "") << names[k] << ", " << degrees << " degrees";
+        std::printf("  %s, %g degrees, %d passes: %zu triangles, min angle %.2f (shortfall %.2f), "
+                    "mean quality %.4f\n",
+          names[k], degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall,
+          r.Quality.MeanQuality);
+        if (passes > 0) // the front alone: see the README's limits
+        {
+          EXPECT_LE(r.AngleShortfall, -std::min(3.0, 0.45 * degrees))
+            << names[k] << ", " << degrees << " degrees";
+          EXPECT_GE(r.Quality.MeanQuality, 0.90) << names[k] << ", " << degrees << " degrees";
+        }
+      }
+    }
+  }
+}
+
+// A bend whose corner lies nearer to a wall than twice its guard: its guard
+// is shortened to half that distance (it was left unguarded, and the sides
+// kept the size asked until they nearly touched: triangles of 19.5, 20.2 and
+// 18.9 degrees next to a 4 degree bend 0.08, 0.06 and 0.03 from the wall at
+// size 0.05). Found by fuzzing.
+TEST(Mesher, SharpBendsNextToAWallMeetTheAngleBar)
+{
+  const double t = 4.0 * M_PI / 180.0;
+  for (const double x : { 0.08, 0.06, 0.03 })
+  {
+    Shape s;
+    s.Loops = { rectLoop(0, 0, 1, 1, false) };
+    s.Constraints = { { { x + 0.5, 0.5 }, { x, 0.5 }, { x + 0.5 * std::cos(t), 0.5 + 0.5 * std::sin(t) } } };
+    const armtest::Report r = armtest::meshAndCheck(s, withSize(0.05));
+    ASSERT_EQ(r.Validity, "") << "corner at x = " << x;
+    EXPECT_LE(r.AngleShortfall, -1.0) << "corner at x = " << x << ", min angle " << r.Quality.MinAngle;
+    EXPECT_GE(r.Quality.MeanQuality, 0.90) << "corner at x = " << x;
+  }
+}
+
+// A V-shaped constraint whose short leg's free end lies about half a size
+// from the long leg: with its bend of 13 or 15 degrees unguarded, the two legs
+// never faced each other in the gap pass, the wedge between them kept the size
+// asked, and the triangles at the free end (where the bar is 30 degrees, the
+// domain lying all around it) had 27.0 and 29.9 degrees. Both-sided corners
+// are now guarded up to 20 degrees. Found by fuzzing.
+TEST(Mesher, BentConstraintsFreeEndNearItsOtherLegMeetsTheAngleBar)
+{
+  for (const double degrees : { 13.0, 15.0 })
+  {
+    const double t = degrees * M_PI / 180.0;
+    Shape s;
+    s.Loops = { rectLoop(0, 0, 1, 1, false) };
+    s.Constraints = { { { 0.3, 0.47 }, { 0.3, 0.3 },
+      { 0.3 + 0.12 * std::sin(t), 0.3 + 0.12 * std::cos(t) } } };
+    const armtest::Report r = armtest::meshAndCheck(s, withSize(0.055));
+    ASSERT_EQ(r.Validity, "") << degrees << " degrees";
+    EXPECT_LE(r.AngleShortfall, -1.0) << degrees << " degrees, min angle " << r.Quality.MinAngle;
+    EXPECT_GE(r.Quality.MeanQuality, 0.90) << degrees << " degrees";
+  }
+}
+
+// A constraint that doubles back on itself at a 1.3 degree bend, meshed by
+// the front alone (found by fuzzing). The front once took, at its third
+// failure of a face, a triangle whose side ran along the constraint over one
+// of its split nodes (outside only by the rounding of where the split put
+// it), which left three nodes of one straight constraint edge as a cavity
+// that only a triangle flat to rounding could fill; it filled it, and the
+// constraint edge was covered twice.
+TEST(Mesher, NodesOfOneStraightEdgeNeverMakeATriangle)
+{
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 0.76231380235608104, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } };
+  s.Constraints = { { { 0.76231380235608104, 0 }, { 0.89358286287397803, 0.080874914675127155 },
+    { 0.77232443029782005, 0.080972730469082016 }, { 0.94595925325509622, 0.084817846542677294 },
+    { 0.69178050520055834, 0.18067779077260598 } } };
+  for (const int passes : { 0, 2 })
+  {
+    arm::MesherOptions o = withSize(0.0677063);
+    o.OptimizePasses = passes;
+    EXPECT_EQ(armtest::meshAndCheck(s, o).Validity, "") << passes << " passes";
+  }
+}
+
+// Two random constraints (found by fuzzing the front alone) whose bends leave
+// a gap where the size falls to 0.001 next to faces 0.03-0.05 long: the last
+// cavities there, a triangle and a quadrilateral, lay beyond the reach of the
+// front's candidates and the front stopped. They are closed as a last resort.
+TEST(Mesher, CavitiesOfFacesFarLongerThanTheSizeClose)
+{
+  Shape first;
+  first.Loops = { { { 0, 0 }, { 0.14620372510511687, 0 }, { 0.51118486155852227, 0 }, { 1, 0 },
+    { 1, 1 }, { 0, 1 } } };
+  first.Constraints = { { { 0.35845158198473459, 0.48247359047889815 },
+    { 0.36454785401014983, 0.63443673809332612 }, { 0.35622042435756446, 0.30555126804561672 } } };
+  Shape second;
+  second.Loops = { { { 0, 0 }, { 0.6439736664478195, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } };
+  second.Constraints = { { { 0.2275707562133954, 0.28103524202797031 },
+    { 0.084085121775830995, 0.56965887275329297 }, { 0.31634699091161239, 0.35617010318940945 },
+    { 0.21978555062379623, 0.44736482628639379 } } };
+  const std::pair<const Shape*, double> cases[] = { { &first, 0.0532886 }, { &second, 0.054973 } };
+  for (const auto& [shape, h] : cases)
+  {
+    arm::MesherOptions o = withSize(h);
+    o.OptimizePasses = 0;
+    EXPECT_EQ(armtest::meshAndCheck(*shape, o).Validity, "") << "size " << h;
+  }
+}
+
+// A strip whose walls are a gap apart along their whole length: both walls
+// are split alike, so before their nodes faced each other in pairs and the
+// strip filled with right triangles (mean quality 0.828, under the bar); one
+// wall is now split half a step shifted, and the triangles are nearly
+// equilateral. Its end edges are one and a half steps long: with half steps
+// the front alone made 26.6-degree triangles at the strip's ends (now 45).
+// Tilted, so that no axis helps.
+TEST(Mesher, StripAGapWideGetsStaggeredWalls)
+{
+  const double c = std::cos(0.3);
+  const double s = std::sin(0.3);
+  const double w = 0.005;
+  Shape strip;
+  strip.Loops = { { { 0, 0 }, { c, s }, { c - w * s, s + w * c }, { -w * s, w * c } } };
+  EXPECT_GE(expectGoodMesh(strip, withSize(0.05)).Quality.MeanQuality, 0.95);
+}
+
+// A channel 200 times narrower than the size is left to the front (resolving
+// it would take 200 times as many boundary nodes as asked there): the mesh is
+// valid, and the warning names the gap.
+TEST(Mesher, GapTooNarrowToResolveGivesAValidMeshAndAWarning)
+{
+  arm::MeshResult m;
+  const armtest::Report r = armtest::meshAndCheck(channel(0.0005), withSize(0.1), &m);
+  EXPECT_EQ(r.Validity, "");
+  EXPECT_NE(m.Warning.find("two boundaries 0.0005 apart near"), std::string::npos)
+    << "the warning was: " << m.Warning;
+}
+
+// A notch 0.005 wide cut into a square from its top: its two sides face each
+// other across the outside of the domain, which is no gap, so the walls keep
+// the size asked (edges of about 0.1 along the notch's sides).
+TEST(Mesher, NotchOutsideTheDomainIsNoGap)
+{
+  const double w = 0.005;
+  Shape s;
+  s.Loops = { { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0.5 + w / 2, 1 }, { 0.5 + w / 2, 0.4 },
+    { 0.5 - w / 2, 0.4 }, { 0.5 - w / 2, 1 }, { 0, 1 } } };
+  arm::MeshResult m;
+  const armtest::Report r = armtest::meshAndCheck(s, withSize(0.1), &m);
+  ASSERT_EQ(r.Validity, "");
+  EXPECT_EQ(m.Warning, "");
+  // Boundary edges along the notch's sides, above 0.8: far enough from the
+  // notch's short bottom (0.005) for the sizes to have grown back to 0.1.
+  double shortest = HUGE_VAL;
+  for (const auto& t : m.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const arm::Vec2 a = m.Points[t[k]];
+      const arm::Vec2 b = m.Points[t[(k + 1) % 3]];
+      const bool alongSide = std::fabs(a.x - b.x) < 1e-12 && std::fabs(a.x - 0.5) < w &&
+        std::min(a.y, b.y) > 0.8;
+      if (alongSide)
+      {
+        shortest = std::min(shortest, arm::dist(a, b));
+      }
+    }
+  }
+  EXPECT_GT(shortest, 0.05);
+}
+
+// A constraint 1.1e-8 above a wall (and two 2e-8 apart, from the fuzzer): the
+// last triangle under the first has the constraint as a side while its upper
+// side is still open, so both directions of that edge are in the front. The
+// front took a new side whose direction was already there for a duplicate
+// face and could not close; the triangle closes the reverse face instead.
+TEST(Mesher, ConstraintAlmostOnAWallGivesAValidMesh)
+{
+  Shape s = square();
+  s.Constraints = { { { 0.1, 1.1009330486032272e-08 }, { 0.9, 1.1009330486032272e-08 } },
+    { { 0.2, 0.5 }, { 0.8, 0.5000000017807481 } },
+    { { 0.5, 0.50000002201866101 }, { 0.5, 0.9 } } };
+  arm::MesherOptions o = withSize(0.052126296969060765);
+  o.Gradation = 1.150661146637703;
+  const armtest::Report r = armtest::meshAndCheck(s, o);
+  EXPECT_EQ(r.Validity, "");
+}
+
+// A constraint that folds back on itself at 1.8 degrees (found by fuzzing):
+// next to the fold the post-pass slid a node on the constraint thousands of
+// times by steps of 1e-5, and adding each step to the last position left it
+// 3.6e-12 off the line, so the checker no longer counted its edges as the
+// constraint's. Slides are now measured from where the node started.
+TEST(Mesher, NodesSlidingOnAConstraintStayOnIt)
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false), rectLoop(0.55, 0.55, 0.8, 0.8, true) };
+  s.Constraints = { { { 0.49944782253249054, 0.49249309021778381 },
+    { 0.23585039513432643, 0.61085567142134378 }, { 0.45999712131256487, 0.51163765938397421 },
+    { 0.38597587088878621, 0.54670203289707464 } } };
+  for (const double h : { 0.05, 0.03 })
+  {
+    const armtest::Report r = armtest::meshAndCheck(s, withSize(h));
+    EXPECT_EQ(r.Validity, "") << "size " << h;
+  }
+}
