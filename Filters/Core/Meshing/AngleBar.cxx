@@ -20,8 +20,7 @@ constexpr double AngleBar = 30.0;
 constexpr double SharpBelow = 60.0;
 } // namespace
 
-std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<double>& area,
-  const std::vector<int>& depth, const std::vector<std::int32_t>& inputToMesh, std::size_t nPoints)
+std::vector<double> inputCornerDegrees(const BoundaryInput& in, const std::vector<char>& domainLeft)
 {
   auto direction = [](Vec2 from, Vec2 to) { return std::atan2(to.y - from.y, to.x - from.x); };
   const std::vector<Vec2>& pts = in.Points;
@@ -30,7 +29,7 @@ std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<doub
   for (std::size_t l = 0; l < in.Loops.size(); ++l)
   {
     const auto& loop = in.Loops[l];
-    const bool left = domainLeftOf(area, depth, static_cast<std::int32_t>(l));
+    const bool left = domainLeft[l] != 0;
     for (std::size_t i = 0; i < loop.size(); ++i)
     {
       const Vec2 v = pts[loop[i]];
@@ -61,7 +60,7 @@ std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<doub
       }
     }
   }
-  std::vector<double> corner(nPoints, 360.0);
+  std::vector<double> corner(pts.size(), 360.0);
   for (auto& [id, around] : rays)
   {
     std::sort(around.begin(), around.end());
@@ -74,7 +73,7 @@ std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<doub
       if (sector != loopSector.end())
       {
         double offset = from - sector->second.first; // inside the loop's angle only
-        while (offset < -1e-12)
+        for (int turn = 0; turn < 4 && offset < -1e-12; ++turn)
         {
           offset += 2.0 * M_PI;
         }
@@ -85,9 +84,26 @@ std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<doub
       }
       smallest = std::min(smallest, width);
     }
-    if (inputToMesh[id] >= 0)
+    corner[id] = smallest * 180.0 / M_PI;
+  }
+  return corner;
+}
+
+std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<double>& area,
+  const std::vector<int>& depth, const std::vector<std::int32_t>& inputToMesh, std::size_t nPoints)
+{
+  std::vector<char> left(in.Loops.size(), 0);
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    left[l] = domainLeftOf(area, depth, static_cast<std::int32_t>(l)) ? 1 : 0;
+  }
+  const std::vector<double> atInput = inputCornerDegrees(in, left);
+  std::vector<double> corner(nPoints, 360.0);
+  for (std::size_t id = 0; id < atInput.size(); ++id)
+  {
+    if (atInput[id] < 360.0 && inputToMesh[id] >= 0)
     {
-      corner[inputToMesh[id]] = smallest * 180.0 / M_PI;
+      corner[inputToMesh[id]] = atInput[id];
     }
   }
   return corner;

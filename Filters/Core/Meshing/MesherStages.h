@@ -212,6 +212,10 @@ SizeField interiorField(const BoundaryInput& in, const MeshResult& result, doubl
 void addKeptEdgeFloors(const CheckedBoundary& boundary, const MesherOptions& options,
   const std::vector<std::vector<std::int32_t>>& chains, SizeField& field, MeshResult& result);
 
+/// Per input point: the smallest sector between neighbouring input edges
+/// there inside the domain, in degrees (360 away from the input's vertices);
+/// domainLeft tells, per loop, whether the domain lies left of its edges.
+std::vector<double> inputCornerDegrees(const BoundaryInput& in, const std::vector<char>& domainLeft);
 /// The input corners' angles at the mesh points, in degrees (360 away from
 /// the input's vertices), for angleBarWarning.
 std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<double>& area,

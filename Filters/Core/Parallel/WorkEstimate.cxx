@@ -1,5 +1,7 @@
 #include "Parallel/WorkEstimate.h"
 
+#include "Meshing/MesherStages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -45,70 +47,7 @@ bool insideLoop(const std::vector<Vec2>& pts, const std::vector<std::int32_t>& l
 
 std::vector<double> cornersOf(const BoundaryInput& in, const std::vector<char>& domainLeft)
 {
-  auto direction = [](Vec2 from, Vec2 to) { return std::atan2(to.y - from.y, to.x - from.x); };
-  const std::vector<Vec2>& pts = in.Points;
-  std::map<std::int32_t, std::vector<double>> rays;
-  std::map<std::int32_t, std::pair<double, double>> loopSector; // from, width (radians)
-  for (std::size_t l = 0; l < in.Loops.size(); ++l)
-  {
-    const auto& loop = in.Loops[l];
-    for (std::size_t i = 0; i < loop.size(); ++i)
-    {
-      const Vec2 v = pts[loop[i]];
-      Vec2 u = pts[loop[(i + loop.size() - 1) % loop.size()]];
-      Vec2 w = pts[loop[(i + 1) % loop.size()]];
-      if (!domainLeft[l])
-      {
-        std::swap(u, w);
-      }
-      double width = std::atan2(cross(w - v, u - v), dot(w - v, u - v));
-      width = width < 0.0 ? width + 2.0 * M_PI : width;
-      loopSector[loop[i]] = { direction(v, w), width };
-      rays[loop[i]].insert(rays[loop[i]].end(), { direction(v, w), direction(v, u) });
-    }
-  }
-  for (const auto& line : in.Constraints)
-  {
-    for (std::size_t i = 0; i < line.size(); ++i)
-    {
-      auto& around = rays[line[i]];
-      if (i > 0)
-      {
-        around.push_back(direction(pts[line[i]], pts[line[i - 1]]));
-      }
-      if (i + 1 < line.size())
-      {
-        around.push_back(direction(pts[line[i]], pts[line[i + 1]]));
-      }
-    }
-  }
-  std::vector<double> corner(pts.size(), 360.0);
-  for (auto& [id, around] : rays)
-  {
-    std::sort(around.begin(), around.end());
-    const auto sector = loopSector.find(id);
-    double smallest = 2.0 * M_PI;
-    for (std::size_t k = 0; k < around.size() && around.size() > 1; ++k)
-    {
-      const double from = around[k];
-      const double width = (k + 1 < around.size() ? around[k + 1] : around[0] + 2.0 * M_PI) - from;
-      if (sector != loopSector.end())
-      {
-        double offset = from - sector->second.first; // inside the loop's angle only
-        for (int turn = 0; turn < 4 && offset < -1e-12; ++turn)
-        {
-          offset += 2.0 * M_PI;
-        }
-        if (offset + width > sector->second.second + 1e-9)
-        {
-          continue;
-        }
-      }
-      smallest = std::min(smallest, width);
-    }
-    corner[id] = smallest * 180.0 / M_PI;
-  }
-  return corner;
+  return mesher::inputCornerDegrees(in, domainLeft);
 }
 
 // Which loops have the domain on their left, from their nesting.
