@@ -275,13 +275,24 @@ std::string Decomposer::buildCutNodes()
 std::string Decomposer::buildParts()
 {
   const std::vector<Vec2>& pts = this->In.Points;
+  // The leaves in depth-first order, so consecutive parts lie side by side
+  // (an MPI rank takes a run of them).
   int leaves = 0;
-  for (TreeNode& n : this->Nodes)
+  std::vector<int> leafNodes;
+  std::vector<int> stack{ 0 };
+  while (!stack.empty())
   {
+    const int at = stack.back();
+    stack.pop_back();
+    TreeNode& n = this->Nodes[at];
     if (n.Axis < 0)
     {
       n.Leaf = leaves++;
+      leafNodes.push_back(at);
+      continue;
     }
+    stack.push_back(n.High);
+    stack.push_back(n.Low);
   }
   std::vector<std::vector<DirectedEdge>> edges(leaves);
   std::vector<std::vector<std::pair<std::int32_t, std::vector<std::int32_t>>>> lines(leaves);
@@ -358,12 +369,9 @@ std::string Decomposer::buildParts()
   // Each leaf's loops, traced through its edges, and its input.
   const bool hasSizes = !this->In.Sizes.empty();
   const double growth = this->Options.Gradation - 1.0;
-  for (const TreeNode& node : this->Nodes)
+  for (int at : leafNodes)
   {
-    if (node.Axis >= 0)
-    {
-      continue;
-    }
+    const TreeNode& node = this->Nodes[at];
     const auto& es = edges[node.Leaf];
     if (es.empty())
     {
