@@ -1,8 +1,9 @@
 // The mesher under MPI (pvbatch --symmetric, pvserver): the boundary, small,
-// is gathered on rank 0 from whatever ranks hold it and broadcast to all;
-// every rank then meshes the whole domain (the same input and thread count
-// give the same mesh on every rank) and keeps one piece of it, so the pieces
-// conform exactly and a point has the same global id on every rank.
+// is gathered on rank 0 from whatever ranks hold it and broadcast to all.
+// Where the ranks cannot divide the domain (RankPieces.h), every rank meshes
+// the whole domain (the same input and thread count give the same mesh on
+// every rank) and keeps one piece of it, so the pieces conform exactly and a
+// point has the same global id on every rank.
 // Private to the module's sources (not installed).
 #pragma once
 

@@ -23,6 +23,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 #include "MeshPieces.h"
+#include "RankPieces.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -311,8 +312,8 @@ int vtkAdvancingFrontMesher::RequestData(
   vtkPointSet* controls = vtkPointSet::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   output->Initialize();
-  // Under MPI (one piece per rank) every rank meshes the boundary gathered
-  // from all ranks and keeps its piece (see MeshPieces.h).
+  // Under MPI (one piece per rank) every rank meshes its part of the
+  // boundary gathered from all ranks (see RankPieces.h, MeshPieces.h).
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
     ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
@@ -470,6 +471,42 @@ int vtkAdvancingFrontMesher::RequestData(
   // optimisation would take back much of what the threads save; and small
   // meshes (the test shapes, users' first tries) stay the one-thread meshes.
   parallel.MinTriangles = this->NumberOfThreads == 0 ? 20000.0 : 0.0;
+  if (ranks)
+  {
+    // Each rank meshes its own parts where the domain can be divided among
+    // the ranks (RankPieces.h); if any rank cannot, every rank meshes the
+    // whole domain and keeps a piece (MeshPieces.h).
+    arm::RankOptions ro;
+    ro.Rank = piece;
+    ro.Ranks = pieces;
+    ro.Threads = threads;
+    // Always divided: the other way every rank meshes the whole domain.
+    ro.MinTriangles = 0.0;
+    ro.SeamRings = parallel.SeamRings;
+    const arm::RankMesh divided = arm::meshRankParts(boundary, options, ro);
+    const int status = arm_vtk::minOverRanks(
+      ranks, divided.Divided ? 2 : (divided.Mesh.Error.empty() ? 1 : 0));
+    if (status == 0)
+    {
+      vtkErrorMacro("Meshing failed: " << (divided.Mesh.Error.empty()
+                                              ? std::string("the mesher failed on another rank")
+                                              : divided.Mesh.Error));
+      return 1;
+    }
+    if (status == 2)
+    {
+      if (!divided.Mesh.Warning.empty())
+      {
+        vtkWarningMacro("" << divided.Mesh.Warning);
+      }
+      if (!arm_vtk::outputRankPiece(ranks, divided, z0, piece, ghostLevels, output))
+      {
+        output->Initialize();
+        vtkErrorMacro("Exchanging the mesh's pieces between the MPI ranks failed.");
+      }
+      return 1;
+    }
+  }
   const arm::MeshResult mesh = arm::generateMeshInParallel(boundary, options, parallel);
   if (!mesh.Ok)
   {

@@ -38,12 +38,15 @@
  * message and an empty output.
  *
  * Under MPI (one piece per rank, as in pvbatch --symmetric and pvserver) the
- * boundary is gathered from the ranks that hold it, every rank meshes the
- * whole domain (the same mesh: rank 0's thread count is used everywhere) and
- * outputs its piece, a compact region of about 1/K of the triangles, with
- * point and cell "GlobalIds" of the whole mesh and, when ghost levels are
- * asked, rings of the neighbours' triangles marked in "vtkGhostType". The
- * meshing itself is not divided among the ranks.
+ * boundary is gathered from the ranks that hold it and every rank cuts the
+ * domain the same way into K x NumberOfThreads parts (rank 0's thread count
+ * is used everywhere). Each rank meshes its own run of about 1/K of the
+ * work on its threads and outputs that piece: the pieces share the nodes on
+ * the cuts exactly, with point and cell "GlobalIds" that agree across ranks
+ * and, when ghost levels are asked, rings of the neighbours' triangles
+ * marked in "vtkGhostType". Where the domain cannot be divided (kept
+ * boundary vertices, a domain too small to cut), every rank meshes the whole
+ * domain and keeps a compact piece of about 1/K of its triangles.
  *
  * The class derives from vtkUnstructuredGridAlgorithm rather than
  * vtkPolyDataAlgorithm so that GetOutput() returns the vtkUnstructuredGrid it

@@ -264,9 +264,9 @@ TEST(RankMesherInput, TrianglesNearTheSeedsByRings)
   }
   std::vector<char> seed(12, 0);
   seed[0] = 1;
-  EXPECT_EQ(arm::trianglesNear(12, tris, seed, 1), (std::vector<std::int32_t>{ 0, 1 }));
-  EXPECT_EQ(arm::trianglesNear(12, tris, seed, 2), (std::vector<std::int32_t>{ 0, 1, 2, 3 }));
-  EXPECT_EQ(arm::trianglesNear(12, tris, seed, 0), (std::vector<std::int32_t>{}));
+  EXPECT_EQ(arm::triangleRings(12, tris, seed, 1), (std::vector<int>{ 1, 1, 0, 0, 0, 0, 0, 0, 0, 0 }));
+  EXPECT_EQ(arm::triangleRings(12, tris, seed, 3), (std::vector<int>{ 1, 1, 2, 2, 3, 3, 0, 0, 0, 0 }));
+  EXPECT_EQ(arm::triangleRings(12, tris, seed, 0), std::vector<int>(10, 0));
 }
 
 } // namespace

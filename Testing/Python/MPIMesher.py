@@ -13,7 +13,14 @@ pieces of all ranks:
   one triangle add up to the boundary's length;
 - the pieces' areas add up to the domain's (the loops' areas, holes taken off);
 - Integrate Variables over the distributed mesh gives that area too, and so
-  does it after Redistribute Dataset.
+  does it after Redistribute Dataset;
+- the filter itself, updated with one ghost level on every rank, gives the
+  same own cells plus, as ghosts, exactly the other ranks' cells that share a
+  point with them, with their points and global ids.
+This runs twice: by default, where each rank meshes its own parts of the cut
+domain, so every edge between two ranks' cells lies on a cut (a line x = c
+or y = c); and with Keep Boundary Vertices, which the cuts cannot honour, so
+every rank meshes the whole domain and keeps a piece.
 Any failure ends all ranks with exit code 1.
 """
 import math
@@ -59,7 +66,7 @@ def owned(piece):
     return [c for c in range(piece.GetNumberOfCells()) if not ghosts or ghosts.GetValue(c) == 0]
 
 
-def check(pieces, boundary):
+def check(pieces, boundary, on_cuts):
     loops = [l[:-1] if l[0] == l[-1] else l for l in loops_of(boundary)]
     areas = sorted((abs(signed_area(l)) for l in loops), reverse=True)
     domain_area = areas[0] - sum(areas[1:])  # one outer loop, the others holes
@@ -90,6 +97,20 @@ def check(pieces, boundary):
                 edges[e] = edges.get(e, 0) + 1
     if max(edges.values()) > 2:
         fail_everywhere("an edge has more than two triangles")
+    if on_cuts:
+        rank_of = {}
+        for r, p in enumerate(pieces):
+            gids = p.GetPointData().GetGlobalIds()
+            for c in owned(p):
+                ids = p.GetCell(c).GetPointIds()
+                tri = [int(gids.GetValue(ids.GetId(k))) for k in range(3)]
+                for k in range(3):
+                    e = tuple(sorted((tri[k], tri[(k + 1) % 3])))
+                    if rank_of.setdefault(e, r) != r:
+                        a, b = place_of[e[0]], place_of[e[1]]
+                        if a[0] != b[0] and a[1] != b[1]:
+                            fail_everywhere("an edge between ranks %d and %d, %r-%r, is on no cut"
+                                            % (rank_of[e], r, a, b))
     outer = sum(math.dist(place_of[a], place_of[b]) for (a, b), n in edges.items() if n == 1)
     if abs(area - domain_area) > 1e-9 * domain_area:
         fail_everywhere("area %.12g, the domain's %.12g" % (area, domain_area))
@@ -98,31 +119,94 @@ def check(pieces, boundary):
     return total, domain_area
 
 
-def run():
-    assert ranks >= 2, "run with mpirun -np K, K >= 2"
-    LoadPlugin(sys.argv[1], remote=False, ns=globals())
-    reader = XMLPolyDataReader(FileName=[os.path.join(sys.argv[2], "square_holes.vtp")])
-    mesh = AdvancingFrontMesher(Input=reader, SizeArray=["POINTS", "None"], TargetSize=0.01)
+def cells_by_id(piece, ghosts_wanted):
+    """{cell global id: tuple of point global ids} of the own (or ghost) cells."""
+    gids = piece.GetPointData().GetGlobalIds()
+    cids = piece.GetCellData().GetGlobalIds()
+    ghosts = piece.GetCellData().GetArray("vtkGhostType")
+    out = {}
+    for c in range(piece.GetNumberOfCells()):
+        if (ghosts is not None and ghosts.GetValue(c) != 0) == ghosts_wanted:
+            ids = piece.GetCell(c).GetPointIds()
+            out[int(cids.GetValue(c))] = tuple(int(gids.GetValue(ids.GetId(k))) for k in range(3))
+    return out
+
+
+def check_ghosts(pieces, ghosted):
+    """ghosted[r]: rank r's output with one ghost level, as (own, ghost) cell maps."""
+    whole = {}
+    for p in pieces:
+        whole.update(cells_by_id(p, False))
+    for r, (own, ghost) in enumerate(ghosted):
+        if own != cells_by_id(pieces[r], False):
+            fail_everywhere("rank %d's own cells differ with a ghost level" % r)
+        points = {g for tri in own.values() for g in tri}
+        expected = {c: tri for c, tri in whole.items() if c not in own and points.intersection(tri)}
+        if ghost != expected:
+            fail_everywhere("rank %d has %d ghost cells, %d expected (%d in common)"
+                            % (r, len(ghost), len(expected), len(set(ghost.items()) & set(expected.items()))))
+
+
+def run_case(reader, boundary, label, **properties):
+    mesh = AdvancingFrontMesher(Input=reader, SizeArray=["POINTS", "None"], TargetSize=0.01, **properties)
     integrated = IntegrateVariables(Input=mesh)
     redistributed = IntegrateVariables(Input=RedistributeDataSet(Input=mesh))
     # Collective: every rank takes part in each update and fetch.
     mesh.UpdatePipeline()
     pieces = FetchData(mesh)
-    reader.UpdatePipeline()
-    boundary = FetchData(reader)
     integrated.UpdatePipeline()
     area_integrated = FetchData(integrated)
     redistributed.UpdatePipeline()
     area_redistributed = FetchData(redistributed)
+    # The filter itself with one ghost level; each rank's (own, ghost) cells to rank 0.
+    algorithm = mesh.GetClientSideObject()
+    algorithm.UpdatePiece(rank, ranks, 1)
+    mine = algorithm.GetOutputDataObject(0)
+    ghosted = controller_gather_cells(mine)
     if rank != 0:
         return
-    total, domain_area = check([pieces[r] for r in range(ranks)], boundary[0])
+    on_cuts = not properties.get("KeepBoundaryVertices", 0)
+    total, domain_area = check([pieces[r] for r in range(ranks)], boundary[0], on_cuts)
     for name, data in (("Integrate Variables", area_integrated), ("after Redistribute Dataset", area_redistributed)):
         a = data[0].GetCellData().GetArray("Area").GetValue(0)
         if abs(a - domain_area) > 1e-9 * domain_area:
             fail_everywhere("%s gives area %.12g, the domain's %.12g" % (name, a, domain_area))
-    print("mesher under MPI: %d ranks, %d triangles in pieces of %s, area %.9f"
-          % (ranks, total, [len(owned(pieces[r])) for r in range(ranks)], domain_area), flush=True)
+    check_ghosts([pieces[r] for r in range(ranks)], ghosted)
+    print("mesher under MPI, %s: %d ranks, %d triangles in pieces of %s, area %.9f"
+          % (label, ranks, total, [len(owned(pieces[r])) for r in range(ranks)], domain_area), flush=True)
+
+
+def controller_gather_cells(piece):
+    """Every rank's (own, ghost) cell maps, on rank 0 (None elsewhere)."""
+    from vtkmodules.vtkCommonCore import vtkIdTypeArray
+    send = vtkIdTypeArray()
+    for flag in (False, True):
+        for c, tri in cells_by_id(piece, flag).items():
+            for value in (int(flag), c) + tri:
+                send.InsertNextValue(value)
+    received, lengths, offsets = vtkIdTypeArray(), vtkIdTypeArray(), vtkIdTypeArray()
+    controller.GatherV(send, received, lengths, offsets, 0)
+    if rank != 0:
+        return None
+    out = []
+    for r in range(ranks):
+        own, ghost = {}, {}
+        start = offsets.GetValue(r)
+        for at in range(start, start + lengths.GetValue(r), 5):
+            flag, c, *tri = (int(received.GetValue(at + k)) for k in range(5))
+            (ghost if flag else own)[c] = tuple(tri)
+        out.append((own, ghost))
+    return out
+
+
+def run():
+    assert ranks >= 2, "run with mpirun -np K, K >= 2"
+    LoadPlugin(sys.argv[1], remote=False, ns=globals())
+    reader = XMLPolyDataReader(FileName=[os.path.join(sys.argv[2], "square_holes.vtp")])
+    reader.UpdatePipeline()
+    boundary = FetchData(reader)
+    run_case(reader, boundary, "divided among the ranks")
+    run_case(reader, boundary, "whole domain on every rank", KeepBoundaryVertices=1)
 
 
 try:

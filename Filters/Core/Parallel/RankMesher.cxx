@@ -191,7 +191,7 @@ void rankGlobalIds(const RankMesh& mesh, const std::vector<std::int64_t>& partNo
   }
 }
 
-std::vector<std::int32_t> trianglesNear(std::size_t nodes,
+std::vector<int> triangleRings(std::size_t nodes,
   const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<char>& seed,
   int rings)
 {
@@ -201,7 +201,7 @@ std::vector<std::int32_t> trianglesNear(std::size_t nodes,
   {
     reached[v] = seed[v] ? 0 : -1;
   }
-  std::vector<char> taken(triangles.size(), 0);
+  std::vector<int> taken(triangles.size(), 0);
   for (int ring = 1; ring <= rings; ++ring)
   {
     for (std::size_t t = 0; t < triangles.size(); ++t)
@@ -218,7 +218,7 @@ std::vector<std::int32_t> trianglesNear(std::size_t nodes,
       }
       if (touches)
       {
-        taken[t] = 1;
+        taken[t] = ring;
         for (std::int32_t v : tri)
         {
           if (reached[v] < 0)
@@ -229,15 +229,7 @@ std::vector<std::int32_t> trianglesNear(std::size_t nodes,
       }
     }
   }
-  std::vector<std::int32_t> out;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-  {
-    if (taken[t])
-    {
-      out.push_back(static_cast<std::int32_t>(t));
-    }
-  }
-  return out;
+  return taken;
 }
 
 } // namespace arm

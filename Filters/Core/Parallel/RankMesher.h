@@ -11,7 +11,7 @@
 // whether every rank succeeded (else all mesh the whole domain and take a
 // piece of it), the parts' node and triangle counts (summed, for the global
 // ids), the smallest size at each shared point, and for ghost cells the
-// triangles near the borders (trianglesNear).
+// triangles near the borders (triangleRings).
 #pragma once
 
 #include "Meshing/Mesher2D.h"
@@ -76,9 +76,9 @@ void rankGlobalIds(const RankMesh& mesh, const std::vector<std::int64_t>& partNo
   const std::vector<std::int64_t>& partTriangles, std::vector<std::int64_t>& pointIds,
   std::vector<std::int64_t>& cellIds);
 
-/// The triangles within `rings` rings of the nodes with seed[v] set: ring 1
-/// touches a seed, ring k a node of ring k - 1. In increasing order.
-std::vector<std::int32_t> trianglesNear(std::size_t nodes,
+/// Per triangle: its ring around the nodes with seed[v] set, up to `rings`
+/// (ring 1 touches a seed, ring k a node of ring k - 1), 0 beyond.
+std::vector<int> triangleRings(std::size_t nodes,
   const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<char>& seed,
   int rings);
 
