@@ -24,6 +24,7 @@
 #include "vtkCommunicator.h"
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
@@ -99,20 +100,17 @@ inline bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, dou
   }
 
   // Ghosts: every rank's triangles near its border, to all; of the others',
-  // those within ghostLevels rings of this rank's own cells are kept.
-  struct Ghost
-  {
-    long long Cell;
-    long long Point[3];
-    int Level;
-  };
-  std::vector<Ghost> ghosts;
+  // those within ghostLevels rings of this rank's own cells are kept. Local
+  // numbering: this rank's nodes, then the others' points received.
   struct ForeignPoint
   {
+    long long Id;
     double X, Y, Size;
     int Marker;
   };
-  std::unordered_map<long long, ForeignPoint> foreign;
+  std::vector<ForeignPoint> foreign;
+  std::vector<std::array<std::int32_t, 3>> ghostTriangles;
+  std::vector<long long> ghostIds;
   if (ghostLevels > 0)
   {
     const std::vector<int> band = arm::triangleRings(nNodes, mesh.Triangles, rm.Border, ghostLevels);
@@ -162,14 +160,17 @@ inline bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, dou
     {
       return false;
     }
-    // Local numbering: this rank's nodes, then the others' points.
+    // Only this rank's border nodes can be met by the others' triangles.
     std::unordered_map<long long, std::int32_t> local;
     for (std::size_t v = 0; v < nNodes; ++v)
     {
-      local.emplace(pointIds[v], static_cast<std::int32_t>(v));
+      if (rm.Border[v])
+      {
+        local.emplace(pointIds[v], static_cast<std::int32_t>(v));
+      }
     }
     std::vector<std::array<std::int32_t, 3>> tris = mesh.Triangles;
-    std::vector<Ghost> candidates;
+    std::vector<long long> received;
     for (int r = 0; r < ranks; ++r)
     {
       if (r == me)
@@ -178,104 +179,127 @@ inline bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, dou
       }
       for (vtkIdType at = offsets[r]; at < offsets[r] + counts[r]; at += 4)
       {
-        Ghost g{ allIds[at], { allIds[at + 1], allIds[at + 2], allIds[at + 3] }, 0 };
         std::array<std::int32_t, 3> tri{};
         for (int k = 0; k < 3; ++k)
         {
           const double* x = &allValues[static_cast<std::size_t>(at / 4 * 12 + 4 * k)];
-          const auto it = local.emplace(g.Point[k], static_cast<std::int32_t>(nNodes + foreign.size()));
+          const auto it = local.emplace(allIds[at + 1 + k], static_cast<std::int32_t>(nNodes + foreign.size()));
           if (it.second)
           {
-            foreign.emplace(g.Point[k], ForeignPoint{ x[0], x[1], x[2], static_cast<int>(x[3]) });
+            foreign.push_back({ allIds[at + 1 + k], x[0], x[1], x[2], static_cast<int>(x[3]) });
           }
           tri[k] = it.first->second;
         }
         tris.push_back(tri);
-        candidates.push_back(g);
+        received.push_back(allIds[at]);
       }
     }
     std::vector<char> seed(nNodes + foreign.size(), 0);
     std::fill(seed.begin(), seed.begin() + static_cast<std::ptrdiff_t>(nNodes), 1);
     const std::vector<int> ring = arm::triangleRings(seed.size(), tris, seed, ghostLevels);
-    for (std::size_t i = 0; i < candidates.size(); ++i)
+    for (std::size_t i = 0; i < received.size(); ++i)
     {
-      const int level = ring[mesh.Triangles.size() + i];
-      if (level > 0)
+      if (ring[mesh.Triangles.size() + i] > 0)
       {
-        candidates[i].Level = level;
-        ghosts.push_back(candidates[i]);
+        ghostTriangles.push_back(tris[mesh.Triangles.size() + i]);
+        ghostIds.push_back(received[i]);
       }
     }
   }
 
+  // Points: this rank's nodes (output ids 0 .. n-1), then the others' points
+  // that kept ghost triangles use.
+  std::vector<vtkIdType> foreignOut(foreign.size(), -1);
+  std::vector<std::size_t> foreignUsed;
+  for (const auto& tri : ghostTriangles)
+  {
+    for (std::int32_t v : tri)
+    {
+      if (v >= static_cast<std::int32_t>(nNodes) && foreignOut[v - nNodes] < 0)
+      {
+        foreignOut[v - nNodes] = static_cast<vtkIdType>(nNodes + foreignUsed.size());
+        foreignUsed.push_back(v - nNodes);
+      }
+    }
+  }
+  const auto nOut = static_cast<vtkIdType>(nNodes + foreignUsed.size());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nOut);
   vtkNew<vtkIdTypeArray> gids;
   gids->SetName("GlobalIds");
+  gids->SetNumberOfValues(nOut);
   vtkNew<vtkDoubleArray> meshSize;
   meshSize->SetName("MeshSize");
+  meshSize->SetNumberOfValues(nOut);
   vtkNew<vtkIntArray> marker;
   marker->SetName("BoundaryMarker");
+  marker->SetNumberOfValues(nOut);
   vtkNew<vtkUnsignedCharArray> pointGhosts;
   pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
-  std::unordered_map<long long, vtkIdType> outId;
+  pointGhosts->SetNumberOfValues(nOut);
   for (std::size_t v = 0; v < nNodes; ++v)
   {
-    outId[pointIds[v]] = points->InsertNextPoint(mesh.Points[v].x, mesh.Points[v].y, z0);
-    gids->InsertNextValue(pointIds[v]);
-    meshSize->InsertNextValue(sizes[v]);
-    marker->InsertNextValue(mesh.Markers[v]);
-    pointGhosts->InsertNextValue(rm.NodeOwner[v] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+    const auto id = static_cast<vtkIdType>(v);
+    points->SetPoint(id, mesh.Points[v].x, mesh.Points[v].y, z0);
+    gids->SetValue(id, pointIds[v]);
+    meshSize->SetValue(id, sizes[v]);
+    marker->SetValue(id, mesh.Markers[v]);
+    pointGhosts->SetValue(id, rm.NodeOwner[v] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
   }
-  auto pointOf = [&](long long g) {
-    const auto it = outId.find(g);
-    if (it != outId.end())
-    {
-      return it->second;
-    }
-    const ForeignPoint& p = foreign.at(g);
-    const vtkIdType id = points->InsertNextPoint(p.X, p.Y, z0);
-    outId.emplace(g, id);
-    gids->InsertNextValue(g);
-    meshSize->InsertNextValue(p.Size);
-    marker->InsertNextValue(p.Marker);
-    pointGhosts->InsertNextValue(vtkDataSetAttributes::DUPLICATEPOINT);
-    return id;
+  for (std::size_t i = 0; i < foreignUsed.size(); ++i)
+  {
+    const ForeignPoint& p = foreign[foreignUsed[i]];
+    const auto id = static_cast<vtkIdType>(nNodes + i);
+    points->SetPoint(id, p.X, p.Y, z0);
+    gids->SetValue(id, p.Id);
+    meshSize->SetValue(id, p.Size);
+    marker->SetValue(id, p.Marker);
+    pointGhosts->SetValue(id, vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  auto outId = [&](std::int32_t v) {
+    return v < static_cast<std::int32_t>(nNodes) ? static_cast<vtkIdType>(v) : foreignOut[v - nNodes];
   };
-  vtkNew<vtkCellArray> cells;
+
+  // Cells: this rank's triangles, then the ghosts.
+  const std::size_t nOwn = mesh.Triangles.size();
+  const auto nCells = static_cast<vtkIdType>(nOwn + ghostTriangles.size());
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(3 * nCells);
+  vtkNew<vtkIdTypeArray> offsetsOut;
+  offsetsOut->SetNumberOfValues(nCells + 1);
   vtkNew<vtkIdTypeArray> cellGids;
   cellGids->SetName("GlobalIds");
+  cellGids->SetNumberOfValues(nCells);
   vtkNew<vtkDoubleArray> quality;
   quality->SetName("Quality");
+  quality->SetNumberOfValues(nCells);
   vtkNew<vtkDoubleArray> minAngle;
   minAngle->SetName("MinAngle");
+  minAngle->SetNumberOfValues(nCells);
   vtkNew<vtkUnsignedCharArray> cellGhosts;
   cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
-  auto addCell = [&](const vtkIdType ids[3], long long cellId, bool ghost) {
-    cells->InsertNextCell(3, ids);
-    cellGids->InsertNextValue(cellId);
+  cellGhosts->SetNumberOfValues(nCells);
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    const bool own = c < static_cast<vtkIdType>(nOwn);
+    const auto& tri = own ? mesh.Triangles[c] : ghostTriangles[c - nOwn];
     double p[3][3];
     for (int k = 0; k < 3; ++k)
     {
-      points->GetPoint(ids[k], p[k]);
+      connectivity->SetValue(3 * c + k, outId(tri[k]));
+      points->GetPoint(outId(tri[k]), p[k]);
     }
-    const arm::Vec2 a{ p[0][0], p[0][1] }, b{ p[1][0], p[1][1] }, c{ p[2][0], p[2][1] };
-    quality->InsertNextValue(arm::radiusRatio(a, b, c));
-    minAngle->InsertNextValue(arm::minAngleDeg(a, b, c));
-    cellGhosts->InsertNextValue(ghost ? vtkDataSetAttributes::DUPLICATECELL : 0);
-  };
-  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
-  {
-    const auto& tri = mesh.Triangles[t];
-    const vtkIdType ids[3] = { static_cast<vtkIdType>(tri[0]), static_cast<vtkIdType>(tri[1]),
-      static_cast<vtkIdType>(tri[2]) };
-    addCell(ids, cellIds[t], false);
+    offsetsOut->SetValue(c, 3 * c);
+    cellGids->SetValue(c, own ? cellIds[c] : ghostIds[c - nOwn]);
+    const arm::Vec2 a{ p[0][0], p[0][1] }, b{ p[1][0], p[1][1] }, d{ p[2][0], p[2][1] };
+    quality->SetValue(c, arm::radiusRatio(a, b, d));
+    minAngle->SetValue(c, arm::minAngleDeg(a, b, d));
+    cellGhosts->SetValue(c, own ? 0 : vtkDataSetAttributes::DUPLICATECELL);
   }
-  for (const Ghost& g : ghosts)
-  {
-    const vtkIdType ids[3] = { pointOf(g.Point[0]), pointOf(g.Point[1]), pointOf(g.Point[2]) };
-    addCell(ids, g.Cell, true);
-  }
+  offsetsOut->SetValue(nCells, 3 * nCells);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsetsOut, connectivity);
   output->SetPoints(points);
   output->SetCells(VTK_TRIANGLE, cells);
   output->GetPointData()->AddArray(meshSize);
