@@ -1,21 +1,30 @@
-// The mesher under MPI (pvbatch --symmetric, pvserver): the boundary, small,
-// is gathered on rank 0 from whatever ranks hold it and broadcast to all.
-// Where the ranks cannot divide the domain (RankPieces.h), every rank meshes
-// the whole domain (the same input and thread count give the same mesh on
-// every rank) and keeps one piece of it, so the pieces conform exactly and a
-// point has the same global id on every rank.
+// The filters under MPI (pvbatch --symmetric, pvserver) that work on the
+// whole data: the mesher's boundary, small, is gathered on rank 0 from
+// whatever ranks hold it and broadcast to all; so is the old mesh of Adaptive
+// Remesh and the Patch Remesher. Where the ranks cannot divide the domain
+// (RankPieces.h), every rank meshes the whole domain (the same input and
+// thread count give the same mesh on every rank) and keeps one piece of it
+// (keepPiece), so the pieces conform exactly and a point has the same global
+// id on every rank.
 // Private to the module's sources (not installed).
 #pragma once
 
 #include "Meshing/Geometry.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #if defined(VTK_MODULE_ENABLE_VTK_ParallelCore) && VTK_MODULE_ENABLE_VTK_ParallelCore
 #define ARM_MESHER_PARALLEL 1
@@ -29,6 +38,7 @@
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <set>
 #include <vector>
 
 namespace arm_vtk
@@ -52,7 +62,8 @@ inline void* distributedController(int pieces)
 
 /// The union of every rank's `local` polydata (points, lines, polygons and
 /// the point arrays all non-empty pieces have), on every rank. Points at the
-/// same place in different pieces become one. False if communication failed.
+/// same place in different pieces become one, and so do cells on the same
+/// points in the same order. False if communication failed.
 inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData* whole)
 {
 #if ARM_MESHER_PARALLEL
@@ -111,6 +122,7 @@ inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData*
       }
       std::map<std::array<double, 3>, vtkIdType> where;
       vtkNew<vtkCellArray> lines, polys;
+      std::set<std::vector<vtkIdType>> seenLines, seenPolys;
       for (vtkPolyData* pd : full)
       {
         std::vector<vtkIdType> id(pd->GetNumberOfPoints());
@@ -132,7 +144,10 @@ inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData*
             to->InsertNextTuple(pd->GetPointData()->GetArray(to->GetName())->GetTuple(i));
           }
         }
-        auto copyCells = [&id](vtkCellArray* from, vtkCellArray* to) {
+        // A cell that another piece holds too (a source that gives all of
+        // itself to every rank) is taken once.
+        auto copyCells = [&id](vtkCellArray* from, vtkCellArray* to,
+                           std::set<std::vector<vtkIdType>>& seen) {
           if (!from)
           {
             return;
@@ -140,15 +155,19 @@ inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData*
           vtkNew<vtkIdList> ids;
           for (from->InitTraversal(); from->GetNextCell(ids);)
           {
-            to->InsertNextCell(static_cast<int>(ids->GetNumberOfIds()));
+            std::vector<vtkIdType> cell(static_cast<std::size_t>(ids->GetNumberOfIds()));
             for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
             {
-              to->InsertCellPoint(id[ids->GetId(k)]);
+              cell[k] = id[ids->GetId(k)];
+            }
+            if (seen.insert(cell).second)
+            {
+              to->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
             }
           }
         };
-        copyCells(pd->GetLines(), lines);
-        copyCells(pd->GetPolys(), polys);
+        copyCells(pd->GetLines(), lines, seenLines);
+        copyCells(pd->GetPolys(), polys, seenPolys);
       }
       merged->SetPoints(points);
       merged->SetLines(lines);
@@ -166,6 +185,140 @@ inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData*
   whole->ShallowCopy(local);
   return true;
 #endif
+}
+
+/// The union of every rank's `local` cells, on every rank: ghost cells
+/// (vtkGhostType) are left out, points at the same place in different pieces
+/// become one and so do cells on the same points, the point and cell arrays all non-empty pieces have are kept
+/// except the pieces' own GlobalIds and vtkGhostType. False if communication
+/// failed.
+inline bool gatherCellsOnAll(void* controllerHandle, vtkDataSet* local, vtkUnstructuredGrid* whole)
+{
+#if ARM_MESHER_PARALLEL
+  auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
+  vtkSmartPointer<vtkDataSet> mine;
+  if (local)
+  {
+    mine.TakeReference(local->NewInstance());
+    mine->ShallowCopy(local);
+  }
+  else
+  {
+    mine = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  }
+  std::vector<vtkSmartPointer<vtkDataObject>> gathered;
+  if (!controller->Gather(mine, gathered, 0))
+  {
+    return false;
+  }
+  vtkNew<vtkUnstructuredGrid> merged;
+  if (controller->GetLocalProcessId() == 0)
+  {
+    std::vector<vtkDataSet*> pieces;
+    for (const auto& g : gathered)
+    {
+      auto* ds = vtkDataSet::SafeDownCast(g);
+      if (ds && ds->GetNumberOfCells() > 0)
+      {
+        for (vtkDataSetAttributes* a :
+          { static_cast<vtkDataSetAttributes*>(ds->GetPointData()), static_cast<vtkDataSetAttributes*>(ds->GetCellData()) })
+        {
+          a->SetGlobalIds(nullptr);
+          a->RemoveArray("GlobalIds");
+        }
+        ds->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+        pieces.push_back(ds);
+      }
+    }
+    const int n = static_cast<int>(pieces.size());
+    vtkDataSetAttributes::FieldList pointFields(n), cellFields(n);
+    for (vtkDataSet* ds : pieces)
+    {
+      pointFields.IntersectFieldList(ds->GetPointData());
+      cellFields.IntersectFieldList(ds->GetCellData());
+    }
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    merged->SetPoints(points);
+    merged->GetPointData()->CopyAllocate(pointFields);
+    merged->GetCellData()->CopyAllocate(cellFields);
+    merged->Allocate();
+    std::map<std::array<double, 3>, vtkIdType> where;
+    std::set<std::vector<vtkIdType>> seen;
+    vtkNew<vtkIdList> ids;
+    for (int k = 0; k < n; ++k)
+    {
+      vtkDataSet* ds = pieces[k];
+      vtkDataArray* ghosts = ds->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+      std::vector<vtkIdType> id(ds->GetNumberOfPoints(), -1);
+      for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c)
+      {
+        if (ghosts && (static_cast<int>(ghosts->GetComponent(c, 0)) & vtkDataSetAttributes::DUPLICATECELL))
+        {
+          continue;
+        }
+        ds->GetCellPoints(c, ids);
+        for (vtkIdType j = 0; j < ids->GetNumberOfIds(); ++j)
+        {
+          const vtkIdType i = ids->GetId(j);
+          if (id[i] < 0)
+          {
+            double x[3];
+            ds->GetPoint(i, x);
+            const auto found = where.emplace(std::array<double, 3>{ x[0], x[1], x[2] }, points->GetNumberOfPoints());
+            if (found.second)
+            {
+              points->InsertNextPoint(x);
+              merged->GetPointData()->CopyData(pointFields, ds->GetPointData(), k, i, found.first->second);
+            }
+            id[i] = found.first->second;
+          }
+          ids->SetId(j, id[i]);
+        }
+        std::vector<vtkIdType> key(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+        std::sort(key.begin(), key.end());
+        if (!seen.insert(key).second)
+        {
+          continue; // held by another piece too
+        }
+        const vtkIdType to = merged->InsertNextCell(ds->GetCellType(c), ids);
+        merged->GetCellData()->CopyData(cellFields, ds->GetCellData(), k, c, to);
+      }
+    }
+    merged->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  }
+  if (!controller->Broadcast(merged, 0))
+  {
+    return false;
+  }
+  whole->ShallowCopy(merged);
+  return true;
+#else
+  (void)controllerHandle;
+  whole->Initialize();
+  (void)local;
+  return false;
+#endif
+}
+
+struct PieceRequest
+{
+  int Piece = 0;
+  int Pieces = 1;
+  int GhostLevels = 0;
+};
+
+/// The piece the pipeline asks of an output.
+inline PieceRequest pieceRequest(vtkInformation* outInfo)
+{
+  PieceRequest r;
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  r.Pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) : 1;
+  r.Piece = outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  r.GhostLevels = outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  return r;
 }
 
 /// The same int on every rank: rank 0's.
@@ -237,6 +390,145 @@ inline std::vector<int> trianglePieces(
     todo.push_back({ mid, r.End, r.First + left, r.Count - left });
   }
   return piece;
+}
+
+/// The triangles of `whole` in piece `piece` of `pieces` (trianglePieces),
+/// with `ghostLevels` rings of the other pieces' triangles around them marked
+/// in vtkGhostType as duplicate cells (and their points owned by a lower
+/// piece as duplicate points), as `output`. Every point and cell array of
+/// `whole` comes along; point and cell "GlobalIds" are the indices in
+/// `whole`, so they agree on every rank.
+inline void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevels,
+  vtkUnstructuredGrid* output)
+{
+  const vtkIdType nTri = whole->GetNumberOfCells();
+  const vtkIdType nPts = whole->GetNumberOfPoints();
+  std::vector<arm::Vec2> points(nPts);
+  for (vtkIdType i = 0; i < nPts; ++i)
+  {
+    double x[3];
+    whole->GetPoint(i, x);
+    points[i] = { x[0], x[1] };
+  }
+  std::vector<std::array<std::int32_t, 3>> triangles(nTri);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType t = 0; t < nTri; ++t)
+  {
+    whole->GetCellPoints(t, ids);
+    for (int k = 0; k < 3; ++k)
+    {
+      triangles[t][k] = static_cast<std::int32_t>(ids->GetId(k));
+    }
+  }
+  const std::vector<int> owner = trianglePieces(points, triangles, pieces);
+  // Level of each triangle in this output: 0 its own, k a ghost ring, -1 out.
+  std::vector<int> level(nTri, -1);
+  for (vtkIdType t = 0; t < nTri; ++t)
+  {
+    level[t] = owner[t] == piece ? 0 : -1;
+  }
+  if (ghostLevels > 0)
+  {
+    std::vector<std::vector<std::int32_t>> cellsAt(nPts);
+    for (vtkIdType t = 0; t < nTri; ++t)
+    {
+      for (std::int32_t v : triangles[t])
+      {
+        cellsAt[v].push_back(static_cast<std::int32_t>(t));
+      }
+    }
+    for (int ring = 1; ring <= ghostLevels; ++ring)
+    {
+      std::vector<std::int32_t> added;
+      for (vtkIdType t = 0; t < nTri; ++t)
+      {
+        if (level[t] != ring - 1)
+        {
+          continue;
+        }
+        for (std::int32_t v : triangles[t])
+        {
+          for (std::int32_t u : cellsAt[v])
+          {
+            if (level[u] < 0)
+            {
+              added.push_back(u);
+            }
+          }
+        }
+      }
+      for (std::int32_t u : added)
+      {
+        level[u] = ring;
+      }
+    }
+  }
+  // The points used, in the whole mesh's order; a point's owner is the lowest
+  // piece among its triangles.
+  std::vector<int> pointOwner(nPts, pieces);
+  std::vector<vtkIdType> local(nPts, -1);
+  for (vtkIdType t = 0; t < nTri; ++t)
+  {
+    for (std::int32_t v : triangles[t])
+    {
+      pointOwner[v] = std::min(pointOwner[v], owner[t]);
+      if (level[t] >= 0)
+      {
+        local[v] = 0;
+      }
+    }
+  }
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataTypeToDouble();
+  vtkPointData* inPD = whole->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyAllocate(inPD);
+  vtkNew<vtkIdTypeArray> pointIds;
+  pointIds->SetName("GlobalIds");
+  vtkNew<vtkUnsignedCharArray> pointGhosts;
+  pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (vtkIdType v = 0; v < nPts; ++v)
+  {
+    if (local[v] < 0)
+    {
+      continue;
+    }
+    double x[3];
+    whole->GetPoint(v, x);
+    local[v] = outPoints->InsertNextPoint(x);
+    outPD->CopyData(inPD, v, local[v]);
+    pointIds->InsertNextValue(v);
+    pointGhosts->InsertNextValue(pointOwner[v] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  output->SetPoints(outPoints);
+  vtkCellData* inCD = whole->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyAllocate(inCD);
+  output->Allocate();
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName("GlobalIds");
+  vtkNew<vtkUnsignedCharArray> cellGhosts;
+  cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (vtkIdType t = 0; t < nTri; ++t)
+  {
+    if (level[t] < 0)
+    {
+      continue;
+    }
+    const auto& tri = triangles[t];
+    const vtkIdType cell[3] = { local[tri[0]], local[tri[1]], local[tri[2]] };
+    const vtkIdType to = output->InsertNextCell(VTK_TRIANGLE, 3, cell);
+    outCD->CopyData(inCD, t, to);
+    cellIds->InsertNextValue(t);
+    cellGhosts->InsertNextValue(level[t] == 0 ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+  }
+  outPD->SetGlobalIds(pointIds);
+  outCD->SetGlobalIds(cellIds);
+  if (ghostLevels > 0)
+  {
+    outPD->AddArray(pointGhosts);
+    outCD->AddArray(cellGhosts);
+  }
 }
 
 } // namespace arm_vtk

@@ -1,5 +1,7 @@
 #include "vtkAdaptiveRemesher.h"
 
+#include "MeshPieces.h"
+
 #include "AbortRequested.h"
 #include "Adaptation/AdaptiveRemesh.h"
 #include "PlanarTriangles.h"
@@ -71,8 +73,29 @@ int vtkAdaptiveRemesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  output->Initialize();
+  vtkUnstructuredGrid* const pieceOutput = vtkUnstructuredGrid::GetData(outputVector, 0);
+  pieceOutput->Initialize();
+  vtkUnstructuredGrid* output = pieceOutput;
+  vtkPolyData* curves = vtkPolyData::GetData(inputVector[1], 0);
+  // Under MPI (one piece per rank) every rank gathers the whole old mesh
+  // (and curves), makes the same new mesh and keeps its piece (MeshPieces.h).
+  const arm_vtk::PieceRequest request =
+    arm_vtk::pieceRequest(outputVector->GetInformationObject(0));
+  void* ranks = arm_vtk::distributedController(request.Pieces);
+  vtkNew<vtkUnstructuredGrid> wholeInput, wholeOutput;
+  vtkNew<vtkPolyData> wholeCurves;
+  if (ranks)
+  {
+    if (!arm_vtk::gatherCellsOnAll(ranks, input, wholeInput) ||
+      (this->GetNumberOfInputConnections(1) > 0 && !arm_vtk::gatherOnAll(ranks, curves, wholeCurves)))
+    {
+      vtkErrorMacro("Gathering the old mesh from the MPI ranks failed.");
+      return 1;
+    }
+    input = wholeInput;
+    curves = this->GetNumberOfInputConnections(1) > 0 ? wholeCurves.GetPointer() : nullptr;
+    output = wholeOutput;
+  }
   arm_vtk::PlanarTriangles old;
   const std::string bad = arm_vtk::readPlanarTriangles(input, old);
   if (!bad.empty())
@@ -98,7 +121,7 @@ int vtkAdaptiveRemesher::RequestData(
     }
   }
   arm::AdaptiveRemeshOptions options;
-  if (vtkPolyData* curves = vtkPolyData::GetData(inputVector[1], 0))
+  if (curves)
   {
     vtkCellArray* lines = curves->GetLines();
     vtkNew<vtkIdList> ids;
@@ -327,6 +350,10 @@ int vtkAdaptiveRemesher::RequestData(
   outCD->AddArray(remeshed);
   outCD->AddArray(quality);
   outCD->AddArray(minAngle);
+  if (ranks)
+  {
+    arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);
+  }
   this->TransferSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - transferStart).count();
   return 1;

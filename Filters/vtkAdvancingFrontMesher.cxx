@@ -104,134 +104,6 @@ void appendCellEdges(vtkCellArray* cells, bool closed, vtkIdType firstCell,
   }
 }
 
-// The output of one rank under MPI: the triangles of its piece of the whole
-// mesh (trianglePieces), and with ghost levels the rings of other pieces'
-// triangles around it, marked in vtkGhostType as duplicate cells (and their
-// points owned by a lower piece as duplicate points). Point and cell global
-// ids are the whole mesh's indices, so they agree on every rank.
-void keepPiece(const arm::MeshResult& mesh, double z0, int piece, int pieces, int ghostLevels,
-  vtkUnstructuredGrid* output)
-{
-  const std::vector<int> owner = arm_vtk::trianglePieces(mesh.Points, mesh.Triangles, pieces);
-  const std::size_t nTri = mesh.Triangles.size();
-  const std::size_t nPts = mesh.Points.size();
-  // Level of each triangle in this output: 0 its own, k a ghost ring, -1 out.
-  std::vector<int> level(nTri, -1);
-  for (std::size_t t = 0; t < nTri; ++t)
-  {
-    level[t] = owner[t] == piece ? 0 : -1;
-  }
-  if (ghostLevels > 0)
-  {
-    std::vector<std::vector<std::int32_t>> cellsAt(nPts);
-    for (std::size_t t = 0; t < nTri; ++t)
-    {
-      for (std::int32_t v : mesh.Triangles[t])
-      {
-        cellsAt[v].push_back(static_cast<std::int32_t>(t));
-      }
-    }
-    for (int ring = 1; ring <= ghostLevels; ++ring)
-    {
-      std::vector<std::int32_t> added;
-      for (std::size_t t = 0; t < nTri; ++t)
-      {
-        if (level[t] != ring - 1)
-        {
-          continue;
-        }
-        for (std::int32_t v : mesh.Triangles[t])
-        {
-          for (std::int32_t u : cellsAt[v])
-          {
-            if (level[u] < 0)
-            {
-              added.push_back(u);
-            }
-          }
-        }
-      }
-      for (std::int32_t u : added)
-      {
-        level[u] = ring;
-      }
-    }
-  }
-  // The points used, in the whole mesh's order; a point's owner is the lowest
-  // piece among its triangles.
-  std::vector<int> pointOwner(nPts, pieces);
-  std::vector<vtkIdType> local(nPts, -1);
-  for (std::size_t t = 0; t < nTri; ++t)
-  {
-    for (std::int32_t v : mesh.Triangles[t])
-    {
-      pointOwner[v] = std::min(pointOwner[v], owner[t]);
-      if (level[t] >= 0)
-      {
-        local[v] = 0;
-      }
-    }
-  }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkIdTypeArray> pointIds;
-  pointIds->SetName("GlobalIds");
-  vtkNew<vtkDoubleArray> meshSize;
-  meshSize->SetName("MeshSize");
-  vtkNew<vtkIntArray> marker;
-  marker->SetName("BoundaryMarker");
-  vtkNew<vtkUnsignedCharArray> pointGhosts;
-  pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
-  for (std::size_t v = 0; v < nPts; ++v)
-  {
-    if (local[v] < 0)
-    {
-      continue;
-    }
-    local[v] = points->InsertNextPoint(mesh.Points[v].x, mesh.Points[v].y, z0);
-    pointIds->InsertNextValue(static_cast<vtkIdType>(v));
-    meshSize->InsertNextValue(mesh.Sizes[v]);
-    marker->InsertNextValue(mesh.Markers[v]);
-    pointGhosts->InsertNextValue(pointOwner[v] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
-  }
-  vtkNew<vtkCellArray> cells;
-  vtkNew<vtkIdTypeArray> cellIds;
-  cellIds->SetName("GlobalIds");
-  vtkNew<vtkDoubleArray> quality;
-  quality->SetName("Quality");
-  vtkNew<vtkDoubleArray> minAngle;
-  minAngle->SetName("MinAngle");
-  vtkNew<vtkUnsignedCharArray> cellGhosts;
-  cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
-  for (std::size_t t = 0; t < nTri; ++t)
-  {
-    if (level[t] < 0)
-    {
-      continue;
-    }
-    const auto& tri = mesh.Triangles[t];
-    const vtkIdType ids[3] = { local[tri[0]], local[tri[1]], local[tri[2]] };
-    cells->InsertNextCell(3, ids);
-    cellIds->InsertNextValue(static_cast<vtkIdType>(t));
-    const arm::Vec2 a = mesh.Points[tri[0]], b = mesh.Points[tri[1]], c = mesh.Points[tri[2]];
-    quality->InsertNextValue(arm::radiusRatio(a, b, c));
-    minAngle->InsertNextValue(arm::minAngleDeg(a, b, c));
-    cellGhosts->InsertNextValue(level[t] == 0 ? 0 : vtkDataSetAttributes::DUPLICATECELL);
-  }
-  output->SetPoints(points);
-  output->SetCells(VTK_TRIANGLE, cells);
-  output->GetPointData()->AddArray(meshSize);
-  output->GetPointData()->AddArray(marker);
-  output->GetPointData()->SetGlobalIds(pointIds);
-  output->GetCellData()->AddArray(quality);
-  output->GetCellData()->AddArray(minAngle);
-  output->GetCellData()->SetGlobalIds(cellIds);
-  if (ghostLevels > 0)
-  {
-    output->GetPointData()->AddArray(pointGhosts);
-    output->GetCellData()->AddArray(cellGhosts);
-  }
-}
 } // namespace
 
 bool vtkAdvancingFrontMesher::FindSizeArray(
@@ -314,16 +186,11 @@ int vtkAdvancingFrontMesher::RequestData(
   output->Initialize();
   // Under MPI (one piece per rank) every rank meshes its part of the
   // boundary gathered from all ranks (see RankPieces.h, MeshPieces.h).
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    : 1;
-  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-    : 0;
-  const int ghostLevels = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
-    : 0;
+  const arm_vtk::PieceRequest request =
+    arm_vtk::pieceRequest(outputVector->GetInformationObject(0));
+  const int pieces = request.Pieces;
+  const int piece = request.Piece;
+  const int ghostLevels = request.GhostLevels;
   void* ranks = arm_vtk::distributedController(pieces);
   vtkNew<vtkPolyData> wholeInput, wholeControls;
   int threads = this->NumberOfThreads;
@@ -518,12 +385,9 @@ int vtkAdvancingFrontMesher::RequestData(
     vtkWarningMacro("" << mesh.Warning);
   }
 
-  if (ranks)
-  {
-    keepPiece(mesh, z0, piece, pieces, ghostLevels, output);
-    return 1;
-  }
-
+  // Under MPI, the whole mesh first and then this rank's piece of it.
+  vtkNew<vtkUnstructuredGrid> whole;
+  vtkUnstructuredGrid* target = ranks ? whole.GetPointer() : output;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.Points.size()));
@@ -559,8 +423,8 @@ int vtkAdvancingFrontMesher::RequestData(
   offsets->SetValue(nTri, 3 * nTri);
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
-  output->SetPoints(points);
-  output->SetCells(VTK_TRIANGLE, cells);
+  target->SetPoints(points);
+  target->SetCells(VTK_TRIANGLE, cells);
 
   vtkNew<vtkDoubleArray> meshSize;
   meshSize->SetName("MeshSize");
@@ -573,10 +437,14 @@ int vtkAdvancingFrontMesher::RequestData(
     meshSize->SetValue(static_cast<vtkIdType>(i), mesh.Sizes[i]);
     marker->SetValue(static_cast<vtkIdType>(i), mesh.Markers[i]);
   }
-  output->GetPointData()->AddArray(meshSize);
-  output->GetPointData()->AddArray(marker);
-  output->GetCellData()->AddArray(quality);
-  output->GetCellData()->AddArray(minAngle);
+  target->GetPointData()->AddArray(meshSize);
+  target->GetPointData()->AddArray(marker);
+  target->GetCellData()->AddArray(quality);
+  target->GetCellData()->AddArray(minAngle);
+  if (ranks)
+  {
+    arm_vtk::keepPiece(whole, piece, pieces, ghostLevels, output);
+  }
   return 1;
 }
 

@@ -1,5 +1,7 @@
 #include "vtkPatchRemesher.h"
 
+#include "MeshPieces.h"
+
 #include "AbortRequested.h"
 #include "Adaptation/PatchRemesher.h"
 
@@ -46,8 +48,25 @@ int vtkPatchRemesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  output->Initialize();
+  vtkUnstructuredGrid* const pieceOutput = vtkUnstructuredGrid::GetData(outputVector, 0);
+  pieceOutput->Initialize();
+  vtkUnstructuredGrid* output = pieceOutput;
+  // Under MPI (one piece per rank) every rank gathers the whole mesh, remeshes
+  // it the same way and keeps its piece (MeshPieces.h).
+  const arm_vtk::PieceRequest request =
+    arm_vtk::pieceRequest(outputVector->GetInformationObject(0));
+  void* ranks = arm_vtk::distributedController(request.Pieces);
+  vtkNew<vtkUnstructuredGrid> wholeInput, wholeOutput;
+  if (ranks)
+  {
+    if (!arm_vtk::gatherCellsOnAll(ranks, input, wholeInput))
+    {
+      vtkErrorMacro("Gathering the mesh from the MPI ranks failed.");
+      return 1;
+    }
+    input = wholeInput;
+    output = wholeOutput;
+  }
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkErrorMacro("The input has no cells to remesh.");
@@ -182,6 +201,10 @@ int vtkPatchRemesher::RequestData(
     remeshed->SetValue(static_cast<vtkIdType>(t), t >= r.KeptTriangles ? 1 : 0);
   }
   outCD->AddArray(remeshed);
+  if (ranks)
+  {
+    arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);
+  }
   return 1;
 }
 

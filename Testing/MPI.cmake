@@ -1,7 +1,8 @@
 # Tests under MPI: Segment Tree Probe and Resample With Dataset (Segment Tree
 # locator) between distributed meshes in `pvbatch --symmetric` on 2 and 3
-# ranks, the probe on a 2-rank pvserver with pvpython as the client, and the
-# mesher's pieces on 2 and 3 ranks.
+# ranks, the probe on a 2-rank pvserver with pvpython as the client, the
+# mesher's pieces on 2 and 3 ranks, and Adaptive Remesh and the Patch Remesher
+# on the mesher's distributed output on 2 and 3 ranks.
 # Where mpirun, pvbatch or pvserver is missing the tests are still listed and
 # report themselves skipped (SKIP_REGULAR_EXPRESSION), so the gap shows in
 # ctest's summary, and configuring says why.
@@ -25,7 +26,8 @@ if (MPIRUN_EXECUTABLE)
 endif ()
 
 set(_mpi_python "${CMAKE_CURRENT_SOURCE_DIR}/Python")
-set(_mpi_tests mpi.Probe2Ranks mpi.Probe3Ranks mpi.ProbeServer2Ranks mpi.Mesher2Ranks mpi.Mesher3Ranks)
+set(_mpi_tests mpi.Probe2Ranks mpi.Probe3Ranks mpi.ProbeServer2Ranks mpi.Mesher2Ranks mpi.Mesher3Ranks
+  mpi.Remesh2Ranks mpi.Remesh3Ranks)
 if (MPIRUN_EXECUTABLE AND PVBATCH_EXECUTABLE)
   foreach (ranks 2 3)
     add_test(NAME mpi.Probe${ranks}Ranks
@@ -36,13 +38,19 @@ if (MPIRUN_EXECUTABLE AND PVBATCH_EXECUTABLE)
       COMMAND "${MPIRUN_EXECUTABLE}" ${_mpi_options} -np ${ranks}
         "${PVBATCH_EXECUTABLE}" --symmetric "${_mpi_python}/MPIMesher.py"
         "$<TARGET_FILE:AdaptiveRemeshing>" "${PROJECT_SOURCE_DIR}/Data")
+    add_test(NAME mpi.Remesh${ranks}Ranks
+      COMMAND "${MPIRUN_EXECUTABLE}" ${_mpi_options} -np ${ranks}
+        "${PVBATCH_EXECUTABLE}" --symmetric "${_mpi_python}/MPIRemesh.py"
+        "$<TARGET_FILE:AdaptiveRemeshing>" "${PROJECT_SOURCE_DIR}/Data")
   endforeach ()
 else ()
-  message(STATUS "MPI tests: mpirun or pvbatch not found; mpi.Probe*Ranks and mpi.Mesher*Ranks are skipped")
+  message(STATUS "MPI tests: mpirun or pvbatch not found; mpi.Probe*Ranks, mpi.Mesher*Ranks and mpi.Remesh*Ranks are skipped")
   foreach (ranks 2 3)
     add_test(NAME mpi.Probe${ranks}Ranks
       COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: mpirun or pvbatch not found")
     add_test(NAME mpi.Mesher${ranks}Ranks
+      COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: mpirun or pvbatch not found")
+    add_test(NAME mpi.Remesh${ranks}Ranks
       COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: mpirun or pvbatch not found")
   endforeach ()
 endif ()

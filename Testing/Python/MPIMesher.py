@@ -209,9 +209,10 @@ def run():
     run_case(reader, boundary, "whole domain on every rank", KeepBoundaryVertices=1)
 
 
-try:
-    run()
-except Exception as error:  # any failure: every rank stops, none waits
-    import traceback
-    traceback.print_exc()
-    fail_everywhere(repr(error))
+if __name__ == "__main__":
+    try:
+        run()
+    except Exception as error:  # any failure: every rank stops, none waits
+        import traceback
+        traceback.print_exc()
+        fail_everywhere(repr(error))
