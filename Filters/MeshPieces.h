@@ -60,6 +60,37 @@ inline void* distributedController(int pieces)
   return nullptr;
 }
 
+#if ARM_MESHER_PARALLEL
+/// Every rank's `local` on rank 0, as copies (the caller's data is left
+/// alone): in rank order, the pieces with points (with cells, if
+/// `needCells`); none on the other ranks. A rank without data sends an
+/// instance of `empty`'s type. False if communication failed.
+inline bool gatherOnRankZero(vtkMultiProcessController* controller, vtkDataSet* local,
+  vtkDataSet* empty, bool needCells, std::vector<vtkSmartPointer<vtkDataSet>>& pieces)
+{
+  vtkSmartPointer<vtkDataSet> mine;
+  mine.TakeReference((local ? local : empty)->NewInstance());
+  if (local)
+  {
+    mine->ShallowCopy(local);
+  }
+  std::vector<vtkSmartPointer<vtkDataObject>> gathered;
+  if (!controller->Gather(mine, gathered, 0))
+  {
+    return false;
+  }
+  for (const auto& g : gathered)
+  {
+    auto* ds = vtkDataSet::SafeDownCast(g);
+    if (ds && ds->GetNumberOfPoints() > 0 && (!needCells || ds->GetNumberOfCells() > 0))
+    {
+      pieces.emplace_back(ds);
+    }
+  }
+  return true;
+}
+#endif
+
 /// The union of every rank's `local` polydata (points, lines, polygons and
 /// the point arrays all non-empty pieces have), on every rank. Points at the
 /// same place in different pieces become one, and so do cells on the same
@@ -68,13 +99,9 @@ inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData*
 {
 #if ARM_MESHER_PARALLEL
   auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
-  vtkNew<vtkPolyData> mine;
-  if (local)
-  {
-    mine->ShallowCopy(local);
-  }
-  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
-  if (!controller->Gather(mine, pieces, 0))
+  vtkNew<vtkPolyData> empty;
+  std::vector<vtkSmartPointer<vtkDataSet>> pieces;
+  if (!gatherOnRankZero(controller, local, empty, false, pieces))
   {
     return false;
   }
@@ -84,8 +111,7 @@ inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData*
     std::vector<vtkPolyData*> full;
     for (const auto& p : pieces)
     {
-      auto* pd = vtkPolyData::SafeDownCast(p);
-      if (pd && pd->GetNumberOfPoints() > 0)
+      if (auto* pd = vtkPolyData::SafeDownCast(p))
       {
         full.push_back(pd);
       }
@@ -189,46 +215,31 @@ inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData*
 
 /// The union of every rank's `local` cells, on every rank: ghost cells
 /// (vtkGhostType) are left out, points at the same place in different pieces
-/// become one and so do cells on the same points, the point and cell arrays all non-empty pieces have are kept
-/// except the pieces' own GlobalIds and vtkGhostType. False if communication
-/// failed.
+/// become one and so do cells on the same points, and the point and cell
+/// arrays all non-empty pieces have are kept, except the pieces' own
+/// GlobalIds and vtkGhostType. False if communication failed.
 inline bool gatherCellsOnAll(void* controllerHandle, vtkDataSet* local, vtkUnstructuredGrid* whole)
 {
 #if ARM_MESHER_PARALLEL
   auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
-  vtkSmartPointer<vtkDataSet> mine;
-  if (local)
-  {
-    mine.TakeReference(local->NewInstance());
-    mine->ShallowCopy(local);
-  }
-  else
-  {
-    mine = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  }
-  std::vector<vtkSmartPointer<vtkDataObject>> gathered;
-  if (!controller->Gather(mine, gathered, 0))
+  vtkNew<vtkUnstructuredGrid> empty;
+  std::vector<vtkSmartPointer<vtkDataSet>> pieces;
+  if (!gatherOnRankZero(controller, local, empty, true, pieces))
   {
     return false;
   }
   vtkNew<vtkUnstructuredGrid> merged;
   if (controller->GetLocalProcessId() == 0)
   {
-    std::vector<vtkDataSet*> pieces;
-    for (const auto& g : gathered)
+    for (vtkDataSet* ds : pieces)
     {
-      auto* ds = vtkDataSet::SafeDownCast(g);
-      if (ds && ds->GetNumberOfCells() > 0)
+      for (vtkDataSetAttributes* a : { static_cast<vtkDataSetAttributes*>(ds->GetPointData()),
+             static_cast<vtkDataSetAttributes*>(ds->GetCellData()) })
       {
-        for (vtkDataSetAttributes* a :
-          { static_cast<vtkDataSetAttributes*>(ds->GetPointData()), static_cast<vtkDataSetAttributes*>(ds->GetCellData()) })
-        {
-          a->SetGlobalIds(nullptr);
-          a->RemoveArray("GlobalIds");
-        }
-        ds->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-        pieces.push_back(ds);
+        a->SetGlobalIds(nullptr);
+        a->RemoveArray("GlobalIds");
       }
+      ds->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
     }
     const int n = static_cast<int>(pieces.size());
     vtkDataSetAttributes::FieldList pointFields(n), cellFields(n);

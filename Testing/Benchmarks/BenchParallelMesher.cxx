@@ -9,7 +9,9 @@
 // is held after the Core's arrays are freed).
 //
 //   ./build/bin/BenchParallelMesher [--triangles 1e6,1e7] [--repeat n]
+//                                   [--paths core,filter] [--threads 1,2]
 //
+// (--paths core --threads 2 --triangles 1e8: the largest run, alone.)
 // Each configuration runs `repeat` times (default 3 below 5e6 triangles, 1
 // above) and keeps the fastest run, since other work on a shared machine
 // only ever slows a run down.
@@ -152,6 +154,18 @@ int main(int argc, char** argv)
 {
   std::vector<double> counts{ 1e6, 1e7 };
   int repeat = 0;
+  bool corePath = true, filterPath = true;
+  std::vector<int> threadCounts{ 1, 2 };
+  auto items = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream list(text);
+    std::string item;
+    while (std::getline(list, item, ','))
+    {
+      out.push_back(item);
+    }
+    return out;
+  };
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string option = argv[i];
@@ -169,9 +183,28 @@ int main(int argc, char** argv)
     {
       repeat = std::max(1, std::atoi(argv[i + 1]));
     }
+    else if (option == "--paths")
+    {
+      corePath = filterPath = false;
+      for (const std::string& path : items(argv[i + 1]))
+      {
+        corePath = corePath || path == "core";
+        filterPath = filterPath || path == "filter";
+      }
+    }
+    else if (option == "--threads")
+    {
+      threadCounts.clear();
+      for (const std::string& t : items(argv[i + 1]))
+      {
+        threadCounts.push_back(std::max(1, std::atoi(t.c_str())));
+      }
+    }
     else
     {
-      std::fprintf(stderr, "usage: %s [--triangles 1e6,1e7] [--repeat n]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--triangles 1e6,1e7] [--repeat n] [--paths core,filter] [--threads 1,2]\n",
+        argv[0]);
       return 2;
     }
   }
@@ -205,8 +238,12 @@ int main(int argc, char** argv)
     for (const char* path : { "Core", "VTK filter Update" })
     {
       const bool core = std::string(path) == "Core";
+      if (!(core ? corePath : filterPath))
+      {
+        continue;
+      }
       double oneThread = 0.0;
-      for (const int threads : { 1, 2 })
+      for (const int threads : threadCounts)
       {
         const Run run = measure(runs, [&](int& parts, double& outputBytes) -> std::size_t {
           if (core)
@@ -239,7 +276,11 @@ int main(int argc, char** argv)
           oneThread = run.Seconds;
         }
         char ratio[32] = "1.00";
-        if (threads > 1)
+        if (threads > 1 && oneThread <= 0.0)
+        {
+          std::snprintf(ratio, sizeof(ratio), "-");
+        }
+        else if (threads > 1)
         {
           std::snprintf(ratio, sizeof(ratio), "%.2f", oneThread / run.Seconds);
         }
