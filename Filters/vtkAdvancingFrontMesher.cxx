@@ -4,6 +4,7 @@
 #include "Meshing/Mesher2D.h"
 #include "Parallel/ParallelMesher.h"
 #include "Parallel/ThreadPool.h"
+#include "Meshing/LargeArray.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -388,14 +389,13 @@ int vtkAdvancingFrontMesher::RequestData(
   // Under MPI, the whole mesh first and then this rank's piece of it.
   vtkNew<vtkUnstructuredGrid> whole;
   vtkUnstructuredGrid* target = ranks ? whole.GetPointer() : output;
+  // The VTK arrays are filled in ranges on the mesher's threads (the
+  // per-triangle quality and angle are a tenth of a one-thread run).
+  const auto nPts = static_cast<vtkIdType>(mesh.Points.size());
+  const auto nTri = static_cast<vtkIdType>(mesh.Triangles.size());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.Points.size()));
-  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
-  {
-    points->SetPoint(static_cast<vtkIdType>(i), mesh.Points[i].x, mesh.Points[i].y, z0);
-  }
-  const auto nTri = static_cast<vtkIdType>(mesh.Triangles.size());
+  points->SetNumberOfPoints(nPts);
   vtkNew<vtkIdTypeArray> connectivity;
   connectivity->SetNumberOfValues(3 * nTri);
   vtkNew<vtkIdTypeArray> offsets;
@@ -406,37 +406,72 @@ int vtkAdvancingFrontMesher::RequestData(
   vtkNew<vtkDoubleArray> minAngle;
   minAngle->SetName("MinAngle");
   minAngle->SetNumberOfValues(nTri);
-  for (vtkIdType t = 0; t < nTri; ++t)
+  vtkNew<vtkDoubleArray> meshSize;
+  meshSize->SetName("MeshSize");
+  meshSize->SetNumberOfValues(nPts);
+  vtkNew<vtkIntArray> marker;
+  marker->SetName("BoundaryMarker");
+  marker->SetNumberOfValues(nPts);
   {
-    const auto& tri = mesh.Triangles[t];
-    for (int k = 0; k < 3; ++k)
+    double* xyz = static_cast<double*>(points->GetData()->GetVoidPointer(0));
+    vtkIdType* conn = connectivity->GetPointer(0);
+    vtkIdType* offs = offsets->GetPointer(0);
+    double* q = quality->GetPointer(0);
+    double* angle = minAngle->GetPointer(0);
+    double* h = meshSize->GetPointer(0);
+    int* m = marker->GetPointer(0);
+    for (vtkDataArray* array : { points->GetData(), static_cast<vtkDataArray*>(connectivity),
+           static_cast<vtkDataArray*>(offsets), static_cast<vtkDataArray*>(quality),
+           static_cast<vtkDataArray*>(minAngle), static_cast<vtkDataArray*>(meshSize),
+           static_cast<vtkDataArray*>(marker) })
     {
-      connectivity->SetValue(3 * t + k, tri[k]);
+      arm::adviseHugePages(array->GetVoidPointer(0),
+        static_cast<std::size_t>(array->GetDataSize()) * static_cast<std::size_t>(array->GetDataTypeSize()));
     }
-    offsets->SetValue(t, 3 * t);
-    const arm::Vec2 a = mesh.Points[tri[0]];
-    const arm::Vec2 b = mesh.Points[tri[1]];
-    const arm::Vec2 c = mesh.Points[tri[2]];
-    quality->SetValue(t, arm::radiusRatio(a, b, c));
-    minAngle->SetValue(t, arm::minAngleDeg(a, b, c));
+    constexpr std::size_t Ranges = 64;
+    const auto fill = [&](std::size_t r) {
+      for (vtkIdType i = nPts * r / Ranges; i < nPts * (r + 1) / Ranges; ++i)
+      {
+        xyz[3 * i] = mesh.Points[i].x;
+        xyz[3 * i + 1] = mesh.Points[i].y;
+        xyz[3 * i + 2] = z0;
+        h[i] = mesh.Sizes[i];
+        m[i] = mesh.Markers[i];
+      }
+      for (vtkIdType t = nTri * r / Ranges; t < nTri * (r + 1) / Ranges; ++t)
+      {
+        const auto& tri = mesh.Triangles[t];
+        for (int k = 0; k < 3; ++k)
+        {
+          conn[3 * t + k] = tri[k];
+        }
+        offs[t] = 3 * t;
+        const arm::Vec2 a = mesh.Points[tri[0]];
+        const arm::Vec2 b = mesh.Points[tri[1]];
+        const arm::Vec2 c = mesh.Points[tri[2]];
+        q[t] = arm::radiusRatio(a, b, c);
+        angle[t] = arm::minAngleDeg(a, b, c);
+      }
+    };
+    const int fillThreads = nTri >= 100000 ? arm::resolveThreadCount(threads) : 1;
+    if (fillThreads > 1)
+    {
+      arm::ThreadPool pool(fillThreads);
+      pool.run(Ranges, fill);
+    }
+    else
+    {
+      for (std::size_t r = 0; r < Ranges; ++r)
+      {
+        fill(r);
+      }
+    }
+    offs[nTri] = 3 * nTri;
   }
-  offsets->SetValue(nTri, 3 * nTri);
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
   target->SetPoints(points);
   target->SetCells(VTK_TRIANGLE, cells);
-
-  vtkNew<vtkDoubleArray> meshSize;
-  meshSize->SetName("MeshSize");
-  meshSize->SetNumberOfValues(static_cast<vtkIdType>(mesh.Sizes.size()));
-  vtkNew<vtkIntArray> marker;
-  marker->SetName("BoundaryMarker");
-  marker->SetNumberOfValues(static_cast<vtkIdType>(mesh.Markers.size()));
-  for (std::size_t i = 0; i < mesh.Sizes.size(); ++i)
-  {
-    meshSize->SetValue(static_cast<vtkIdType>(i), mesh.Sizes[i]);
-    marker->SetValue(static_cast<vtkIdType>(i), mesh.Markers[i]);
-  }
   target->GetPointData()->AddArray(meshSize);
   target->GetPointData()->AddArray(marker);
   target->GetCellData()->AddArray(quality);

@@ -202,8 +202,8 @@ private:
   std::vector<std::array<std::int32_t, 3>> Triangles;
   // The triangles at each point the front made, for moveCrowdingPoint: the
   // first corner (3 t + k) at the point and, per corner, the next (-1 ends).
-  std::vector<std::int32_t> FirstCorner;
-  std::vector<std::int32_t> NextCorner;
+  LargeArray<std::int32_t> FirstCorner;
+  LargeArray<std::int32_t> NextCorner;
   std::vector<std::int32_t> Fan;
   std::int64_t ActiveCount = 0;
   std::vector<std::array<std::int32_t, 2>> FanEdges; // see fanCorner

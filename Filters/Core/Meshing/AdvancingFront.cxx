@@ -61,14 +61,14 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
   // 1.5 faces and half a point.
   const double atLargest = std::min<double>(static_cast<double>(maxTriangles),
     domainArea / (0.433 * this->Field.maxSize() * this->Field.maxSize()) + 2.0 * boundaryFaces);
-  this->Triangles.reserve(static_cast<std::size_t>(1.05 * atLargest));
+  reserveLarge(this->Triangles, static_cast<std::size_t>(1.05 * atLargest));
   this->Faces.reserve(static_cast<std::size_t>(1.6 * atLargest));
   this->Tree.reserve(static_cast<std::size_t>(1.6 * atLargest));
-  this->Points.reserve(this->Points.size() + static_cast<std::size_t>(0.55 * atLargest));
-  this->Sizes.reserve(this->Points.capacity());
+  reserveLarge(this->Points, this->Points.size() + static_cast<std::size_t>(0.55 * atLargest));
+  reserveLarge(this->Sizes, this->Points.capacity());
   if (this->Options.MoveCrowdingPoints)
   {
-    this->NextCorner.reserve(3 * this->Triangles.capacity());
+    reserveLarge(this->NextCorner, 3 * this->Triangles.capacity());
     this->FirstCorner.assign(this->Points.capacity(), -1);
   }
   this->Queue.reserveFaces(static_cast<std::size_t>(1.6 * atLargest));

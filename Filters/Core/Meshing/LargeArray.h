@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 #include <vector>
@@ -88,6 +89,44 @@ struct LargeArrayAllocator
 
 template <class T>
 using LargeArray = std::vector<T, LargeArrayAllocator<T>>;
+
+/// Marks the whole 2 MB pages of [data, data + bytes) for transparent huge
+/// pages, where bytes is 4 MB or more (Linux; a no-op elsewhere). Worth it
+/// only on memory not yet touched: the pages faulted in afterwards are huge.
+inline void adviseHugePages(void* data, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t page = std::size_t(2) << 20;
+  if (data == nullptr || bytes < (std::size_t(4) << 20))
+  {
+    return;
+  }
+  const auto first = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t begin = (first + page - 1) / page * page;
+  const std::uintptr_t end = (first + bytes) / page * page;
+  if (end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+/// Reserves room for `n` elements in a vector of any allocator (the mesh's
+/// own arrays stay plain std::vector, the type callers see), with the part
+/// not yet used advised for huge pages (adviseHugePages).
+template <class T, class A>
+void reserveLarge(std::vector<T, A>& v, std::size_t n)
+{
+  if (n <= v.capacity())
+  {
+    return;
+  }
+  v.reserve(n);
+  adviseHugePages(v.data() + v.size(), (v.capacity() - v.size()) * sizeof(T));
+}
 
 /// Frees a vector's memory: `v = {}` and `v.clear()` keep the capacity.
 template <class V>

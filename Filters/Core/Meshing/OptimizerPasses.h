@@ -6,6 +6,7 @@
 // order of the passes. Internal to Meshing.
 #pragma once
 
+#include "Meshing/LargeArray.h"
 #include "Meshing/MeshOptimizer.h"
 
 #include <algorithm>
@@ -222,15 +223,15 @@ private:
   const std::vector<char>& FixedNodes;
   const std::vector<Vec2>& Slide;
   std::vector<double>& Sizes;
-  std::vector<char> Removed;
-  std::vector<Vec2> Anchor; // where each node that may slide started
-  std::vector<int> IdealCount; // triangles a node wants around it (relaxedFlipPass)
+  LargeArray<char> Removed;
+  LargeArray<Vec2> Anchor; // where each node that may slide started
+  LargeArray<int> IdealCount; // triangles a node wants around it (relaxedFlipPass)
   std::unordered_set<std::uint64_t> FixedSet;
-  std::vector<double> Q; // cached quality (smallest-angle sine) of each triangle
-  std::vector<std::int32_t> Across;
-  std::vector<char> Fixed;
-  std::vector<std::int32_t> Start;    // node -> incident triangles (rows)
-  std::vector<std::int32_t> Incident;
+  LargeArray<double> Q; // cached quality (smallest-angle sine) of each triangle
+  LargeArray<std::int32_t> Across;
+  LargeArray<char> Fixed;
+  LargeArray<std::int32_t> Start;    // node -> incident triangles (rows)
+  LargeArray<std::int32_t> Incident;
 };
 
 } // namespace optimizer

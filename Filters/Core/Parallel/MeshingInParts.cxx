@@ -1,5 +1,6 @@
 #include "Parallel/MeshingInParts.h"
 
+#include "Meshing/LargeArray.h"
 #include "Meshing/MeshOptimizer.h"
 
 #include <algorithm>
@@ -388,6 +389,11 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
     }
   }
   const std::size_t nOut = nodeStart[nParts];
+  reserveLarge(out.Points, nOut);
+  reserveLarge(out.Sizes, nOut);
+  reserveLarge(out.Markers, nOut);
+  reserveLarge(slide, nOut);
+  reserveLarge(out.Triangles, triangleStart[nParts]);
   out.Points.resize(nOut);
   out.Sizes.resize(nOut);
   out.Markers.resize(nOut, -1);
