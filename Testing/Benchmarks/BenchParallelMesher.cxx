@@ -255,6 +255,11 @@ int main(int argc, char** argv)
               ? arm::generateMesh(square, options)
               : arm::generateMeshInParallel(square, options, parallel, &stats);
             parts = stats.Parts;
+            if (threads > 1)
+            {
+              std::fprintf(stderr, "  stages: check %.2f s, decomposition %.2f s, parts %.2f s, join %.2f s\n",
+                stats.CheckSeconds, stats.DecomposeSeconds, stats.MeshSeconds, stats.JoinSeconds);
+            }
             if (!mesh.Ok)
             {
               std::fprintf(stderr, "meshing failed: %s\n", mesh.Error.c_str());

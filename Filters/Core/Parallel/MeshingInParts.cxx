@@ -70,6 +70,29 @@ std::string withoutAngleBar(const std::string& warning)
   return warning.substr(0, at);
 }
 
+// Twice the signed area of triangle t of `mesh`.
+double signedArea(const MeshResult& mesh, std::int32_t t)
+{
+  const auto& tri = mesh.Triangles[t];
+  const Vec2 a = mesh.Points[tri[0]];
+  return cross(mesh.Points[tri[1]] - a, mesh.Points[tri[2]] - a);
+}
+
+// The area of triangles [first, last) of `mesh`, summed with compensation.
+double triangleArea(const MeshResult& mesh, std::size_t first, std::size_t last)
+{
+  double area = 0.0;
+  double compensation = 0.0;
+  for (std::size_t t = first; t < last; ++t)
+  {
+    const double y = 0.5 * signedArea(mesh, static_cast<std::int32_t>(t)) - compensation;
+    const double s = area + y;
+    compensation = (s - area) - y;
+    area = s;
+  }
+  return area;
+}
+
 std::uint64_t edgeKey(std::int32_t a, std::int32_t b)
 {
   const auto lo = static_cast<std::uint32_t>(std::min(a, b));
@@ -402,6 +425,7 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
   pin.resize(nOut, 0);
   out.Triangles.resize(triangleStart[nParts]);
   std::vector<std::vector<std::pair<std::int32_t, double>>> sharedSizes(nParts);
+  std::vector<double> partArea(nParts, 0.0);
   pool.run(nParts, [&](std::size_t k) {
     const Subdomain& part = dec.Parts[parts[k]];
     MeshResult& r = results[parts[k]];
@@ -443,6 +467,7 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
       out.Triangles[t++] = { map[tri[0]], map[tri[1]], map[tri[2]] };
     }
     r = MeshResult(); // its memory goes as soon as it is copied
+    partArea[k] = triangleArea(out, triangleStart[k], triangleStart[k + 1]);
   });
   for (const auto& list : sharedSizes)
   {
@@ -478,38 +503,75 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
       ring[v] = 0;
     }
   }
+  // Each ring: the triangles touching a node of the rings before are marked
+  // in ranges on the pool, their new nodes then given the ring's number.
   const int rings = std::max(1, seamRings);
-  std::vector<char> inBand(out.Triangles.size(), 0);
+  const std::size_t nTri = out.Triangles.size();
+  constexpr std::size_t Ranges = 64;
+  std::vector<char> inBand(nTri, 0);
+  std::vector<std::vector<std::int32_t>> found(Ranges);
   for (int r = 0; r < rings; ++r)
   {
-    for (std::size_t t = 0; t < out.Triangles.size(); ++t)
-    {
-      const auto& tri = out.Triangles[t];
-      if (!inBand[t] && (ring[tri[0]] <= r || ring[tri[1]] <= r || ring[tri[2]] <= r))
+    pool.run(Ranges, [&](std::size_t q) {
+      found[q].clear();
+      for (std::size_t t = nTri * q / Ranges; t < nTri * (q + 1) / Ranges; ++t)
       {
-        inBand[t] = 1;
-        for (std::int32_t v : tri)
+        const auto& tri = out.Triangles[t];
+        if (!inBand[t] && (ring[tri[0]] <= r || ring[tri[1]] <= r || ring[tri[2]] <= r))
+        {
+          inBand[t] = 1;
+          found[q].push_back(static_cast<std::int32_t>(t));
+        }
+      }
+    });
+    for (const auto& list : found)
+    {
+      for (std::int32_t t : list)
+      {
+        for (std::int32_t v : out.Triangles[t])
         {
           ring[v] = std::min<std::uint8_t>(ring[v], static_cast<std::uint8_t>(r + 1));
         }
       }
     }
   }
-  std::vector<std::int32_t> band;
-  std::vector<char> rim(nOut, 0);
-  for (std::size_t t = 0; t < out.Triangles.size(); ++t)
-  {
-    if (inBand[t])
+  // The band in triangle order, and its rim: the band's nodes that a
+  // triangle outside it also has.
+  std::vector<std::vector<std::int32_t>> rimFound(Ranges);
+  pool.run(Ranges, [&](std::size_t q) {
+    found[q].clear();
+    rimFound[q].clear();
+    for (std::size_t t = nTri * q / Ranges; t < nTri * (q + 1) / Ranges; ++t)
     {
-      band.push_back(static_cast<std::int32_t>(t));
-    }
-    else
-    {
+      if (inBand[t])
+      {
+        found[q].push_back(static_cast<std::int32_t>(t));
+        continue;
+      }
       for (std::int32_t v : out.Triangles[t])
       {
-        rim[v] = 1;
+        if (ring[v] != 255)
+        {
+          rimFound[q].push_back(v);
+        }
       }
     }
+  });
+  std::vector<std::int32_t> band;
+  std::vector<char> rim(nOut, 0);
+  for (std::size_t q = 0; q < Ranges; ++q)
+  {
+    band.insert(band.end(), found[q].begin(), found[q].end());
+    for (std::int32_t v : rimFound[q])
+    {
+      rim[v] = 1;
+    }
+  }
+  // The band's area before its rework (the area check below).
+  double bandAreaBefore = 0.0;
+  for (std::int32_t t : band)
+  {
+    bandAreaBefore += 0.5 * signedArea(out, t);
   }
   result.SeamTriangles = band.size();
   if (options.OptimizePasses > 0 && !band.empty())
@@ -583,18 +645,19 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
 
   // Checks of the joined mesh: the band's triangles counter-clockwise, the
   // area the parts' areas, and the angle bar along the seams.
+  // Outside the band the triangles are the parts' own: their areas are the
+  // parts' sums with the band's change.
   double area = 0.0;
-  double compensation = 0.0;
-  for (const auto& t : out.Triangles)
+  for (double a : partArea)
   {
-    const Vec2 a = out.Points[t[0]];
-    const Vec2 b = out.Points[t[1]];
-    const Vec2 c = out.Points[t[2]];
-    const double y = 0.5 * cross(b - a, c - a) - compensation;
-    const double s = area + y;
-    compensation = (s - area) - y;
-    area = s;
+    area += a;
   }
+  double bandAreaAfter = 0.0;
+  for (std::int32_t t : band)
+  {
+    bandAreaAfter += 0.5 * signedArea(out, t);
+  }
+  area += bandAreaAfter - bandAreaBefore;
   for (std::int32_t t : band)
   {
     const auto& tri = out.Triangles[t];
@@ -607,7 +670,8 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
   {
     return fallback("the joined triangles do not cover the domain once");
   }
-  std::vector<double> corner(nOut, 360.0);
+  // Input points are shared points, which come first.
+  std::vector<double> corner(nodeStart[0], 360.0);
   {
     const std::vector<double> inputCorner = inputCornerAngles(in);
     for (std::size_t i = 0; i < inputCorner.size(); ++i)
@@ -635,9 +699,10 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
     double bar = AngleBar;
     for (std::int32_t v : tri)
     {
-      if (corner[v] < SharpBelow)
+      const double angle = static_cast<std::size_t>(v) < corner.size() ? corner[v] : 360.0;
+      if (angle < SharpBelow)
       {
-        bar = std::min(bar, 0.5 * corner[v]);
+        bar = std::min(bar, 0.5 * angle);
       }
     }
     const Vec2 a = out.Points[tri[0]];
