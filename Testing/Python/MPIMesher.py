@@ -14,6 +14,8 @@ pieces of all ranks:
 - the pieces' areas add up to the domain's (the loops' areas, holes taken off);
 - Integrate Variables over the distributed mesh gives that area too, and so
   does it after Redistribute Dataset;
+- Resample With Dataset of f = 2x - 3y + 1 from it onto another distributed
+  mesh of the domain finds every point and gives f exactly (1e-9);
 - the filter itself, updated with one ghost level on every rank, gives the
   same own cells plus, as ghosts, exactly the other ranks' cells that share a
   point with them, with their points and global ids.
@@ -158,6 +160,13 @@ def run_case(reader, boundary, label, **properties):
     area_integrated = FetchData(integrated)
     redistributed.UpdatePipeline()
     area_redistributed = FetchData(redistributed)
+    # Resample With Dataset from the distributed mesh onto another distributed
+    # mesh of the domain: f = 2x - 3y + 1 must be found at every point, exactly.
+    source = Calculator(Input=mesh, ResultArrayName="f", Function="2*coordsX-3*coordsY+1")
+    other = AdvancingFrontMesher(Input=reader, SizeArray=["POINTS", "None"], TargetSize=0.023)
+    resampled = ResampleWithDataset(SourceDataArrays=source, DestinationMesh=other)
+    resampled.UpdatePipeline()
+    resampled_pieces = FetchData(resampled)
     # The filter itself with one ghost level; each rank's (own, ghost) cells to rank 0.
     algorithm = mesh.GetClientSideObject()
     algorithm.UpdatePiece(rank, ranks, 1)
@@ -172,6 +181,19 @@ def run_case(reader, boundary, label, **properties):
         if abs(a - domain_area) > 1e-9 * domain_area:
             fail_everywhere("%s gives area %.12g, the domain's %.12g" % (name, a, domain_area))
     check_ghosts([pieces[r] for r in range(ranks)], ghosted)
+    found = 0
+    for r in range(ranks):
+        p = resampled_pieces[r]
+        mask, f = p.GetPointData().GetArray("vtkValidPointMask"), p.GetPointData().GetArray("f")
+        for i in range(p.GetNumberOfPoints()):
+            x, y, _ = p.GetPoint(i)
+            if mask.GetValue(i) != 1:
+                fail_everywhere("Resample With Dataset did not find (%r, %r) on rank %d" % (x, y, r))
+            if abs(f.GetValue(i) - (2 * x - 3 * y + 1)) > 1e-9:
+                fail_everywhere("Resample With Dataset gives f = %r at (%r, %r)" % (f.GetValue(i), x, y))
+            found += 1
+    if found == 0:
+        fail_everywhere("Resample With Dataset gave no points")
     print("mesher under MPI, %s: %d ranks, %d triangles in pieces of %s, area %.9f"
           % (label, ranks, total, [len(owned(pieces[r])) for r in range(ranks)], domain_area), flush=True)
 
