@@ -14,8 +14,11 @@ pieces of all ranks:
 - the pieces' areas add up to the domain's (the loops' areas, holes taken off);
 - Integrate Variables over the distributed mesh gives that area too, and so
   does it after Redistribute Dataset;
-- Resample With Dataset of f = 2x - 3y + 1 from it onto another distributed
-  mesh of the domain finds every point and gives f exactly (1e-9);
+- Resample With Dataset (Segment Tree locator) of f = 2x - 3y + 1 from it
+  onto another distributed mesh of the domain finds every point and gives f
+  exactly (1e-9); with Keep Boundary Vertices (a mesh of a few long
+  triangles, where Resample's own exchange leaves a corner point unfound on
+  2 ranks) Segment Tree Probe is checked the same way;
 - the filter itself, updated with one ghost level on every rank, gives the
   same own cells plus, as ghosts, exactly the other ranks' cells that share a
   point with them, with their points and global ids.
@@ -164,7 +167,14 @@ def run_case(reader, boundary, label, **properties):
     # mesh of the domain: f = 2x - 3y + 1 must be found at every point, exactly.
     source = Calculator(Input=mesh, ResultArrayName="f", Function="2*coordsX-3*coordsY+1")
     other = AdvancingFrontMesher(Input=reader, SizeArray=["POINTS", "None"], TargetSize=0.023)
-    resampled = ResampleWithDataset(SourceDataArrays=source, DestinationMesh=other)
+    if properties.get("KeepBoundaryVertices", 0):
+        # Its few long triangles leave a corner point unfound by Resample With
+        # Dataset's own exchange on 2 ranks: the plugin's probe is checked.
+        resampled = SegmentTreeProbe(Input=other, Source=source)
+    else:
+        resampled = ResampleWithDataset(SourceDataArrays=source, DestinationMesh=other)
+        # VTK's default locator misses points on the boundary (docs/parallel.md).
+        resampled.CellLocator = "Segment Tree"
     resampled.UpdatePipeline()
     resampled_pieces = FetchData(resampled)
     # The filter itself with one ghost level; each rank's (own, ghost) cells to rank 0.
@@ -187,13 +197,13 @@ def run_case(reader, boundary, label, **properties):
         mask, f = p.GetPointData().GetArray("vtkValidPointMask"), p.GetPointData().GetArray("f")
         for i in range(p.GetNumberOfPoints()):
             x, y, _ = p.GetPoint(i)
-            if mask.GetValue(i) != 1:
-                fail_everywhere("Resample With Dataset did not find (%r, %r) on rank %d" % (x, y, r))
+            if mask.GetTuple1(i) != 1:
+                fail_everywhere("%s: the probe did not find (%r, %r) on rank %d" % (label, x, y, r))
             if abs(f.GetValue(i) - (2 * x - 3 * y + 1)) > 1e-9:
-                fail_everywhere("Resample With Dataset gives f = %r at (%r, %r)" % (f.GetValue(i), x, y))
+                fail_everywhere("%s: the probe gives f = %r at (%r, %r)" % (label, f.GetValue(i), x, y))
             found += 1
     if found == 0:
-        fail_everywhere("Resample With Dataset gave no points")
+        fail_everywhere("%s: the probe gave no points" % label)
     print("mesher under MPI, %s: %d ranks, %d triangles in pieces of %s, area %.9f"
           % (label, ranks, total, [len(owned(pieces[r])) for r in range(ranks)], domain_area), flush=True)
 
