@@ -10,6 +10,7 @@
 #pragma once
 
 #include "Meshing/Geometry.h"
+#include "Parallel/RankMesher.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -343,67 +344,7 @@ inline int fromRankZero(void* controllerHandle, int value)
   return value;
 }
 
-/// Splits the triangles into `pieces` groups of nearly equal size, each a
-/// compact region: recursive bisection of the centroids at the median of the
-/// longer side (ties by index, so every rank gets the same split).
-inline std::vector<int> trianglePieces(
-  const std::vector<arm::Vec2>& points, const std::vector<std::array<std::int32_t, 3>>& triangles, int pieces)
-{
-  std::vector<int> piece(triangles.size(), 0);
-  std::vector<arm::Vec2> centre(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-  {
-    const auto& tri = triangles[t];
-    centre[t] = { (points[tri[0]].x + points[tri[1]].x + points[tri[2]].x) / 3.0,
-      (points[tri[0]].y + points[tri[1]].y + points[tri[2]].y) / 3.0 };
-  }
-  std::vector<std::int32_t> order(triangles.size());
-  std::iota(order.begin(), order.end(), 0);
-  // (begin, end, first piece, piece count) ranges still to split; the depth
-  // is at most log2(pieces) + 1, so the stack stays small.
-  struct Range
-  {
-    std::size_t Begin, End;
-    int First, Count;
-  };
-  std::vector<Range> todo{ { 0, order.size(), 0, pieces } };
-  while (!todo.empty())
-  {
-    const Range r = todo.back();
-    todo.pop_back();
-    if (r.Count <= 1 || r.End - r.Begin < 2)
-    {
-      for (std::size_t i = r.Begin; i < r.End; ++i)
-      {
-        piece[order[i]] = r.First;
-      }
-      continue;
-    }
-    double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
-    for (std::size_t i = r.Begin; i < r.End; ++i)
-    {
-      const arm::Vec2 c = centre[order[i]];
-      lo[0] = std::min(lo[0], c.x);
-      hi[0] = std::max(hi[0], c.x);
-      lo[1] = std::min(lo[1], c.y);
-      hi[1] = std::max(hi[1], c.y);
-    }
-    const bool alongX = hi[0] - lo[0] >= hi[1] - lo[1];
-    const int left = r.Count / 2;
-    const std::size_t mid = r.Begin + (r.End - r.Begin) * left / r.Count;
-    std::nth_element(order.begin() + r.Begin, order.begin() + mid, order.begin() + r.End,
-      [&](std::int32_t a, std::int32_t b) {
-        const double ka = alongX ? centre[a].x : centre[a].y;
-        const double kb = alongX ? centre[b].x : centre[b].y;
-        return ka < kb || (ka == kb && a < b);
-      });
-    todo.push_back({ r.Begin, mid, r.First, left });
-    todo.push_back({ mid, r.End, r.First + left, r.Count - left });
-  }
-  return piece;
-}
-
-/// The triangles of `whole` in piece `piece` of `pieces` (trianglePieces),
+/// The triangles of `whole` in piece `piece` of `pieces` (arm::trianglePieces),
 /// with `ghostLevels` rings of the other pieces' triangles around them marked
 /// in vtkGhostType as duplicate cells (and their points owned by a lower
 /// piece as duplicate points), as `output`. Every point and cell array of
@@ -431,7 +372,7 @@ inline void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int gho
       triangles[t][k] = static_cast<std::int32_t>(ids->GetId(k));
     }
   }
-  const std::vector<int> owner = trianglePieces(points, triangles, pieces);
+  const std::vector<int> owner = arm::trianglePieces(points, triangles, pieces);
   // Level of each triangle in this output: 0 its own, k a ghost ring, -1 out.
   std::vector<int> level(nTri, -1);
   for (vtkIdType t = 0; t < nTri; ++t)

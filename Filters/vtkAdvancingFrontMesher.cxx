@@ -107,8 +107,7 @@ void appendCellEdges(vtkCellArray* cells, bool closed, vtkIdType firstCell,
 
 } // namespace
 
-bool vtkAdvancingFrontMesher::FindSizeArray(
-  vtkPolyData* input, vtkInformationVector** inputVector, vtkDataArray*& sizes)
+bool vtkAdvancingFrontMesher::FindSizeArray(vtkPolyData* input, vtkDataArray*& sizes)
 {
   sizes = nullptr;
   vtkInformation* info = this->GetInputArrayInformation(0);
@@ -118,7 +117,6 @@ bool vtkAdvancingFrontMesher::FindSizeArray(
     // Chosen by attribute type (active scalars, say): used when present. Read
     // from `input` itself, which under MPI is the boundary gathered from all
     // ranks, so every rank chooses the same array.
-    (void)inputVector;
     const int type = info->Get(vtkDataObject::FIELD_ATTRIBUTE_TYPE());
     sizes = input->GetPointData()->GetAttribute(type);
     vtkDataArray* onCells = sizes ? nullptr : input->GetCellData()->GetAttribute(type);
@@ -292,7 +290,7 @@ int vtkAdvancingFrontMesher::RequestData(
   }
 
   vtkDataArray* sizes = nullptr;
-  if (!this->FindSizeArray(input, inputVector, sizes))
+  if (!this->FindSizeArray(input, sizes))
   {
     return 1;
   }

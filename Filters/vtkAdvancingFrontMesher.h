@@ -151,7 +151,7 @@ protected:
 
   /// The size array named by input array 0 (see the class comment), or null for
   /// TargetSize everywhere. False, after an error message, for a bad choice.
-  bool FindSizeArray(vtkPolyData* input, vtkInformationVector** inputVector, vtkDataArray*& sizes);
+  bool FindSizeArray(vtkPolyData* input, vtkDataArray*& sizes);
 
   double TargetSize = 0.05;
   double Gradation = 1.25;

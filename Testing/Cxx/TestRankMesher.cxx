@@ -270,3 +270,49 @@ TEST(RankMesherInput, TrianglesNearTheSeedsByRings)
 }
 
 } // namespace
+
+namespace
+{
+TEST(RankMesherInput, TrianglePiecesAreEqualAndCompact)
+{
+  // A 30 x 10 grid of squares, two triangles each.
+  std::vector<arm::Vec2> points;
+  std::vector<std::array<std::int32_t, 3>> tris;
+  const int nx = 30, ny = 10;
+  for (int j = 0; j <= ny; ++j)
+  {
+    for (int i = 0; i <= nx; ++i)
+    {
+      points.push_back({ static_cast<double>(i), static_cast<double>(j) });
+    }
+  }
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const std::int32_t a = j * (nx + 1) + i, b = a + 1, c = a + nx + 2, d = a + nx + 1;
+      tris.push_back({ a, b, c });
+      tris.push_back({ a, c, d });
+    }
+  }
+  const std::vector<int> piece = arm::trianglePieces(points, tris, 3);
+  std::vector<int> count(3, 0);
+  std::vector<double> lo(3, 1e9), hi(3, -1e9);
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    ASSERT_GE(piece[t], 0);
+    ASSERT_LT(piece[t], 3);
+    ++count[piece[t]];
+    const double x = (points[tris[t][0]].x + points[tris[t][1]].x + points[tris[t][2]].x) / 3.0;
+    lo[piece[t]] = std::min(lo[piece[t]], x);
+    hi[piece[t]] = std::max(hi[piece[t]], x);
+  }
+  // 600 triangles: 200 each, in three bands along the long side (x).
+  EXPECT_EQ(count, (std::vector<int>{ 200, 200, 200 }));
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_LT(hi[k] - lo[k], 11.0) << "piece " << k;
+  }
+  EXPECT_EQ(arm::trianglePieces(points, tris, 3), piece);
+}
+} // namespace

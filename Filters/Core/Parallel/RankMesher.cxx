@@ -5,6 +5,8 @@
 #include "Parallel/ThreadPool.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace arm
@@ -189,6 +191,63 @@ void rankGlobalIds(const RankMesh& mesh, const std::vector<std::int64_t>& partNo
   {
     cellIds[t] = triangleOffset[mesh.TrianglePart[t]] + mesh.TriangleIndex[t];
   }
+}
+
+std::vector<int> trianglePieces(
+  const std::vector<Vec2>& points, const std::vector<std::array<std::int32_t, 3>>& triangles, int pieces)
+{
+  std::vector<int> piece(triangles.size(), 0);
+  std::vector<Vec2> centre(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const auto& tri = triangles[t];
+    centre[t] = { (points[tri[0]].x + points[tri[1]].x + points[tri[2]].x) / 3.0,
+      (points[tri[0]].y + points[tri[1]].y + points[tri[2]].y) / 3.0 };
+  }
+  std::vector<std::int32_t> order(triangles.size());
+  std::iota(order.begin(), order.end(), 0);
+  // (begin, end, first piece, piece count) ranges still to split; the depth
+  // is at most log2(pieces) + 1, so the stack stays small.
+  struct Range
+  {
+    std::size_t Begin, End;
+    int First, Count;
+  };
+  std::vector<Range> todo{ { 0, order.size(), 0, pieces } };
+  while (!todo.empty())
+  {
+    const Range r = todo.back();
+    todo.pop_back();
+    if (r.Count <= 1 || r.End - r.Begin < 2)
+    {
+      for (std::size_t i = r.Begin; i < r.End; ++i)
+      {
+        piece[order[i]] = r.First;
+      }
+      continue;
+    }
+    double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
+    for (std::size_t i = r.Begin; i < r.End; ++i)
+    {
+      const Vec2 c = centre[order[i]];
+      lo[0] = std::min(lo[0], c.x);
+      hi[0] = std::max(hi[0], c.x);
+      lo[1] = std::min(lo[1], c.y);
+      hi[1] = std::max(hi[1], c.y);
+    }
+    const bool alongX = hi[0] - lo[0] >= hi[1] - lo[1];
+    const int left = r.Count / 2;
+    const std::size_t mid = r.Begin + (r.End - r.Begin) * left / r.Count;
+    std::nth_element(order.begin() + r.Begin, order.begin() + mid, order.begin() + r.End,
+      [&](std::int32_t a, std::int32_t b) {
+        const double ka = alongX ? centre[a].x : centre[a].y;
+        const double kb = alongX ? centre[b].x : centre[b].y;
+        return ka < kb || (ka == kb && a < b);
+      });
+    todo.push_back({ r.Begin, mid, r.First, left });
+    todo.push_back({ mid, r.End, r.First + left, r.Count - left });
+  }
+  return piece;
 }
 
 std::vector<int> triangleRings(std::size_t nodes,

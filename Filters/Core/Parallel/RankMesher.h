@@ -76,6 +76,13 @@ void rankGlobalIds(const RankMesh& mesh, const std::vector<std::int64_t>& partNo
   const std::vector<std::int64_t>& partTriangles, std::vector<std::int64_t>& pointIds,
   std::vector<std::int64_t>& cellIds);
 
+/// Splits the triangles of a mesh every rank holds whole (the whole-domain
+/// way under MPI) into `pieces` groups of nearly equal size, each a compact
+/// region: recursive bisection of the centroids at the median of the longer
+/// side (ties by index, so every rank gets the same split).
+std::vector<int> trianglePieces(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles, int pieces);
+
 /// Per triangle: its ring around the nodes with seed[v] set, up to `rings`
 /// (ring 1 touches a seed, ring k a node of ring k - 1), 0 beyond.
 std::vector<int> triangleRings(std::size_t nodes,
