@@ -19,9 +19,10 @@ pieces of all ranks:
   exactly (1e-9); with Keep Boundary Vertices (a mesh of a few long
   triangles, where Resample's own exchange leaves a corner point unfound on
   2 ranks) Segment Tree Probe is checked the same way;
-- the filter itself, updated with one ghost level on every rank, gives the
-  same own cells plus, as ghosts, exactly the other ranks' cells that share a
-  point with them, with their points and global ids.
+- the filter itself, updated with one and with two ghost levels on every
+  rank, gives the same own cells plus, as ghosts, exactly the other ranks'
+  cells within one (two) rings of point-sharing around them, with their
+  points and global ids.
 This runs twice: by default, where each rank meshes its own parts of the cut
 domain, so every edge between two ranks' cells lies on a cut (a line x = c
 or y = c); and with Keep Boundary Vertices, which the cuts cannot honour, so
@@ -137,19 +138,26 @@ def cells_by_id(piece, ghosts_wanted):
     return out
 
 
-def check_ghosts(pieces, ghosted):
-    """ghosted[r]: rank r's output with one ghost level, as (own, ghost) cell maps."""
+def check_ghosts(pieces, ghosted, levels):
+    """ghosted[r]: rank r's output with `levels` ghost levels, as (own, ghost)
+    cell maps. The ghosts must be the other ranks' cells within that many
+    rings of point-sharing around the own cells."""
     whole = {}
     for p in pieces:
         whole.update(cells_by_id(p, False))
     for r, (own, ghost) in enumerate(ghosted):
         if own != cells_by_id(pieces[r], False):
-            fail_everywhere("rank %d's own cells differ with a ghost level" % r)
+            fail_everywhere("rank %d's own cells differ with %d ghost levels" % (r, levels))
+        reached, expected = set(own), {}
         points = {g for tri in own.values() for g in tri}
-        expected = {c: tri for c, tri in whole.items() if c not in own and points.intersection(tri)}
+        for _ in range(levels):
+            ring = {c: tri for c, tri in whole.items() if c not in reached and points.intersection(tri)}
+            expected.update(ring)
+            reached.update(ring)
+            points.update(g for tri in ring.values() for g in tri)
         if ghost != expected:
-            fail_everywhere("rank %d has %d ghost cells, %d expected (%d in common)"
-                            % (r, len(ghost), len(expected), len(set(ghost.items()) & set(expected.items()))))
+            fail_everywhere("rank %d has %d ghost cells at %d levels, %d expected (%d in common)"
+                            % (r, len(ghost), levels, len(expected), len(set(ghost.items()) & set(expected.items()))))
 
 
 def run_case(reader, boundary, label, **properties):
@@ -177,11 +185,12 @@ def run_case(reader, boundary, label, **properties):
         resampled.CellLocator = "Segment Tree"
     resampled.UpdatePipeline()
     resampled_pieces = FetchData(resampled)
-    # The filter itself with one ghost level; each rank's (own, ghost) cells to rank 0.
+    # The filter itself with one and two ghost levels; each rank's (own, ghost) cells to rank 0.
     algorithm = mesh.GetClientSideObject()
-    algorithm.UpdatePiece(rank, ranks, 1)
-    mine = algorithm.GetOutputDataObject(0)
-    ghosted = controller_gather_cells(mine)
+    ghosted = {}
+    for levels in (1, 2):
+        algorithm.UpdatePiece(rank, ranks, levels)
+        ghosted[levels] = controller_gather_cells(algorithm.GetOutputDataObject(0))
     if rank != 0:
         return
     on_cuts = not properties.get("KeepBoundaryVertices", 0)
@@ -190,7 +199,8 @@ def run_case(reader, boundary, label, **properties):
         a = data[0].GetCellData().GetArray("Area").GetValue(0)
         if abs(a - domain_area) > 1e-9 * domain_area:
             fail_everywhere("%s gives area %.12g, the domain's %.12g" % (name, a, domain_area))
-    check_ghosts([pieces[r] for r in range(ranks)], ghosted)
+    for levels, cells in ghosted.items():
+        check_ghosts([pieces[r] for r in range(ranks)], cells, levels)
     found = 0
     for r in range(ranks):
         p = resampled_pieces[r]
