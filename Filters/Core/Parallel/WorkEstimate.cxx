@@ -243,14 +243,33 @@ void WorkGrid::build(const Domain& d, int cells)
         double inverse = 1.0 / (h * h);
         if (h < 2.0 * this->Cell)
         {
-          inverse = 0.0;
-          for (int a = -1; a <= 1; ++a)
-          {
-            for (int b = -1; b <= 1; ++b)
+          // The mean of 1/h^2 over the piece of the cell: on 3 x 3 points,
+          // and where those differ by more than twice, on 12 x 12 (a field
+          // graded within one cell, next to a fine feature, holds most of
+          // its work in a corner of the cell).
+          auto mean = [&](int n, double& lo, double& hi) {
+            double sum = 0.0;
+            lo = HUGE_VAL;
+            hi = 0.0;
+            for (int a = 0; a < n; ++a)
             {
-              const double hh = field({ mid.x + a * (x1 - x0) / 3.0, yc + b * this->Cell / 3.0 });
-              inverse += 1.0 / (9.0 * hh * hh);
+              for (int b = 0; b < n; ++b)
+              {
+                const double hh = field({ x0 + (a + 0.5) * (x1 - x0) / n, yc + ((b + 0.5) / n - 0.5) * this->Cell });
+                const double w = 1.0 / (hh * hh);
+                sum += w;
+                lo = std::min(lo, w);
+                hi = std::max(hi, w);
+              }
             }
+            return sum / (n * n);
+          };
+          double lo = 0.0;
+          double hi = 0.0;
+          inverse = mean(3, lo, hi);
+          if (hi > 2.0 * lo)
+          {
+            inverse = mean(12, lo, hi);
           }
         }
         this->Work[static_cast<std::size_t>(j) * this->Nx + i] += (x1 - x0) * this->Cell * inverse;
