@@ -7,10 +7,8 @@
 // 0.433 h^2), estimated on a grid of 128 cells along the longer side from a
 // size field of the input: its vertices and control points, samples along its
 // edges at the sizes the boundary would be split by, its background mesh.
-// Where the field varies by more than a factor 2 of 1/h^2 within a cell, the
-// cell is sampled on 12 x 12 points rather than 3 x 3: on the NACA 0012 the
-// 3 x 3 estimate predicted 15,800 triangles for 12,200 made, and split the
-// domain into halves of 8,400 and 3,800; with it, 12,500 and 6,950 / 5,250.
+// Where 1/h^2 varies by more than a factor 2 within a cell, the cell is
+// sampled on 12 x 12 points rather than 3 x 3 (docs/design.md).
 //
 // A cut is a line x = c or y = c through the cell of the cut tree it splits,
 // along the cell's longer side first. It is placed where the work on both
