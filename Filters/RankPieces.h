@@ -111,9 +111,16 @@ inline bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, dou
   std::vector<ForeignPoint> foreign;
   std::vector<std::array<std::int32_t, 3>> ghostTriangles;
   std::vector<long long> ghostIds;
-  if (ghostLevels > 0)
+  // The exchange is collective: it runs when any rank asks for ghosts, with
+  // bands as wide as the widest asked.
+  int widest = ghostLevels;
+  if (!controller->AllReduce(&ghostLevels, &widest, 1, vtkCommunicator::MAX_OP))
   {
-    const std::vector<int> band = arm::triangleRings(nNodes, mesh.Triangles, rm.Border, ghostLevels);
+    return false;
+  }
+  if (widest > 0)
+  {
+    const std::vector<int> band = arm::triangleRings(nNodes, mesh.Triangles, rm.Border, widest);
     // Per triangle sent: cell id and three point ids (ids); per point of
     // theirs: x, y, size, marker (doubles), in the order of the ids.
     std::vector<long long> ids;
@@ -196,7 +203,7 @@ inline bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, dou
     }
     std::vector<char> seed(nNodes + foreign.size(), 0);
     std::fill(seed.begin(), seed.begin() + static_cast<std::ptrdiff_t>(nNodes), 1);
-    const std::vector<int> ring = arm::triangleRings(seed.size(), tris, seed, ghostLevels);
+    const std::vector<int> ring = arm::triangleRings(seed.size(), tris, seed, std::max(0, ghostLevels));
     for (std::size_t i = 0; i < received.size(); ++i)
     {
       if (ring[mesh.Triangles.size() + i] > 0)
