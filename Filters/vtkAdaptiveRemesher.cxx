@@ -5,6 +5,7 @@
 #include "AbortRequested.h"
 #include "Adaptation/AdaptiveRemesh.h"
 #include "PlanarTriangles.h"
+#include "Parallel/ThreadPool.h"
 #include "Location/SimplexLocator.h"
 
 #include "vtkCellData.h"
@@ -147,6 +148,14 @@ int vtkAdaptiveRemesher::RequestData(
   options.PatchFactor = this->PatchFactor;
   options.FeatureAngle = this->FeatureAngle;
   options.OptimizePasses = this->OptimizationPasses;
+  options.Threads = this->NumberOfThreads;
+  options.MinTriangles = this->NumberOfThreads == 0 ? 20000.0 : 0.0;
+  if (ranks)
+  {
+    // The same parts, hence the same mesh, on every rank.
+    options.Threads = arm_vtk::fromRankZero(
+      ranks, options.Threads == 0 ? arm::resolveThreadCount(0) : options.Threads);
+  }
   // Sizes and meshes take up to 90% of the progress; the transfer the rest.
   const auto report = arm_vtk::progressReporter(this);
   options.Progress = [&report](double f) { return report(0.9 * f); };
@@ -366,4 +375,5 @@ void vtkAdaptiveRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PatchFactor: " << this->PatchFactor << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -86,6 +86,14 @@ public:
   /// As vtkAdvancingFrontMesher's (default 2).
   vtkSetClampMacro(OptimizationPasses, int, 0, 100);
   vtkGetMacro(OptimizationPasses, int);
+  /// Threads for the whole-domain mesh (default 1; 0: all cores above 20,000
+  /// predicted triangles). With more, the domain is cut into parts as
+  /// vtkAdvancingFrontMesher's is, and each cut adds a boundary node where it
+  /// crosses the boundary, with the marker of the edge it splits; the sizes
+  /// next to it may be floored by the edges beside it (with a warning).
+  /// Patches are meshed on one thread.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
   ///@}
 
   ///@{
@@ -112,6 +120,7 @@ protected:
   double PatchFactor = 1.5;
   double FeatureAngle = 30.0;
   int OptimizationPasses = 2;
+  int NumberOfThreads = 1;
   double SizeFieldSeconds = 0.0;
   double BoundarySeconds = 0.0;
   double MeshSeconds = 0.0;

@@ -190,6 +190,20 @@
           front closes (0: the raw front).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>
+          Threads for the Whole Domain mesh (default 1); 0 uses all cores for
+          meshes predicted above 20,000 triangles. With more than one, the
+          domain is cut into parts as in Advancing Front Mesher, and each cut
+          adds a boundary node where it crosses the boundary (between the new
+          boundary's nodes, with the marker of the edge it splits); the sizes
+          next to such a node may then be floored by the edges beside it, with
+          a warning. Patches are meshed on one thread.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Adaptive Remeshing"/>
       </Hints>

@@ -7,7 +7,9 @@
 // time (std::clock), which a shared machine disturbs less, and the new mesh's
 // smallest angle and mean 2r/R; the last line, "RESULT key=value ...", is for
 // FreeFem/run_adaptive_step.sh.
-//   BenchAdaptiveStep [triangles (1e6)] [whole|patches]
+//   BenchAdaptiveStep [triangles (1e6)] [whole|patches] [threads (1)]
+// The step's Number Of Threads is 1 unless given (the FreeFEM comparison is
+// single-threaded); the uniform meshes are made on one thread.
 #include "vtkAdaptiveRemesher.h"
 #include "vtkAdvancingFrontMesher.h"
 
@@ -110,9 +112,10 @@ int main(int argc, char** argv)
 {
   const double n = argc > 1 ? std::atof(argv[1]) : 1e6;
   const bool patches = argc > 2 && std::string(argv[2]) == "patches";
-  if (!(n >= 100.0))
+  const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
+  if (!(n >= 100.0) || threads < 0)
   {
-    std::fprintf(stderr, "usage: BenchAdaptiveStep [triangles >= 100] [whole|patches]\n");
+    std::fprintf(stderr, "usage: BenchAdaptiveStep [triangles >= 100] [whole|patches] [threads]\n");
     return 2;
   }
 
@@ -143,6 +146,7 @@ int main(int argc, char** argv)
   step->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
   step->SetTargetNumberOfCells(static_cast<vtkIdType>(n));
   step->SetMode(patches ? vtkAdaptiveRemesher::PATCHES : vtkAdaptiveRemesher::WHOLE_DOMAIN);
+  step->SetNumberOfThreads(threads);
   t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   step->Update();
@@ -167,9 +171,10 @@ int main(int argc, char** argv)
 
   std::printf("old mesh: %lld triangles (%.2f s)\n",
     static_cast<long long>(old->GetNumberOfCells()), oldSeconds);
-  std::printf("adaptive step (%s, %lld cells asked): %lld triangles in %.2f s, %d mesh(es) made\n",
-    patches ? "patches" : "whole domain", static_cast<long long>(n), static_cast<long long>(made),
-    stepSeconds, step->GetMeshesMade());
+  std::printf("adaptive step (%s, %lld cells asked, %d thread(s)): %lld triangles in %.2f s, %d "
+              "mesh(es) made\n",
+    patches ? "patches" : "whole domain", static_cast<long long>(n), threads,
+    static_cast<long long>(made), stepSeconds, step->GetMeshesMade());
   std::printf("  CPU %.2f s\n", stepCpuSeconds);
   std::printf("  size field %.2f s, boundary %.2f s, mesh %.2f s, transfer %.2f s, other %.2f s\n",
     step->GetSizeFieldSeconds(), step->GetBoundarySeconds(), step->GetMeshSeconds(),

@@ -146,6 +146,49 @@ TEST(AdaptiveRemesh, CornersMarkersAndAreaSurviveTenSteps)
   }
 }
 
+TEST(AdaptiveRemesh, TwoThreadsMeshTheWholeDomainInPartsWithTheMarkers)
+{
+  const arm::MeshResult m = meshOf(lShape(), 0.05);
+  std::vector<std::int32_t> markers;
+  for (const auto& p : m.Points)
+  {
+    markers.push_back(sideOf(p));
+  }
+  arm::AdaptiveRemeshOptions o;
+  o.Size.TargetPoints = 8000;
+  const auto one = arm::adaptiveRemesh(m.Points, m.Triangles, markers, { sample(m.Points, singular) }, o);
+  o.Threads = 2;
+  const auto two = arm::adaptiveRemesh(m.Points, m.Triangles, markers, { sample(m.Points, singular) }, o);
+  ASSERT_TRUE(one.Ok) << one.Error;
+  ASSERT_TRUE(two.Ok) << two.Error;
+  EXPECT_EQ(two.Warning.find("meshed on one thread"), std::string::npos) << two.Warning;
+  EXPECT_NE(two.Triangles, one.Triangles); // meshed in parts
+  EXPECT_NEAR(double(two.Points.size()), double(one.Points.size()), 0.1 * one.Points.size());
+  EXPECT_NEAR(area(two.Points, two.Triangles), 3.0, 1e-12);
+  // Every point, the boundary nodes the cuts added among them, keeps the
+  // marker of the side it lies on, and the corners stay.
+  std::map<std::pair<double, double>, std::int32_t> at;
+  for (std::size_t i = 0; i < two.Points.size(); ++i)
+  {
+    at[{ two.Points[i].x, two.Points[i].y }] = two.Markers[i];
+    ASSERT_EQ(two.Markers[i], sideOf(two.Points[i]))
+      << "point " << i << " at (" << two.Points[i].x << ", " << two.Points[i].y << ")";
+  }
+  const Shape shape = lShape();
+  for (const auto& c : shape.Loops[0])
+  {
+    EXPECT_TRUE(at.count({ c.x, c.y })) << "corner (" << c.x << ", " << c.y << ") lost";
+  }
+  double minAngle = 180.0;
+  for (const auto& t : two.Triangles)
+  {
+    minAngle = std::min(minAngle, arm::minAngleDeg(two.Points[t[0]], two.Points[t[1]], two.Points[t[2]]));
+  }
+  std::printf("  %zu points on two threads (%zu on one), min angle %.2f\n", two.Points.size(),
+    one.Points.size(), minAngle);
+  EXPECT_GE(minAngle, 30.0); // the bar: the L has no corner sharper than 60 degrees
+}
+
 TEST(AdaptiveRemesh, PatchesKeepTheCellsWhoseSizeDoesNotChange)
 {
   Shape s;

@@ -63,4 +63,23 @@ far = max(abs(math.hypot(*c.GetPoint(i)[:2]) - 1.0)
           for i in range(c.GetNumberOfPoints()) if c.GetPointData().GetArray("BoundaryMarker").GetValue(i) >= 0)
 assert far < 1e-4, "a boundary node lies %g off the circle" % far
 
+# Two threads: the same target met, every boundary node marked, the area kept.
+assert new.NumberOfThreads == 1
+two = servermanager.Fetch(AdaptiveRemesh(Input=mesh, SolutionArray=["POINTS", "u"],
+                                         TargetNumberOfPoints=N, NumberOfThreads=2))
+assert abs(two.GetNumberOfPoints() - N) <= 0.1 * N, "%d points on two threads" % two.GetNumberOfPoints()
+markers = two.GetPointData().GetArray("BoundaryMarker")
+edges = {}
+for c in range(two.GetNumberOfCells()):
+    ids = two.GetCell(c).GetPointIds()
+    tri = [ids.GetId(k) for k in range(3)]
+    for k in range(3):
+        e = tuple(sorted((tri[k], tri[(k + 1) % 3])))
+        edges[e] = edges.get(e, 0) + 1
+on_boundary = {v for e, count in edges.items() if count == 1 for v in e}
+for i in range(two.GetNumberOfPoints()):
+    assert (markers.GetValue(i) >= 0) == (i in on_boundary), \
+        "point %r: marker %d" % (two.GetPoint(i), markers.GetValue(i))
+assert two.GetCellData().GetArray("MinAngle").GetRange()[0] >= 30.0
+
 print("adaptive remesh test passed: %d points (target %d), worst carried error %.3g" % (n, N, worst))

@@ -1,5 +1,7 @@
 #include "Adaptation/AdaptiveRemesh.h"
 
+#include "Parallel/ParallelMesher.h"
+
 #include "Adaptation/BoundaryCurves.h"
 #include "Adaptation/PatchRemesher.h"
 
@@ -27,6 +29,60 @@ AdaptiveRemeshResult fail(const std::string& message)
 
 // The whole domain: the old boundary split by the new sizes, the old mesh
 // as the background of the size field.
+// The boundary nodes a cut of the parallel mesher added (on a loop, not one
+// of the split points): the marker of the split edge each lies on, and where
+// on the old boundary (along the old edge when both ends of the split edge
+// lie on it, else located in the old cells).
+void markCutNodes(const SplitBoundary& split, const MeshResult& mesh, AdaptiveRemeshResult& r)
+{
+  std::vector<char> isSplitPoint(mesh.Points.size(), 0);
+  for (std::int32_t v : mesh.InputToMesh)
+  {
+    if (v >= 0)
+    {
+      isSplitPoint[v] = 1;
+    }
+  }
+  const auto nLoops = static_cast<std::int32_t>(split.Loops.size());
+  for (std::size_t v = 0; v < mesh.Points.size(); ++v)
+  {
+    const std::int32_t l = mesh.Markers[v];
+    if (isSplitPoint[v] || l < 0 || l >= nLoops)
+    {
+      continue;
+    }
+    const Vec2 p = mesh.Points[v];
+    const auto& loop = split.Loops[l];
+    double best = HUGE_VAL;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const Vec2 a = split.Points[loop[i]];
+      const Vec2 b = split.Points[loop[(i + 1) % loop.size()]];
+      const Vec2 d = b - a;
+      const double t = std::clamp(dot(p - a, d) / std::max(dot(d, d), 1e-300), 0.0, 1.0);
+      const double gap = dist(p, a + t * d);
+      if (gap < best)
+      {
+        best = gap;
+        at = i;
+      }
+    }
+    const std::int32_t a = loop[at];
+    const std::int32_t b = loop[(at + 1) % loop.size()];
+    const bool aCorner = split.From[a] == split.To[a] && split.T[a] == 0.0;
+    r.Markers[v] = aCorner ? split.Markers[b] : split.Markers[a];
+    const bool sameEdge = !aCorner && split.From[a] == split.From[b] && split.To[a] == split.To[b];
+    if (sameEdge)
+    {
+      const double s = dist(split.Points[a], p) / std::max(dist(split.Points[a], split.Points[b]), 1e-300);
+      r.From[v] = split.From[a];
+      r.To[v] = split.To[a];
+      r.T[v] = split.T[a] + s * (split.T[b] - split.T[a]);
+    }
+  }
+}
+
 AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
   const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<std::int32_t>& markers,
   const std::vector<double>& sizes, const AdaptiveRemeshOptions& options,
@@ -61,7 +117,11 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
   mo.OptimizePasses = options.OptimizePasses;
   mo.TargetSize = *std::max_element(sizes.begin(), sizes.end());
   mo.Front.Progress = progress;
-  const MeshResult mesh = generateMesh(in, mo);
+  ParallelOptions parallel;
+  parallel.Threads = options.Threads;
+  parallel.MinTriangles = options.MinTriangles;
+  parallel.SplitKeptEdges = true;
+  const MeshResult mesh = generateMeshInParallel(in, mo, parallel);
   if (!mesh.Ok)
   {
     return fail("meshing the new domain failed: " + mesh.Error);
@@ -89,6 +149,7 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
       r.T[v] = split.T[i];
     }
   }
+  markCutNodes(split, mesh, r);
   r.KeptFrom.assign(r.Triangles.size(), -1);
   return r;
 }

@@ -35,6 +35,12 @@ struct AdaptiveRemeshOptions
   /// level by the ratio of the count asked to the count made).
   int MaxCountAttempts = 4;
   double CountTolerance = 0.05;
+  /// Threads for the whole-domain mesh (generateMeshInParallel: 0 or less,
+  /// all cores; 1, the serial mesher) and the predicted triangle count below
+  /// which one thread meshes it. Each cut adds a boundary node where it
+  /// crosses the new boundary.
+  int Threads = 1;
+  double MinTriangles = 0.0;
   std::function<bool(double)> Progress; // false aborts
 };
 

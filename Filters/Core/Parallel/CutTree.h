@@ -27,6 +27,12 @@ constexpr double VertexClearance = 1.5;
 constexpr double SharpVertexClearance = 4.0;
 constexpr double SharpCorner = 60.0; // degrees, as the angle bar counts them
 constexpr double EndClearance = 0.4;
+// Where cuts may cross kept edges (a boundary its caller spaced at about the
+// size), the middle half of an edge is allowed, and vertices not sharp need
+// only keep 0.9 sizes from the cut: the next vertex along a crossed wall is
+// at least 1.25 sizes from the crossing.
+constexpr double KeptEndClearance = 0.25;
+constexpr double KeptVertexClearance = 0.9;
 constexpr double JunctionClearance = 1.5;
 // A cut's edge is at most this many times the smaller size at its ends (the
 // serial mesher floors its field next to kept edges over 1.5 times them).
@@ -73,10 +79,12 @@ struct DirectedEdge
 class Decomposer
 {
 public:
-  Decomposer(const BoundaryInput& in, const MesherOptions& options, Decomposition& out)
+  Decomposer(const BoundaryInput& in, const MesherOptions& options, Decomposition& out,
+    bool splitKeptEdges)
     : In(in)
     , Options(options)
     , Out(out)
+    , SplitKept(splitKeptEdges)
   {
   }
 
@@ -125,6 +133,7 @@ private:
   const BoundaryInput& In;
   const MesherOptions& Options;
   Decomposition& Out;
+  bool SplitKept; // cuts may cross kept edges (see decomposeDomain)
   Domain D;
   WorkGrid Grid;
   std::vector<TreeNode> Nodes;

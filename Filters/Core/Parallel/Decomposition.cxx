@@ -87,7 +87,7 @@ std::string Decomposer::trouble(
     }
     this->Crossed[s.U] = this->Crossed[s.V] = 1;
     const Vec2 x = onAxes(a, c, along);
-    if (s.Keep)
+    if (s.Keep && !this->SplitKept)
     {
       why << "it crosses an edge kept whole at (" << x.x << ", " << x.y << ")";
       return why.str();
@@ -99,7 +99,8 @@ std::string Decomposer::trouble(
       return why.str();
     }
     const double h = field(x);
-    if (std::min(t, 1.0 - t) * len < EndClearance * std::min(len, h) ||
+    const double clearance = s.Keep && this->SplitKept ? KeptEndClearance : EndClearance;
+    if (std::min(t, 1.0 - t) * len < clearance * std::min(len, h) ||
       (fromCut >= 0 && along - from < JunctionClearance * h) ||
       (toCut >= 0 && to - along < JunctionClearance * h))
     {
@@ -118,7 +119,7 @@ std::string Decomposer::trouble(
     const double gap = std::fabs(coord(pts[id], a) - c);
     const double h = this->D.PointSize[id];
     if ((this->D.Corner[id] < SharpCorner && gap < SharpVertexClearance * h) ||
-      (!this->Crossed[id] && gap < VertexClearance * h))
+      (!this->Crossed[id] && gap < (this->SplitKept ? KeptVertexClearance : VertexClearance) * h))
     {
       why << "it passes near the input vertex (" << pts[id].x << ", " << pts[id].y << ")";
       return why.str();
@@ -268,7 +269,7 @@ void Decomposer::run(int parts)
   this->Grid.build(this->D, GridCells);
   this->Out.Work = this->Grid.Total;
   this->Out.PredictedTriangles = this->Grid.Total / TriangleArea;
-  if (this->Options.KeepBoundaryVertices)
+  if (this->Options.KeepBoundaryVertices && !this->SplitKept)
   {
     this->Out.Error = "with kept boundary vertices every cut would split a kept edge";
     return;
@@ -332,10 +333,11 @@ void Decomposer::run(int parts)
 
 } // namespace parallel
 
-Decomposition decomposeDomain(const BoundaryInput& in, const MesherOptions& options, int parts)
+Decomposition decomposeDomain(
+  const BoundaryInput& in, const MesherOptions& options, int parts, bool splitKeptEdges)
 {
   Decomposition out;
-  parallel::Decomposer decomposer(in, options, out);
+  parallel::Decomposer decomposer(in, options, out, splitKeptEdges);
   decomposer.run(parts);
   return out;
 }

@@ -107,8 +107,12 @@ struct Decomposition
 };
 
 /// Cuts the domain of `in` (input the serial mesher accepts) into at most
-/// `parts` subdomains (parts >= 1).
-Decomposition decomposeDomain(const BoundaryInput& in, const MesherOptions& options, int parts);
+/// `parts` subdomains (parts >= 1). With `splitKeptEdges` the cuts may cross
+/// kept edges (and, with KeepBoundaryVertices, any boundary edge), each
+/// crossing a boundary node more: for a caller that spaced the boundary
+/// itself but can take a node more per cut (the adaptive step).
+Decomposition decomposeDomain(
+  const BoundaryInput& in, const MesherOptions& options, int parts, bool splitKeptEdges = false);
 
 /// The triangle count a mesh of `in` is expected to have (the work estimate
 /// over 0.433), from a coarser grid than the decomposition's.

@@ -39,6 +39,10 @@ constexpr double SharpBelow = 60.0;
 // KeptEdgeFloorRatio): a cut's edges must stay below it.
 constexpr double KeptEdgeFloorRatio = 1.5;
 const char* const KeptEdgeWarning = " times the sizes asked at their ends";
+// With every boundary vertex kept (a boundary its caller spaced at the sizes
+// asked), the mesher's field, graded, can fall below those sizes: an input
+// edge longer than the sizes at its ends already explains the warning.
+constexpr double SpacedEdgeRatio = 1.0;
 
 std::string joined(const std::string& a, const std::string& b)
 {
@@ -185,8 +189,8 @@ void boundaryOwners(const Subdomain& part, const MeshResult& mesh, const std::ve
 
 } // namespace
 
-PreparedParts prepareParts(
-  const BoundaryInput& in, const MesherOptions& options, int parts, double minTriangles)
+PreparedParts prepareParts(const BoundaryInput& in, const MesherOptions& options, int parts,
+  double minTriangles, bool splitKeptEdges)
 {
   PreparedParts p;
   auto serial = [&p](const std::string& reason, bool warn) {
@@ -222,12 +226,13 @@ PreparedParts prepareParts(
     }
   }
   clock = std::chrono::steady_clock::now();
-  p.Dec = decomposeDomain(in, options, parts);
+  p.Dec = decomposeDomain(in, options, parts, splitKeptEdges);
   p.DecomposeSeconds = seconds(clock);
   p.PredictedTriangles = p.Dec.PredictedTriangles;
   if (!p.Dec.Ok)
   {
-    return serial("the domain could not be cut: " + p.Dec.Error, !options.KeepBoundaryVertices);
+    return serial("the domain could not be cut: " + p.Dec.Error,
+      !options.KeepBoundaryVertices || splitKeptEdges);
   }
   if (p.Dec.Parts.size() <= 1)
   {
@@ -339,9 +344,11 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
         const std::int32_t a = loop[i];
         const std::int32_t b = loop[(i + 1) % loop.size()];
         inputEdges = inputEdges ||
-          (part.LoopEdgeOwner[l][i] >= 0 && part.Input.KeptLoopEdges[l][i] != 0 &&
+          (part.LoopEdgeOwner[l][i] >= 0 &&
+            (options.KeepBoundaryVertices || part.Input.KeptLoopEdges[l][i] != 0) &&
             dist(part.Input.Points[a], part.Input.Points[b]) >
-              KeptEdgeFloorRatio * std::min(part.Input.Sizes[a], part.Input.Sizes[b]));
+              (options.KeepBoundaryVertices ? SpacedEdgeRatio : KeptEdgeFloorRatio) *
+                std::min(part.Input.Sizes[a], part.Input.Sizes[b]));
       }
     }
     if (!inputEdges)

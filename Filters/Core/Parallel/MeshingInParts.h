@@ -43,8 +43,8 @@ struct PreparedParts
 
 /// Below `minTriangles` predicted triangles (when positive) the domain is
 /// not cut.
-PreparedParts prepareParts(
-  const BoundaryInput& in, const MesherOptions& options, int parts, double minTriangles);
+PreparedParts prepareParts(const BoundaryInput& in, const MesherOptions& options, int parts,
+  double minTriangles, bool splitKeptEdges = false);
 
 // Progress of the calling thread (see ParallelMesher.h): the largest fraction
 // reported so far goes to the user's callback; its "stop" sets Abort, which

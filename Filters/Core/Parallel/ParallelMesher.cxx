@@ -47,7 +47,8 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
   {
     return serial("one thread", false);
   }
-  parallel::PreparedParts prepared = parallel::prepareParts(in, options, stats.Threads, parallel.MinTriangles);
+  parallel::PreparedParts prepared =
+    parallel::prepareParts(in, options, stats.Threads, parallel.MinTriangles, parallel.SplitKeptEdges);
   stats.CheckSeconds = prepared.CheckSeconds;
   stats.DecomposeSeconds = prepared.DecomposeSeconds;
   stats.PredictedTriangles = prepared.PredictedTriangles;

@@ -42,6 +42,9 @@ struct ParallelOptions
   double MinTriangles = 0.0;
   /// Rings of triangles on each side of the seams that the optimizer reworks.
   int SeamRings = 3;
+  /// Cuts may cross kept edges, each crossing a boundary node more (see
+  /// decomposeDomain); otherwise KeepBoundaryVertices meshes on one thread.
+  bool SplitKeptEdges = false;
 };
 
 struct ParallelStats
