@@ -90,8 +90,8 @@ public:
   /// predicted triangles). With more, the domain is cut into parts as
   /// vtkAdvancingFrontMesher's is, and each cut adds a boundary node where it
   /// crosses the boundary, with the marker of the edge it splits; the sizes
-  /// next to it may be floored by the edges beside it (with a warning).
-  /// Patches are meshed on one thread.
+  /// next to it may be floored by the edges beside it (with a warning). In
+  /// Patches mode, separate patches are meshed at the same time.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}

@@ -1,6 +1,7 @@
 #include "vtkPatchRemesher.h"
 
 #include "MeshPieces.h"
+#include "Parallel/ThreadPool.h"
 
 #include "AbortRequested.h"
 #include "Adaptation/PatchRemesher.h"
@@ -151,6 +152,13 @@ int vtkPatchRemesher::RequestData(
   options.Gradation = this->Gradation;
   options.OptimizePasses = this->OptimizationPasses;
   options.Front.Progress = arm_vtk::progressReporter(this);
+  in.Threads = this->NumberOfThreads;
+  if (ranks)
+  {
+    // One thread or several mesh the patches together or apart: the same
+    // choice on every rank, rank 0's.
+    in.Threads = arm_vtk::fromRankZero(ranks, in.Threads == 0 ? arm::resolveThreadCount(0) : in.Threads);
+  }
   const arm::PatchResult r = arm::remeshPatch(in, options);
   if (!r.Ok)
   {
@@ -218,4 +226,5 @@ void vtkPatchRemesher::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Gradation: " << this->Gradation << "\n";
   os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

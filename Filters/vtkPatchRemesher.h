@@ -65,6 +65,14 @@ public:
   vtkGetMacro(OptimizationPasses, int);
   ///@}
 
+  ///@{
+  /// Threads for a selection of several separate patches (default 1; 0: all
+  /// cores): each is meshed on its own, at the same time. One patch is
+  /// meshed on one thread (no cut may split the kept cells' edges).
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkPatchRemesher();
   ~vtkPatchRemesher() override;
@@ -77,6 +85,7 @@ protected:
   bool RemeshAll = false;
   double Gradation = 1.25;
   int OptimizationPasses = 2;
+  int NumberOfThreads = 1;
 
 private:
   vtkPatchRemesher(const vtkPatchRemesher&) = delete;

@@ -201,7 +201,8 @@
           adds a boundary node where it crosses the boundary (between the new
           boundary's nodes, with the marker of the edge it splits); the sizes
           next to such a node may then be floored by the edges beside it, with
-          a warning. Patches are meshed on one thread.
+          a warning. In Patches mode, separate patches are meshed at the same
+          time; one patch is meshed on one thread.
         </Documentation>
       </IntVectorProperty>
       <Hints>

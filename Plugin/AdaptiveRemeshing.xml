@@ -251,6 +251,17 @@
           Mesher. 0 keeps the advancing front's mesh as it is.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>
+          Threads for a selection of several separate patches (default 1; 0:
+          all cores): each patch is meshed on its own, at the same time. One
+          patch is meshed on one thread: its boundary is the kept cells'
+          edges, which no cut may split.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Adaptive Remeshing"/>
       </Hints>

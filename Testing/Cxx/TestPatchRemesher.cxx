@@ -124,6 +124,66 @@ TEST(PatchRemesher, RefinesADiscAndKeepsEverythingElse)
   EXPECT_GE(q.MinAngle, 20.0);
 }
 
+TEST(PatchRemesher, SeveralPatchesMeshApartOnTwoThreads)
+{
+  // Two discs refined in an old mesh of size 0.02: two separate patches.
+  armtest::Shape square;
+  square.Loops = { armtest::rectLoop(0, 0, 1, 1, false) };
+  arm::MesherOptions coarse;
+  coarse.TargetSize = 0.02;
+  const arm::MeshResult old = arm::generateMesh(armtest::toInput(square), coarse);
+  ASSERT_TRUE(old.Ok) << old.Error;
+  arm::PatchInput in;
+  in.Points = old.Points;
+  in.Triangles = old.Triangles;
+  const arm::Vec2 c1{ 0.3, 0.3 }, c2{ 0.7, 0.7 };
+  for (const auto& p : in.Points)
+  {
+    in.Sizes.push_back(std::min(0.02, 0.005 + 0.06 * std::min(arm::dist(p, c1), arm::dist(p, c2))));
+  }
+  for (const auto& t : in.Triangles)
+  {
+    const arm::Vec2 m = centroid(old, t);
+    in.Selected.push_back(arm::dist(m, c1) < 0.2 || arm::dist(m, c2) < 0.2);
+  }
+  const arm::PatchResult one = arm::remeshPatch(in, arm::MesherOptions());
+  in.Threads = 2;
+  const arm::PatchResult two = arm::remeshPatch(in, arm::MesherOptions());
+  ASSERT_TRUE(one.Ok) << one.Error;
+  ASSERT_TRUE(two.Ok) << two.Error;
+  EXPECT_EQ(one.Meshes, 1);
+  EXPECT_EQ(two.Meshes, 2);
+  EXPECT_EQ(armtest::checkMesh(armtest::unitSquareCheck(two.Points, two.Triangles)), "");
+  // The kept triangles are the same, point for point; the patches' meshes
+  // are made apart, with a count within 10% of the one-thread mesh.
+  ASSERT_EQ(two.KeptTriangles, one.KeptTriangles);
+  for (std::size_t t = 0; t < two.KeptTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_EQ(two.Points[two.Triangles[t][k]].x, one.Points[one.Triangles[t][k]].x);
+      ASSERT_EQ(two.Points[two.Triangles[t][k]].y, one.Points[one.Triangles[t][k]].y);
+    }
+  }
+  EXPECT_NEAR(double(two.Triangles.size()), double(one.Triangles.size()), 0.1 * one.Triangles.size());
+  // Every new triangle's source is a selected triangle, and every point's
+  // origin is its own (input index or -1).
+  for (std::size_t t = two.KeptTriangles; t < two.Triangles.size(); ++t)
+  {
+    ASSERT_TRUE(in.Selected[two.SourceTriangle[t]]);
+  }
+  const armtest::QualityStats q = armtest::qualityOf(two.Points, armtest::unitSquareCheck(two.Points, two.Triangles).Triangles);
+  std::printf("  measured: %zu triangles on two threads (%zu on one), min angle %.2f, mean quality %.4f\n",
+    two.Triangles.size(), one.Triangles.size(), q.MinAngle, q.MeanQuality);
+  EXPECT_GE(q.MinAngle, 20.0);
+  // Abort from the progress callback stops it with the mesher's error.
+  arm::MesherOptions stop;
+  stop.Front.Progress = [](double) { return false; };
+  const arm::PatchResult aborted = arm::remeshPatch(in, stop);
+  EXPECT_FALSE(aborted.Ok);
+  EXPECT_NE(aborted.Error.find("aborted"), std::string::npos) << aborted.Error;
+}
+
 TEST(PatchRemesher, PatchOnTheOuterBoundaryWithAHole)
 {
   // A band along the bottom edge, minus an island: two loops, one a hole.

@@ -416,6 +416,7 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   // held the patches coarse. So a patch cannot coarsen the boundary.
   in.FeatureAngle = -1.0;
   in.Markers = markers;
+  in.Threads = options.Threads; // separate patches at the same time
   MesherOptions mo;
   mo.Gradation = options.Size.Gradation;
   mo.OptimizePasses = options.OptimizePasses;

@@ -38,7 +38,8 @@ struct AdaptiveRemeshOptions
   /// Threads for the whole-domain mesh (generateMeshInParallel: 0 or less,
   /// all cores; 1, the serial mesher) and the predicted triangle count below
   /// which one thread meshes it. Each cut adds a boundary node where it
-  /// crosses the new boundary.
+  /// crosses the new boundary. In Patches mode, separate patches are meshed
+  /// at the same time (PatchInput::Threads).
   int Threads = 1;
   double MinTriangles = 0.0;
   std::function<bool(double)> Progress; // false aborts

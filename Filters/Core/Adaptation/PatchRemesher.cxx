@@ -1,5 +1,7 @@
 #include "Adaptation/PatchRemesher.h"
 
+#include "Adaptation/PatchesApart.h"
+
 #include "Location/SimplexLocator.h"
 #include "Meshing/BackgroundSizes.h"
 
@@ -440,8 +442,10 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
   }
   std::vector<char> inner(in.Points.size(), 0);
   std::vector<double> innerSize(in.Points.size(), 1.0); // read only at the patch's points
-  for (const auto& tri : patch)
+  std::vector<std::int32_t> controlTriangle; // the patch triangle of each control point
+  for (std::size_t t = 0; t < patch.size(); ++t)
   {
+    const auto& tri = patch[t];
     for (auto v : tri)
     {
       if (local[v] >= 0 || inner[v])
@@ -471,6 +475,7 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
       // As cones too: they keep sizes asked without gradation graded.
       boundary.ControlPoints.push_back(p);
       boundary.ControlSizes.push_back(h);
+      controlTriangle.push_back(static_cast<std::int32_t>(t));
     }
   }
   // The patch with these sizes is also the mesher's background, so the mesh
@@ -485,7 +490,21 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
   boundary.BackgroundPointSizes = std::move(innerSize);
 
   options.KeepBoundaryVertices = false; // only the interface edges stay whole
-  MeshResult mesh = generateMesh(boundary, options);
+  // Several patches on several threads: each on its own (PatchesApart.h).
+  MeshResult mesh;
+  std::vector<std::int32_t> boundaryVertex(boundary.Points.size(), -1);
+  for (std::size_t b = 0; b < origin.size(); ++b)
+  {
+    boundaryVertex[b] = origin[b].From == origin[b].To ? origin[b].From : -1;
+  }
+  result.Meshes = in.Threads == 1
+    ? 0
+    : meshPatchesApart(boundary, patch, boundaryVertex, controlTriangle, options, in.Threads, mesh);
+  if (result.Meshes == 0)
+  {
+    result.Meshes = 1;
+    mesh = generateMesh(boundary, options);
+  }
   if (!mesh.Ok)
   {
     return fail("meshing the patch failed: " + mesh.Error);

@@ -36,6 +36,10 @@ struct PatchInput
   /// edges between them.
   double FeatureAngle = -1.0;
   std::vector<std::int32_t> Markers;
+  /// Threads for a selection of several patches (separate regions): each is
+  /// meshed on its own, at the same time; 1 (default) meshes them together
+  /// on one thread, 0 or less uses all cores. A single patch is never cut.
+  int Threads = 1;
 };
 
 struct PatchResult
@@ -50,6 +54,8 @@ struct PatchResult
   /// patch's, counter-clockwise.
   std::vector<std::array<std::int32_t, 3>> Triangles;
   std::size_t KeptTriangles = 0;
+  /// The meshes made: 1, or the number of patches meshed apart (Threads).
+  int Meshes = 1;
   /// For each output triangle, the input triangle it comes from: a kept one
   /// itself, a new one the selected triangle that holds its centroid (for
   /// carrying cell data such as material ids).
