@@ -66,9 +66,10 @@ public:
   ///@}
 
   ///@{
-  /// Threads for a selection of several separate patches (default 1; 0: all
-  /// cores): each is meshed on its own, at the same time. One patch is
-  /// meshed on one thread (no cut may split the kept cells' edges).
+  /// Threads for a selection of several separate patches (default 0: all
+  /// cores): each is meshed on its own, at the same time; 1 meshes them
+  /// together on one thread. One patch is meshed on one thread (no cut may
+  /// split the kept cells' edges).
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
@@ -85,7 +86,7 @@ protected:
   bool RemeshAll = false;
   double Gradation = 1.25;
   int OptimizationPasses = 2;
-  int NumberOfThreads = 1;
+  int NumberOfThreads = 0;
 
 private:
   vtkPatchRemesher(const vtkPatchRemesher&) = delete;

@@ -253,13 +253,14 @@
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" label="Number Of Threads"
                          command="SetNumberOfThreads"
-                         number_of_elements="1" default_values="1">
+                         number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="1024"/>
         <Documentation>
-          Threads for a selection of several separate patches (default 1; 0:
-          all cores): each patch is meshed on its own, at the same time. One
-          patch is meshed on one thread: its boundary is the kept cells'
-          edges, which no cut may split.
+          Threads for a selection of several separate patches (0, the
+          default: all cores): each patch is meshed on its own, at the same
+          time; 1 meshes them together on one thread. One patch is meshed on
+          one thread: its boundary is the kept cells' edges, which no cut may
+          split.
         </Documentation>
       </IntVectorProperty>
       <Hints>
