@@ -53,6 +53,40 @@ bool domainLeftOf(const std::vector<double>& area, const std::vector<int>& depth
   return (area[l] > 0.0) == (depth[l] % 2 == 0);
 }
 
+std::vector<char> domainLeftOfLoops(const BoundaryInput& in)
+{
+  const std::vector<Vec2>& pts = in.Points;
+  std::vector<std::array<double, 4>> box(in.Loops.size(), { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL });
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    for (std::int32_t id : in.Loops[l])
+    {
+      auto& b = box[l];
+      b = { std::min(b[0], pts[id].x), std::max(b[1], pts[id].x), std::min(b[2], pts[id].y),
+        std::max(b[3], pts[id].y) };
+    }
+  }
+  std::vector<double> area(in.Loops.size());
+  std::vector<int> depth(in.Loops.size(), 0);
+  std::vector<char> left(in.Loops.size(), 1);
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
+  {
+    const Vec2 probe = pts[in.Loops[l][0]];
+    for (std::size_t m = 0; m < in.Loops.size(); ++m)
+    {
+      const auto& b = box[m];
+      const bool inBox = probe.x >= b[0] && probe.x <= b[1] && probe.y >= b[2] && probe.y <= b[3];
+      if (m != l && inBox && insideLoop(pts, in.Loops[m], probe))
+      {
+        ++depth[l];
+      }
+    }
+    area[l] = signedArea(pts, in.Loops[l]);
+    left[l] = domainLeftOf(area, depth, static_cast<std::int32_t>(l)) ? 1 : 0;
+  }
+  return left;
+}
+
 std::string nestLoops(const BoundaryInput& in, const CheckedBoundary& boundary, LoopNesting& nesting)
 {
   const std::vector<Vec2>& pts = in.Points;

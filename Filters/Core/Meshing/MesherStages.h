@@ -141,6 +141,9 @@ std::string nestLoops(
 /// outer loop (even nesting depth) drawn counter-clockwise, or a hole drawn
 /// clockwise.
 bool domainLeftOf(const std::vector<double>& area, const std::vector<int>& depth, std::int32_t l);
+/// Per loop of input the mesher accepts: whether the domain lies left of its
+/// edges, from its orientation and nesting (the test nestLoops makes).
+std::vector<char> domainLeftOfLoops(const BoundaryInput& in);
 
 /// The boundary field's sources from the input. Returns an error, or an empty string.
 std::string boundarySources(const BoundaryInput& in, const MesherOptions& options,

@@ -1,6 +1,7 @@
 #include "Parallel/Decomposition.h"
 
 #include "Parallel/CutTree.h"
+#include "Meshing/MesherStages.h"
 
 #include <algorithm>
 #include <cmath>
@@ -356,7 +357,7 @@ double predictTriangleCount(const BoundaryInput& in, const MesherOptions& option
 
 std::vector<double> inputCornerAngles(const BoundaryInput& in)
 {
-  return parallel::cornersOf(in, parallel::domainLeftOfLoops(in));
+  return mesher::inputCornerDegrees(in, mesher::domainLeftOfLoops(in));
 }
 
 } // namespace arm

@@ -10,79 +10,6 @@ namespace arm
 {
 namespace parallel
 {
-namespace
-{
-
-double signedArea(const std::vector<Vec2>& pts, const std::vector<std::int32_t>& loop)
-{
-  double sum = 0.0;
-  for (std::size_t i = 0; i < loop.size(); ++i)
-  {
-    sum += cross(pts[loop[i]], pts[loop[(i + 1) % loop.size()]]);
-  }
-  return 0.5 * sum;
-}
-
-// Exact crossing-number test; p must not lie on the loop.
-bool insideLoop(const std::vector<Vec2>& pts, const std::vector<std::int32_t>& loop, Vec2 p)
-{
-  bool inside = false;
-  for (std::size_t i = 0; i < loop.size(); ++i)
-  {
-    const Vec2 u = pts[loop[i]];
-    const Vec2 v = pts[loop[(i + 1) % loop.size()]];
-    if ((u.y > p.y) != (v.y > p.y))
-    {
-      const int o = orient(u, v, p);
-      if ((v.y > u.y && o > 0) || (v.y < u.y && o < 0))
-      {
-        inside = !inside;
-      }
-    }
-  }
-  return inside;
-}
-
-} // namespace
-
-std::vector<double> cornersOf(const BoundaryInput& in, const std::vector<char>& domainLeft)
-{
-  return mesher::inputCornerDegrees(in, domainLeft);
-}
-
-// Which loops have the domain on their left, from their nesting.
-std::vector<char> domainLeftOfLoops(const BoundaryInput& in)
-{
-  const std::vector<Vec2>& pts = in.Points;
-  std::vector<std::array<double, 4>> box(in.Loops.size(), { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL });
-  for (std::size_t l = 0; l < in.Loops.size(); ++l)
-  {
-    for (std::int32_t id : in.Loops[l])
-    {
-      auto& b = box[l];
-      b = { std::min(b[0], pts[id].x), std::max(b[1], pts[id].x), std::min(b[2], pts[id].y),
-        std::max(b[3], pts[id].y) };
-    }
-  }
-  std::vector<char> left(in.Loops.size(), 1);
-  for (std::size_t l = 0; l < in.Loops.size(); ++l)
-  {
-    int depth = 0;
-    const Vec2 probe = pts[in.Loops[l][0]];
-    for (std::size_t m = 0; m < in.Loops.size(); ++m)
-    {
-      const auto& b = box[m];
-      const bool inBox = probe.x >= b[0] && probe.x <= b[1] && probe.y >= b[2] && probe.y <= b[3];
-      if (m != l && inBox && insideLoop(pts, in.Loops[m], probe))
-      {
-        ++depth;
-      }
-    }
-    left[l] = (signedArea(pts, in.Loops[l]) > 0.0) == (depth % 2 == 0);
-  }
-  return left;
-}
-
 std::string buildDomain(const BoundaryInput& in, const MesherOptions& options, Domain& d)
 {
   d.In = &in;
@@ -141,8 +68,8 @@ std::string buildDomain(const BoundaryInput& in, const MesherOptions& options, D
   {
     return "the input has no loop";
   }
-  d.DomainLeft = domainLeftOfLoops(in);
-  d.Corner = cornersOf(in, d.DomainLeft);
+  d.DomainLeft = mesher::domainLeftOfLoops(in);
+  d.Corner = mesher::inputCornerDegrees(in, d.DomainLeft);
 
   // The field: the input's vertices and control points, then samples along
   // the edges at the sizes the boundary is split by (interpolated between

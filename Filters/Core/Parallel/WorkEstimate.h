@@ -63,12 +63,6 @@ struct Domain
 /// Fills `d` from input the serial mesher accepts; an error message otherwise.
 std::string buildDomain(const BoundaryInput& in, const MesherOptions& options, Domain& d);
 
-/// Which loops have the domain on their left, from their nesting.
-std::vector<char> domainLeftOfLoops(const BoundaryInput& in);
-
-/// Per input point: its corner angle in degrees (see inputCornerAngles).
-std::vector<double> cornersOf(const BoundaryInput& in, const std::vector<char>& domainLeft);
-
 // The work, integral of 1/h^2, per cell of a grid over the domain's bounds:
 // the domain's share of each row of cells from the loops' crossings with the
 // row's middle line, the field at the covered parts' mid-points (at nine
