@@ -1,6 +1,7 @@
 #include "Parallel/MeshingInParts.h"
 
 #include "Meshing/LargeArray.h"
+#include "Meshing/MesherStages.h"
 #include "Meshing/MeshOptimizer.h"
 
 #include <algorithm>
@@ -689,19 +690,10 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
       }
     }
   }
-  std::size_t below = 0;
-  double worstShortfall = 0.0;
-  double worstAngle = 0.0;
-  double worstBar = AngleBar;
-  Vec2 worstAt{ 0.0, 0.0 };
-  // Outside the band the triangles are the parts' own: when no part warned
-  // of the bar, only the band's need a look.
-  for (std::size_t t = 0; t < out.Triangles.size(); ++t)
+  // The band's triangles must meet the angle bar; outside it they are the
+  // parts' own, so the parts' misses are warned of as the serial mesher does.
+  for (std::int32_t t : band)
   {
-    if (!partsMissTheBar && !inBand[t])
-    {
-      continue;
-    }
     const auto& tri = out.Triangles[t];
     double bar = AngleBar;
     for (std::int32_t v : tri)
@@ -712,37 +704,15 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
         bar = std::min(bar, 0.5 * angle);
       }
     }
-    const Vec2 a = out.Points[tri[0]];
-    const Vec2 b = out.Points[tri[1]];
-    const Vec2 c = out.Points[tri[2]];
-    const double angle = minAngleDeg(a, b, c);
-    if (angle < bar - 1e-9)
+    if (minAngleDeg(out.Points[tri[0]], out.Points[tri[1]], out.Points[tri[2]]) < bar - 1e-9)
     {
-      if (inBand[t])
-      {
-        return fallback("a triangle along a seam misses the angle bar");
-      }
-      ++below;
-      if (bar - angle > worstShortfall)
-      {
-        worstShortfall = bar - angle;
-        worstAngle = angle;
-        worstBar = bar;
-        worstAt = (1.0 / 3.0) * (a + b + c);
-      }
+      return fallback("a triangle along a seam misses the angle bar");
     }
   }
-  if (below > 0)
+  if (partsMissTheBar)
   {
-    std::ostringstream msg;
-    msg.precision(3);
-    msg << below << " triangle" << (below == 1 ? " has" : "s have")
-        << " a smallest angle below the bar of " << AngleBar
-        << " degrees (half the corner's angle at input corners sharper than " << SharpBelow
-        << "): the worst, " << worstAngle << " degrees where " << worstBar << " is asked, lies near (";
-    msg.precision(17);
-    msg << worstAt.x << ", " << worstAt.y << ")";
-    out.Warning = joined(out.Warning, msg.str());
+    corner.resize(out.Points.size(), 360.0);
+    out.Warning = joined(out.Warning, mesher::angleBarWarning(corner, out));
   }
   out.Ok = true;
   return result;
