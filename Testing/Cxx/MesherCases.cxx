@@ -27,6 +27,35 @@ std::vector<arm::Vec2> rectLoop(double x0, double y0, double x1, double y1, bool
   return pts;
 }
 
+std::vector<RandomHole> randomHoles(std::mt19937& rng, double hBase)
+{
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<RandomHole> out;
+  std::vector<std::pair<arm::Vec2, double>> placed;
+  const int holes = static_cast<int>(rng() % 4);
+  for (int h = 0; h < holes; ++h)
+  {
+    const double r = 0.04 + 0.08 * u(rng);
+    const double rho = (0.45 - r) * u(rng);
+    const double phi = 2.0 * M_PI * u(rng);
+    const arm::Vec2 c{ rho * std::cos(phi), rho * std::sin(phi) };
+    bool apart = true;
+    for (const auto& p : placed)
+    {
+      apart = apart && arm::dist(p.first, c) > p.second + r + 0.03;
+    }
+    if (!apart)
+    {
+      continue;
+    }
+    placed.emplace_back(c, r);
+    const int m = 6 + static_cast<int>(rng() % 20);
+    const double size = hBase * (0.2 + 0.8 * u(rng));
+    out.push_back({ circleLoop(c.x, c.y, r, m, true), size });
+  }
+  return out;
+}
+
 arm::BoundaryInput toInput(const Shape& shape)
 {
   arm::BoundaryInput in;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,16 @@ std::vector<arm::Vec2> circleLoop(double cx, double cy, double r, int n, bool cl
 std::vector<arm::Vec2> rectLoop(double x0, double y0, double x1, double y1, bool clockwise);
 
 arm::BoundaryInput toInput(const Shape& shape);
+
+/// Up to three circular holes (clockwise loops of 6-25 points) inside the
+/// disc of radius 0.45, kept 0.03 apart, each with one size in
+/// [0.2, 1] hBase; the tries drawn from `rng` in a fixed order.
+struct RandomHole
+{
+  std::vector<arm::Vec2> Loop;
+  double Size = 0.0;
+};
+std::vector<RandomHole> randomHoles(std::mt19937& rng, double hBase);
 
 /// The checker's input for a mesh of the unit square (corners as the input).
 CheckInput unitSquareCheck(

@@ -60,27 +60,10 @@ armtest::Shape randomShape(std::mt19937& rng)
   }
   if (convexEnough)
   {
-    const int holes = static_cast<int>(rng() % 4);
-    std::vector<std::pair<arm::Vec2, double>> placed;
-    for (int h = 0; h < holes; ++h)
+    for (const armtest::RandomHole& hole : armtest::randomHoles(rng, hBase))
     {
-      const double r = 0.04 + 0.08 * u(rng);
-      const double rho = (0.45 - r) * u(rng);
-      const double phi = 2.0 * M_PI * u(rng);
-      const arm::Vec2 c{ rho * std::cos(phi), rho * std::sin(phi) };
-      bool apart = true;
-      for (const auto& p : placed)
-      {
-        apart = apart && arm::dist(p.first, c) > p.second + r + 0.03;
-      }
-      if (!apart)
-      {
-        continue;
-      }
-      placed.emplace_back(c, r);
-      const int m = 6 + static_cast<int>(rng() % 20);
-      s.Loops.push_back(armtest::circleLoop(c.x, c.y, r, m, true));
-      s.Sizes.push_back(std::vector<double>(m, hBase * (0.2 + 0.8 * u(rng))));
+      s.Loops.push_back(hole.Loop);
+      s.Sizes.push_back(std::vector<double>(hole.Loop.size(), hole.Size));
     }
   }
   return s;

@@ -199,32 +199,14 @@ arm::BoundaryInput randomDomain(std::mt19937& rng)
     in.Sizes.push_back(hBase * (0.3 + 0.7 * u(rng)));
   }
   in.Loops.push_back(outer);
-  std::vector<std::pair<arm::Vec2, double>> placed;
-  const int holes = static_cast<int>(rng() % 4);
-  for (int h = 0; h < holes; ++h)
+  for (const armtest::RandomHole& hole : armtest::randomHoles(rng, hBase))
   {
-    const double r = 0.04 + 0.08 * u(rng);
-    const double rho = (0.45 - r) * u(rng);
-    const double phi = 2.0 * M_PI * u(rng);
-    const arm::Vec2 c{ rho * std::cos(phi), rho * std::sin(phi) };
-    bool apart = true;
-    for (const auto& p : placed)
-    {
-      apart = apart && arm::dist(p.first, c) > p.second + r + 0.03;
-    }
-    if (!apart)
-    {
-      continue;
-    }
-    placed.emplace_back(c, r);
-    const int m = 6 + static_cast<int>(rng() % 20);
-    const double size = hBase * (0.2 + 0.8 * u(rng));
     std::vector<std::int32_t> loop;
-    for (const arm::Vec2& p : armtest::circleLoop(c.x, c.y, r, m, true))
+    for (const arm::Vec2& p : hole.Loop)
     {
       loop.push_back(static_cast<std::int32_t>(in.Points.size()));
       in.Points.push_back(p);
-      in.Sizes.push_back(size);
+      in.Sizes.push_back(hole.Size);
     }
     in.Loops.push_back(loop);
   }
