@@ -147,6 +147,16 @@ def source_script(folder, mode, n, seed):
             prefix + "MPIMeshes.announce_pieces(self)\n")
 
 
+def programmable(mode, n, seed):
+    """A ProgrammableSource proxy (paraview.simple) whose output is fill()'s
+    mesh: the scripts run fill() from this file on whichever process runs them."""
+    import os
+    from paraview.simple import ProgrammableSource
+    script, information = source_script(os.path.dirname(os.path.abspath(__file__)), mode, n, seed)
+    return ProgrammableSource(OutputDataSetType="vtkUnstructuredGrid", Script=script,
+                              ScriptRequestInformation=information)
+
+
 # Checks, on pieces fetched to one process.
 
 def appended(datasets):

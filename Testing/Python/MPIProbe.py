@@ -47,12 +47,6 @@ def fail_everywhere(message):
     os._exit(1)
 
 
-def programmable(mode, n, seed):
-    script, information = MPIMeshes.source_script(folder, mode, n, seed)
-    return ProgrammableSource(OutputDataSetType="vtkUnstructuredGrid", Script=script,
-                              ScriptRequestInformation=information)
-
-
 def pieces(proxy):
     """Each rank's piece of proxy's output, on rank 0 (rank order); None elsewhere."""
     proxy.UpdatePipeline()
@@ -68,9 +62,9 @@ def run():
     # source proxies, sum, all).
     assert ranks >= 2, "run with mpirun -np K, K >= 2 (got %d rank)" % ranks
     LoadPlugin(sys.argv[1], remote=False, ns=globals())
-    whole_source = programmable("first", 27, 1)
+    whole_source = MPIMeshes.programmable("first", 27, 1)
     source = RedistributeDataSet(Input=whole_source)
-    target = programmable("sectors", 41, 2)
+    target = MPIMeshes.programmable("sectors", 41, 2)
     probe = SegmentTreeProbe(Input=target, Source=source)
     resample = ResampleWithDataset(SourceDataArrays=source, DestinationMesh=target)
     resample.CellLocator = "Segment Tree"
@@ -81,7 +75,7 @@ def run():
                                  "import MPIMeshes\nMPIMeshes.add_partial_array(self)\n" % folder)
     probe_partial = SegmentTreeProbe(Input=target, Source=partial)
     # A NaN on the last rank's input: an error, and no output on any rank.
-    bad = SegmentTreeProbe(Input=programmable("sectors-nan-last", 41, 2), Source=source)
+    bad = SegmentTreeProbe(Input=MPIMeshes.programmable("sectors-nan-last", 41, 2), Source=source)
 
     # Collective: every rank takes part in each update and fetch.
     source_pieces, target_pieces = pieces(source), pieces(target)

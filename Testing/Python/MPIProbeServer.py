@@ -29,7 +29,6 @@ import MPIMeshes  # noqa: E402
 plugin, mpirun, pvserver = sys.argv[1:4]
 ranks = int(sys.argv[4]) if len(sys.argv) > 4 else 2
 mpirun_options = sys.argv[5:]
-folder = os.path.dirname(os.path.abspath(__file__))
 STARTUP_SECONDS = 120
 
 
@@ -118,12 +117,6 @@ def stop_server(process):
         print("mpirun (pid %d) did not end after SIGKILL" % process.pid, flush=True)
 
 
-def programmable(mode, n, seed):
-    script, information = MPIMeshes.source_script(folder, mode, n, seed)
-    return ProgrammableSource(OutputDataSetType="vtkUnstructuredGrid", Script=script,
-                              ScriptRequestInformation=information)
-
-
 def pieces(proxy):
     proxy.UpdatePipeline()
     data = FetchData(proxy)
@@ -136,9 +129,9 @@ def run(port):
     assert connection is not None, "could not connect to localhost:%d" % port
     try:
         LoadPlugin(plugin, remote=True, ns=globals())
-        whole_source = programmable("first", 27, 1)
+        whole_source = MPIMeshes.programmable("first", 27, 1)
         source = RedistributeDataSet(Input=whole_source)
-        target = programmable("sectors", 41, 2)
+        target = MPIMeshes.programmable("sectors", 41, 2)
         probe = SegmentTreeProbe(Input=target, Source=source)
         mesh = pieces(whole_source)[0]
         source_pieces, target_pieces = pieces(source), pieces(target)

@@ -34,15 +34,10 @@ def main():
     n_source, n_input, repeats = (int(a) for a in (sys.argv[2:5] if len(sys.argv) > 4
                                                    else ("200", "300", "5")))
     LoadPlugin(sys.argv[1], remote=False, ns=globals())
-    folder = os.path.dirname(os.path.abspath(__file__))
 
-    def programmable(mode, n, seed):
-        script, information = MPIMeshes.source_script(folder, mode, n, seed)
-        return ProgrammableSource(OutputDataSetType="vtkUnstructuredGrid", Script=script,
-                                  ScriptRequestInformation=information)
-    whole = programmable("first", n_source, 1)
+    whole = MPIMeshes.programmable("first", n_source, 1)
     source = RedistributeDataSet(Input=whole) if ranks > 1 else whole
-    target = programmable("sectors", n_input, 2)
+    target = MPIMeshes.programmable("sectors", n_input, 2)
     source.UpdatePipeline()
     target.UpdatePipeline()
     local_source = source.GetClientSideObject().GetOutputDataObject(0)
