@@ -373,46 +373,27 @@ inline void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int gho
     }
   }
   const std::vector<int> owner = arm::trianglePieces(points, triangles, pieces);
-  // Level of each triangle in this output: 0 its own, k a ghost ring, -1 out.
+  // Level of each triangle in this output: 0 its own, k a ghost ring
+  // (arm::triangleRings around its own triangles' points), -1 out.
   std::vector<int> level(nTri, -1);
+  std::vector<char> ownPoint(nPts, 0);
   for (vtkIdType t = 0; t < nTri; ++t)
   {
-    level[t] = owner[t] == piece ? 0 : -1;
-  }
-  if (ghostLevels > 0)
-  {
-    std::vector<std::vector<std::int32_t>> cellsAt(nPts);
-    for (vtkIdType t = 0; t < nTri; ++t)
+    if (owner[t] == piece)
     {
+      level[t] = 0;
       for (std::int32_t v : triangles[t])
       {
-        cellsAt[v].push_back(static_cast<std::int32_t>(t));
+        ownPoint[v] = 1;
       }
     }
-    for (int ring = 1; ring <= ghostLevels; ++ring)
+  }
+  const std::vector<int> ring = arm::triangleRings(nPts, triangles, ownPoint, std::max(0, ghostLevels));
+  for (vtkIdType t = 0; t < nTri; ++t)
+  {
+    if (level[t] < 0 && ring[t] > 0)
     {
-      std::vector<std::int32_t> added;
-      for (vtkIdType t = 0; t < nTri; ++t)
-      {
-        if (level[t] != ring - 1)
-        {
-          continue;
-        }
-        for (std::int32_t v : triangles[t])
-        {
-          for (std::int32_t u : cellsAt[v])
-          {
-            if (level[u] < 0)
-            {
-              added.push_back(u);
-            }
-          }
-        }
-      }
-      for (std::int32_t u : added)
-      {
-        level[u] = ring;
-      }
+      level[t] = ring[t];
     }
   }
   // The points used, in the whole mesh's order; a point's owner is the lowest
