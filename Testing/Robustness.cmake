@@ -1,7 +1,7 @@
 # Robustness: random valid and bad inputs (Testing/Fuzz), the narrow-gap
 # tests, and, with clang, libFuzzer targets (Testing/Fuzz/run_libfuzzer.sh).
 
-add_library(FuzzCases STATIC Fuzz/FuzzCases.cxx)
+add_library(FuzzCases STATIC Fuzz/FuzzDomains.cxx Fuzz/FuzzBadInputs.cxx Fuzz/FuzzCases.cxx)
 target_link_libraries(FuzzCases PUBLIC MeshChecker AdaptiveRemeshingCore)
 target_include_directories(FuzzCases PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz")
 

@@ -2,6 +2,8 @@
 // walks, channels, spikes, holes and islands, constraints, multi-scale sizes,
 // scaled and moved far from the origin), each checked exactly on its final
 // coordinates, and bad inputs made from them, each of which must be refused.
+// The domains are drawn in FuzzDomains.cxx, the bad inputs in FuzzBadInputs.cxx,
+// and run and kept as files in FuzzCases.cxx.
 #pragma once
 
 #include "MesherCases.h"
