@@ -5,52 +5,34 @@
 // a second mesh in its storage order (a real probe). Then the paper's case
 // (20,000 points in an 800-element graded mesh against a straightforward
 // search) and a whole probe of a graded mesh against vtkProbeFilter.
-#include "SquareMeshes.h"
+#include "BenchLocator.h"
 #include "vtkAdvancingFrontMesher.h"
 #include "vtkSegmentTreeCellLocator.h"
 #include "vtkSegmentTreeProbeFilter.h"
 
-#include "Meshing/Geometry.h"
-
-#include "vtkAbstractCellLocator.h"
 #include "vtkCellArray.h"
-#include "vtkCellLocator.h"
-#include "vtkCellType.h"
-#include "vtkCellTreeLocator.h"
 #include "vtkDoubleArray.h"
 #include "vtkGenericCell.h"
-#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProbeFilter.h"
 #include "vtkSMPTools.h"
-#include "vtkStaticCellLocator.h"
-#include "vtkUnstructuredGrid.h"
 
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <map>
 #include <random>
-#include <string>
-#include <vector>
+
+using namespace armbench;
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point t0)
-{
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 // The fastest of `runs` timings of f(): the paper's case takes milliseconds,
 // where one run on this shared machine is mostly noise.
 template <class F>
@@ -71,338 +53,6 @@ std::size_t heapInUse()
   // Large arrays come from mmap (aligned, huge-page advised): count those too.
   const struct mallinfo2 m = mallinfo2();
   return m.uordblks + m.hblkhd;
-}
-
-// --- Meshes ---------------------------------------------------------------
-
-// An n x n grid of squares, each split in two triangles, mapped by `map`.
-vtkSmartPointer<vtkUnstructuredGrid> gridTriangles(int n, const std::function<void(double&, double&)>& map)
-{
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(n + 1) * (n + 1));
-  for (int j = 0; j <= n; ++j)
-  {
-    for (int i = 0; i <= n; ++i)
-    {
-      double x = static_cast<double>(i) / n;
-      double y = static_cast<double>(j) / n;
-      map(x, y);
-      pts->SetPoint(static_cast<vtkIdType>(j) * (n + 1) + i, x, y, 0.0);
-    }
-  }
-  grid->SetPoints(pts);
-  grid->AllocateExact(2 * static_cast<vtkIdType>(n) * n, 6 * static_cast<vtkIdType>(n) * n);
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const vtkIdType a = static_cast<vtkIdType>(j) * (n + 1) + i;
-      const vtkIdType t1[3] = { a, a + 1, a + n + 2 };
-      const vtkIdType t2[3] = { a, a + n + 2, a + n + 1 };
-      grid->InsertNextCell(VTK_TRIANGLE, 3, t1);
-      grid->InsertNextCell(VTK_TRIANGLE, 3, t2);
-    }
-  }
-  return grid;
-}
-
-// The project's mesher on the unit square: size h, refined toward (cx, cy)
-// down to h / ratio when ratio > 1, sizes growing by `gradation`.
-vtkSmartPointer<vtkUnstructuredGrid> frontMesh(
-  double h, double ratio, double gradation = 1.25, double cx = 0.3, double cy = 0.3)
-{
-  // The raw front (no optimisation rounds), as the locator sees a mesher's output.
-  return armtest::meshUnitSquare(h, false, ratio > 1.0 ? h / ratio : 0.0, cx, cy, gradation, 0);
-}
-
-// n^3 cubes, each split into 6 tetrahedra.
-vtkSmartPointer<vtkUnstructuredGrid> cubeTets(int n)
-{
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  for (int k = 0; k <= n; ++k)
-  {
-    for (int j = 0; j <= n; ++j)
-    {
-      for (int i = 0; i <= n; ++i)
-      {
-        pts->InsertNextPoint(static_cast<double>(i) / n, static_cast<double>(j) / n, static_cast<double>(k) / n);
-      }
-    }
-  }
-  grid->SetPoints(pts);
-  auto id = [n](int i, int j, int k) { return static_cast<vtkIdType>((k * (n + 1) + j) * (n + 1) + i); };
-  grid->AllocateExact(6 * static_cast<vtkIdType>(n) * n * n, 24 * static_cast<vtkIdType>(n) * n * n);
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const vtkIdType v[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) };
-        // Six tetrahedra around the diagonal v0 - v6.
-        const int tets[6][4] = { { 0, 1, 2, 6 }, { 0, 2, 3, 6 }, { 0, 3, 7, 6 }, { 0, 7, 4, 6 },
-          { 0, 4, 5, 6 }, { 0, 5, 1, 6 } };
-        for (const auto& t : tets)
-        {
-          const vtkIdType ids[4] = { v[t[0]], v[t[1]], v[t[2]], v[t[3]] };
-          grid->InsertNextCell(VTK_TETRA, 4, ids);
-        }
-      }
-    }
-  }
-  return grid;
-}
-
-// --- Query points -----------------------------------------------------------
-
-using Points = std::vector<std::array<double, 3>>;
-
-Points uniformInBox(vtkDataSet* ds, int count, unsigned seed)
-{
-  double b[6];
-  ds->GetBounds(b);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Points p(count);
-  for (auto& q : p)
-  {
-    q = { b[0] + u(rng) * (b[1] - b[0]), b[2] + u(rng) * (b[3] - b[2]), b[4] + u(rng) * (b[5] - b[4]) };
-  }
-  return p;
-}
-
-// A random point of a random cell: points distributed like the mesh.
-Points likeTheMesh(vtkDataSet* ds, int count, unsigned seed)
-{
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Points p(count);
-  vtkNew<vtkIdList> ids;
-  for (auto& q : p)
-  {
-    const vtkIdType c = static_cast<vtkIdType>(rng() % ds->GetNumberOfCells());
-    ds->GetCellPoints(c, ids);
-    std::vector<double> w(ids->GetNumberOfIds());
-    double sum = 0.0;
-    for (auto& wi : w)
-    {
-      wi = -std::log(u(rng) + 1e-300);
-      sum += wi;
-    }
-    q = { 0, 0, 0 };
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      double x[3];
-      ds->GetPoint(ids->GetId(k), x);
-      for (int a = 0; a < 3; ++a)
-      {
-        q[a] += w[k] / sum * x[a];
-      }
-    }
-  }
-  return p;
-}
-
-Points pointsOf(vtkDataSet* ds, int count)
-{
-  Points p;
-  const vtkIdType n = std::min<vtkIdType>(count, ds->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double x[3];
-    ds->GetPoint(i, x);
-    p.push_back({ x[0], x[1], x[2] });
-  }
-  return p;
-}
-
-// --- Locators ----------------------------------------------------------------
-
-vtkSmartPointer<vtkAbstractCellLocator> makeLocator(const std::string& name)
-{
-  if (name == "SegmentTree")
-  {
-    return vtkSmartPointer<vtkSegmentTreeCellLocator>::New();
-  }
-  if (name == "Static")
-  {
-    return vtkSmartPointer<vtkStaticCellLocator>::New();
-  }
-  if (name == "CellTree")
-  {
-    return vtkSmartPointer<vtkCellTreeLocator>::New();
-  }
-  return vtkSmartPointer<vtkCellLocator>::New();
-}
-
-double queryRate(vtkAbstractCellLocator* locator, const Points& p, int threads, vtkIdType* found)
-{
-  std::atomic<vtkIdType> hits{ 0 };
-  const auto t0 = Clock::now();
-  // Debian's VTK defaults to the Sequential backend; STDThread is built in.
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false }, [&]() {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(p.size()), [&](vtkIdType begin, vtkIdType end) {
-      vtkNew<vtkGenericCell> cell;
-      double pcoords[3], weights[8];
-      int subId;
-      vtkIdType local = 0;
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        double x[3] = { p[i][0], p[i][1], p[i][2] };
-        local += locator->FindCell(x, 0.0, cell, subId, pcoords, weights) >= 0;
-      }
-      hits += local;
-    });
-  });
-  const double s = seconds(t0);
-  if (found)
-  {
-    *found = hits;
-  }
-  return p.size() / s;
-}
-
-// The straightforward search, as a peer in every row: each cell in turn
-// until one holds the point, with the tightest test there is for linear
-// simplices (the exact orientation test for triangles, barycentric
-// coordinates for tetrahedra, as the segment tree's own final test) on
-// corners copied into one array, its "build". It answers an O(N) query, so
-// it is timed on queryCount() points of each set, spread evenly over the set
-// (the first ones of a probe set would all lie in the first cells it scans).
-class BruteForceSearch
-{
-public:
-  void build(vtkDataSet* ds)
-  {
-    this->Cells = ds->GetNumberOfCells();
-    this->Tets = this->Cells > 0 && ds->GetCellType(0) == VTK_TETRA;
-    const int n = this->Tets ? 4 : 3;
-    const int dim = this->Tets ? 3 : 2;
-    this->Corners.resize(static_cast<std::size_t>(this->Cells) * n * dim);
-    this->Sign.resize(this->Cells);
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < this->Cells; ++c)
-    {
-      ds->GetCellPoints(c, ids);
-      for (int k = 0; k < n; ++k)
-      {
-        double x[3];
-        ds->GetPoint(ids->GetId(k), x);
-        for (int a = 0; a < dim; ++a)
-        {
-          this->Corners[(static_cast<std::size_t>(c) * n + k) * dim + a] = x[a];
-        }
-      }
-      if (!this->Tets)
-      {
-        const double* t = &this->Corners[6 * static_cast<std::size_t>(c)];
-        this->Sign[c] = static_cast<signed char>(
-          arm::orient({ t[0], t[1] }, { t[2], t[3] }, { t[4], t[5] }));
-      }
-    }
-  }
-
-  std::size_t bytes() const { return this->Corners.size() * sizeof(double) + this->Sign.size(); }
-
-  // A query costs N cell tests, so the rate is measured on at most about 2e8
-  // cell tests' worth of points (200 at 1e6 cells).
-  std::size_t queryCount(std::size_t available) const
-  {
-    const auto budget = static_cast<std::size_t>(2e8 / std::max<vtkIdType>(this->Cells, 1));
-    return std::min(available, std::max<std::size_t>(budget, 100));
-  }
-
-  vtkIdType find(const double x[3]) const
-  {
-    return this->Tets ? this->findTet(x) : this->findTriangle(x);
-  }
-
-private:
-  vtkIdType findTriangle(const double x[3]) const
-  {
-    const arm::Vec2 p{ x[0], x[1] };
-    for (vtkIdType c = 0; c < this->Cells; ++c)
-    {
-      const double* t = &this->Corners[6 * static_cast<std::size_t>(c)];
-      const int s = this->Sign[c];
-      const arm::Vec2 a{ t[0], t[1] }, b{ t[2], t[3] }, d{ t[4], t[5] };
-      if (s != 0 && arm::orient(a, b, p) * s >= 0 && arm::orient(b, d, p) * s >= 0 &&
-        arm::orient(d, a, p) * s >= 0)
-      {
-        return c;
-      }
-    }
-    return -1;
-  }
-
-  vtkIdType findTet(const double x[3]) const
-  {
-    auto det3 = [](const double* u, const double* v, const double* w) {
-      return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-        u[2] * (v[0] * w[1] - v[1] * w[0]);
-    };
-    for (vtkIdType c = 0; c < this->Cells; ++c)
-    {
-      const double* t = &this->Corners[12 * static_cast<std::size_t>(c)];
-      double e[3][3], q[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        for (int i = 0; i < 3; ++i)
-        {
-          e[k][i] = t[3 * (k + 1) + i] - t[i];
-        }
-        q[k] = x[k] - t[k];
-      }
-      const double volume = det3(e[0], e[1], e[2]);
-      if (volume == 0.0)
-      {
-        continue;
-      }
-      const double l1 = det3(q, e[1], e[2]) / volume;
-      const double l2 = det3(e[0], q, e[2]) / volume;
-      const double l3 = det3(e[0], e[1], q) / volume;
-      constexpr double slack = -1e-12;
-      if (l1 >= slack && l2 >= slack && l3 >= slack && 1.0 - l1 - l2 - l3 >= slack)
-      {
-        return c;
-      }
-    }
-    return -1;
-  }
-
-  vtkIdType Cells = 0;
-  bool Tets = false;
-  std::vector<double> Corners;
-  std::vector<signed char> Sign;
-};
-
-double bruteForceRate(const BruteForceSearch& search, const Points& p, int threads, vtkIdType* found)
-{
-  std::atomic<vtkIdType> hits{ 0 };
-  const auto count = static_cast<vtkIdType>(search.queryCount(p.size()));
-  const auto t0 = Clock::now();
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false }, [&]() {
-    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType local = 0;
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const std::size_t k = static_cast<std::size_t>(i) * p.size() / static_cast<std::size_t>(count);
-        local += search.find(p[k].data()) >= 0;
-      }
-      hits += local;
-    });
-  });
-  const double s = seconds(t0);
-  if (found)
-  {
-    *found = hits;
-  }
-  return count / s;
 }
 
 struct Row

@@ -12,7 +12,8 @@ target_include_directories(BenchMesher PRIVATE "${GMSH_INCLUDE_DIR}")
 target_link_libraries(BenchMesher PRIVATE AdaptiveRemeshingCore benchmark::benchmark
   "${GMSH_LIBRARY}")
 
-add_executable(BenchLocator BenchLocator.cxx ../Cxx/SquareMeshes.cxx)
+add_executable(BenchLocator BenchLocator.cxx BenchLocatorInputs.cxx BenchLocatorPeers.cxx
+  ../Cxx/SquareMeshes.cxx)
 target_include_directories(BenchLocator PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
 target_link_libraries(BenchLocator PRIVATE AdaptiveRemeshing::Filters AdaptiveRemeshingCore
   benchmark::benchmark VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
