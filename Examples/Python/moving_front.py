@@ -12,15 +12,13 @@ one) and their share of the area, the two times (no bar on them), the error
 of the carried solution (u on the old mesh interpolated to the new points,
 against the exact u there) and the quality (minimum angle, mean 2r/R) of
 both meshes. It fails (exit code 1) when a cell marked kept is not an old
-cell, no cell is kept, or the whole-domain mesh of a step misses a bar
-(minimum angle 30 degrees, mean quality 0.90, points within 10% of the
-target). The same bars for the Patches mesh, and no decay of its mean
-quality from the first quarter of the steps to the last, are reported on
-every step and fail the run only with --strict-patches: Patches mode does
-not meet them over 20 steps yet (see docs/limits.md).
+cell, no cell is kept, either mesh of a step misses a bar (minimum angle 30
+degrees, mean quality 0.90, points within 10% of the target), or the mean
+quality of the Patches meshes decays from the first quarter of the steps to
+the last.
 
 usage: pvpython --force-offscreen-rendering moving_front.py <plugin> [--csv steps.csv]
-           [--steps N] [--strict-patches]
+           [--steps N]
 """
 import argparse
 import os
@@ -96,8 +94,6 @@ def main():
     parser.add_argument("plugin")
     parser.add_argument("--csv")
     parser.add_argument("--steps", type=int, default=20)
-    parser.add_argument("--strict-patches", action="store_true",
-                        help="fail when the Patches mesh misses a bar")
     args = parser.parse_args()
     LoadPlugin(args.plugin, remote=False, ns=globals())
 
@@ -112,7 +108,6 @@ def main():
         Delete(source)
 
     failures = []
-    patch_misses = []
     rows = []
     header = ("%4s %6s %6s %6s %6s %6s %8s %8s %7s %9s %9s %7s %6s | %6s %7s %6s"
               % ("step", "x0", "points", "cells", "kept", "area", "patch s", "whole s", "ratio",
@@ -181,7 +176,7 @@ def main():
                  row["whole_min_angle"], row["whole_mean_quality"]))
 
         for mesh_name, misses, points_, angle_, quality_ in (
-                ("patches", patch_misses, row["points"], row["min_angle"], row["mean_quality"]),
+                ("patches", failures, row["points"], row["min_angle"], row["mean_quality"]),
                 ("whole", failures, row["whole_points"], row["whole_min_angle"],
                  row["whole_mean_quality"])):
             if angle_ < MIN_ANGLE_BAR:
@@ -205,7 +200,7 @@ def main():
               "on average; whole-domain time / patch time %.2f (median)"
               % (window, first, window, last, 100 * kept_share, speedup))
         if last < first - QUALITY_DECAY_TOLERANCE:
-            patch_misses.append("the mean quality decays from %.4f to %.4f" % (first, last))
+            failures.append("the mean quality decays from %.4f to %.4f" % (first, last))
     if args.csv and rows:
         with open(args.csv, "w") as f:
             keys = list(rows[0].keys())
@@ -213,10 +208,6 @@ def main():
             for r in rows:
                 f.write(",".join("%.6g" % r[k] if isinstance(r[k], float) else str(r[k])
                                  for k in keys) + "\n")
-    for miss in patch_misses:
-        print("PATCHES MODE MISSES:", miss)
-    if args.strict_patches:
-        failures += patch_misses
     for failure in failures:
         print("FAILED:", failure)
     return 1 if failures else 0

@@ -1,7 +1,9 @@
 // One adaptive step through Core: the count asked is met on the mesh made,
 // the boundary's corners, markers and area survive repeated steps, and the
-// Patches mode keeps the cells whose size does not change.
+// Patches mode keeps the cells whose size does not change and meets the
+// mesher's bars while a front moves across the domain.
 #include "Adaptation/AdaptiveRemesh.h"
+#include "MeshChecker.h"
 #include "MesherCases.h"
 
 #include <gtest/gtest.h>
@@ -110,7 +112,13 @@ TEST(AdaptiveRemesh, PointCountIsMetOnTheMeshMade)
   EXPECT_NEAR(double(r.Triangles.size()), 5000.0, 500.0);
 }
 
-TEST(AdaptiveRemesh, CornersMarkersAndAreaSurviveTenSteps)
+// Both modes: Patches mode drops boundary vertices where a patch coarsens
+// the boundary, and its new boundary nodes must still find their side.
+class CornersMarkersAndArea : public ::testing::TestWithParam<bool>
+{
+};
+
+TEST_P(CornersMarkersAndArea, SurviveTenSteps)
 {
   arm::MeshResult m = meshOf(lShape(), 0.1);
   std::vector<arm::Vec2> points = m.Points;
@@ -124,6 +132,7 @@ TEST(AdaptiveRemesh, CornersMarkersAndAreaSurviveTenSteps)
   {
     arm::AdaptiveRemeshOptions o;
     o.Size.TargetPoints = step % 2 ? 800 : 1500; // refine and coarsen in turn
+    o.Patches = GetParam();
     const auto r = arm::adaptiveRemesh(points, tris, markers, { sample(points, singular) }, o);
     ASSERT_TRUE(r.Ok) << "step " << step << ": " << r.Error;
     EXPECT_NEAR(area(r.Points, r.Triangles), 3.0, 1e-12) << "step " << step;
@@ -145,6 +154,9 @@ TEST(AdaptiveRemesh, CornersMarkersAndAreaSurviveTenSteps)
     markers = r.Markers;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(AdaptiveRemesh, CornersMarkersAndArea, ::testing::Values(false, true),
+  [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "Patches" : "WholeDomain"; });
 
 TEST(AdaptiveRemesh, TwoThreadsMeshTheWholeDomainInPartsWithTheMarkers)
 {
@@ -236,6 +248,66 @@ TEST(AdaptiveRemesh, PatchesKeepTheCellsWhoseSizeDoesNotChange)
   }
   EXPECT_GT(far, 100u);
   EXPECT_EQ(farKept, far);
+}
+
+// A front moving across the square, remeshed in Patches mode at every step:
+// every step meets the angle bar (30 degrees; the square's corners are right
+// angles) and mean quality 0.90, and the boundary behind the front coarsens
+// again. Kept strips one cell wide between patches, bad kept cells and old
+// boundary vertices that stayed behind the front used to break the bar.
+TEST(AdaptiveRemesh, PatchesMeetTheBarsWhileAFrontMoves)
+{
+  Shape s;
+  s.Loops = { rectLoop(0, 0, 1, 1, false) };
+  arm::MeshResult m = meshOf(s, 0.04);
+  std::vector<arm::Vec2> points = m.Points;
+  std::vector<std::array<std::int32_t, 3>> tris = m.Triangles;
+  auto bottomNodes = [&]() {
+    std::size_t n = 0;
+    for (const auto& p : points)
+    {
+      n += p.y == 0.0 && p.x < 0.25;
+    }
+    return n;
+  };
+  std::size_t bottomAtStart = 0;
+  for (int step = 0; step < 10; ++step)
+  {
+    const double x0 = step < 3 ? 0.2 : 0.2 + 0.05 * (step - 2); // settle, then move
+    std::vector<double> u;
+    for (const auto& p : points)
+    {
+      u.push_back(std::tanh((p.x - x0) / 0.02));
+    }
+    arm::AdaptiveRemeshOptions o;
+    o.Size.TargetPoints = 1500;
+    o.Patches = step >= 3;
+    const auto r = arm::adaptiveRemesh(points, tris, {}, { u }, o);
+    ASSERT_TRUE(r.Ok) << "step " << step << ": " << r.Error;
+    points = r.Points;
+    tris = r.Triangles;
+    if (step == 2)
+    {
+      bottomAtStart = bottomNodes();
+    }
+    if (!o.Patches)
+    {
+      continue;
+    }
+    std::vector<std::array<std::int64_t, 3>> wide;
+    for (const auto& t : tris)
+    {
+      wide.push_back({ t[0], t[1], t[2] });
+    }
+    const armtest::QualityStats q = armtest::qualityOf(points, wide);
+    EXPECT_GE(q.MinAngle, 30.0) << "step " << step << ": " << r.Warning;
+    EXPECT_GE(q.MeanQuality, 0.90) << "step " << step;
+    EXPECT_NEAR(area(points, tris), 1.0, 1e-12) << "step " << step;
+    EXPECT_GT(r.KeptTriangles, 0u) << "step " << step;
+  }
+  // The front left x < 0.25 after the fourth step: the bottom side there
+  // lost the nodes it had while the front sat on it.
+  EXPECT_LT(bottomNodes(), bottomAtStart / 2);
 }
 
 // A disc meshed from a 24-gon: refined 4 times, its new boundary nodes lie on

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <sstream>
 
@@ -15,6 +16,11 @@ namespace arm
 {
 namespace
 {
+// The mesher's angle bar: a kept cell below it is remeshed (smoothSelection).
+constexpr double KeptAngleBar = 30.0;
+// How many times the patches are meshed again after a miss at the seam.
+constexpr int SeamRepairs = 3;
+
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -211,11 +217,78 @@ void closePinches(const std::vector<std::array<std::int32_t, 3>>& triangles,
   }
 }
 
+// Kept cells that would make poor seams join the selection: a kept cell
+// sharing two or three edges with selected cells (a strip one cell wide, or a
+// tooth sticking into a patch), whose fixed corners force the patch's
+// triangles to fit between them, and a kept cell below the angle bar, which
+// otherwise stays bad in every later step. A worklist visits the neighbours
+// of each cell that joins, so this ends within the number of cells.
+void smoothSelection(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles,
+  const std::vector<std::vector<std::int32_t>>& cellsAt, double angleBar, std::vector<char>& selected)
+{
+  const std::size_t m = triangles.size();
+  // The cell across each edge (-1 on the mesh's boundary).
+  std::vector<std::array<std::int32_t, 3>> across(m, { -1, -1, -1 });
+  for (std::size_t t = 0; t < m; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      for (std::int32_t u : cellsAt[a])
+      {
+        if (u != static_cast<std::int32_t>(t) &&
+          std::find(triangles[u].begin(), triangles[u].end(), b) != triangles[u].end())
+        {
+          across[t][k] = u;
+        }
+      }
+    }
+  }
+  std::vector<std::int32_t> work;
+  for (std::size_t t = 0; t < m; ++t)
+  {
+    const auto& tri = triangles[t];
+    if (!selected[t] && minAngleDeg(points[tri[0]], points[tri[1]], points[tri[2]]) < angleBar)
+    {
+      selected[t] = 1;
+    }
+    if (selected[t])
+    {
+      work.push_back(static_cast<std::int32_t>(t));
+    }
+  }
+  while (!work.empty())
+  {
+    const std::int32_t t = work.back();
+    work.pop_back();
+    for (std::int32_t u : across[t])
+    {
+      if (u < 0 || selected[u])
+      {
+        continue;
+      }
+      int selectedSides = 0;
+      for (std::int32_t w : across[u])
+      {
+        selectedSides += w >= 0 && selected[w];
+      }
+      if (selectedSides >= 2)
+      {
+        selected[u] = 1;
+        work.push_back(u);
+      }
+    }
+  }
+}
+
 // Grows the selection where the kept cells would hold the patch coarser than
 // asked: the patch mesher raises its sizes to h_b - (g - 1) d from every node
-// b on the kept cells' border, h_b the mean length of b's kept edges, so
-// wherever that floor exceeds `factor` times the size asked at a patch node,
-// the cells around the border node that set it join the patch. Distances run
+// b on the kept cells' border, h_b up to the longest of b's kept edges (an
+// interface edge longer than the sizes at its ends floors the field from its
+// mid-point, SizeField.h), so wherever that floor exceeds `factor` times the
+// size asked at a patch node, the cells around the border node that set it
+// join the patch. Distances run
 // along the patch's edges (at least the straight ones). Each round adds cells
 // or stops, so this ends within the number of cells.
 void growForGradation(const std::vector<Vec2>& points,
@@ -229,7 +302,7 @@ void growForGradation(const std::vector<Vec2>& points,
   {
     // Border nodes and their kept spacing; edges of the patch per node.
     std::vector<char> inPatch(n, 0), inKept(n, 0);
-    std::vector<double> keptLength(n, 0.0);
+    std::vector<double> keptLength(n, 0.0); // the longest kept edge at each node
     std::vector<int> keptCount(n, 0);
     for (std::size_t t = 0; t < triangles.size(); ++t)
     {
@@ -242,7 +315,7 @@ void growForGradation(const std::vector<Vec2>& points,
           const double len = dist(points[tri[k]], points[tri[(k + 1) % 3]]);
           for (std::int32_t v : { tri[k], tri[(k + 1) % 3] })
           {
-            keptLength[v] += len;
+            keptLength[v] = std::max(keptLength[v], len);
             ++keptCount[v];
           }
         }
@@ -256,7 +329,7 @@ void growForGradation(const std::vector<Vec2>& points,
     {
       if (inPatch[v] && inKept[v] && keptCount[v] > 0)
       {
-        floor[v] = keptLength[v] / keptCount[v];
+        floor[v] = keptLength[v];
         source[v] = static_cast<std::int32_t>(v);
         queue.push({ floor[v], static_cast<std::int32_t>(v) });
       }
@@ -405,16 +478,17 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   {
     grow();
   }
+  smoothSelection(points, triangles, cellsAt, KeptAngleBar, selected);
   growForGradation(points, triangles, cellsAt, sizes, options.Size.Gradation, options.PatchFactor, selected);
+  smoothSelection(points, triangles, cellsAt, KeptAngleBar, selected);
   const double selectSeconds = secondsSince(start);
   const auto meshStart = std::chrono::steady_clock::now();
   closePinches(triangles, cellsAt, selected);
   PatchInput in{ points, sizes, triangles, selected };
-  // Every old boundary vertex in a patch stays (the mesher splits the edges
-  // between them): splitting the stretches again by the new sizes left edges
-  // kept whole that were longer than the sizes next to them, and their floor
-  // held the patches coarse. So a patch cannot coarsen the boundary.
-  in.FeatureAngle = -1.0;
+  // Old boundary vertices closer than the new sizes go, but for corners and
+  // marker changes: otherwise a boundary once refined stays fine behind a
+  // moving front, and the coarse triangles beside it miss the angle bar.
+  in.FeatureAngle = options.FeatureAngle;
   in.Markers = markers;
   in.Threads = options.Threads; // separate patches at the same time
   MesherOptions mo;
@@ -422,18 +496,69 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   mo.OptimizePasses = options.OptimizePasses;
   mo.TargetSize = *std::max_element(sizes.begin(), sizes.end());
   mo.Front.Progress = progress;
-  PatchResult patch;
-  // A selection that pinches at a vertex is refused by the patch mesher; one
-  // more ring closes most pinches, so a few are tried before giving up.
-  for (int attempt = 0; attempt < 4; ++attempt)
+  // Old points on the mesh's boundary: a miss there is the boundary's, not
+  // the seam's (a sharp corner has a lower bar).
+  std::vector<char> onOldBoundary(points.size(), 0);
   {
-    in.Selected = selected;
-    patch = remeshPatch(in, mo);
-    if (patch.Ok || patch.Error.find("meets itself") == std::string::npos)
+    std::string unused;
+    for (const auto& loop : meshBoundary(points, triangles, {}, 180.0, unused).Loops)
+    {
+      for (std::int32_t v : loop)
+      {
+        onOldBoundary[v] = 1;
+      }
+    }
+  }
+  PatchResult patch;
+  for (int repair = 0;; ++repair)
+  {
+    // A selection that pinches at a vertex is refused by the patch mesher;
+    // one more ring closes most pinches, so a few are tried before giving up.
+    for (int attempt = 0; attempt < 4; ++attempt)
+    {
+      in.Selected = selected;
+      patch = remeshPatch(in, mo);
+      if (patch.Ok || patch.Error.find("meets itself") == std::string::npos)
+      {
+        break;
+      }
+      grow();
+      closePinches(triangles, cellsAt, selected);
+    }
+    if (!patch.Ok || repair == SeamRepairs)
     {
       break;
     }
-    grow();
+    // A new triangle below the bar at a kept point inside the domain: the
+    // seam there forced it. The kept cells around that point join and the
+    // patches are meshed again, at most SeamRepairs times.
+    bool pulled = false;
+    for (std::size_t t = patch.KeptTriangles; t < patch.Triangles.size(); ++t)
+    {
+      const auto& tri = patch.Triangles[t];
+      if (minAngleDeg(patch.Points[tri[0]], patch.Points[tri[1]], patch.Points[tri[2]]) >= KeptAngleBar)
+      {
+        continue;
+      }
+      for (std::int32_t v : tri)
+      {
+        const std::int32_t old = patch.InputIndex[v];
+        if (old < 0 || onOldBoundary[old])
+        {
+          continue;
+        }
+        for (std::int32_t u : cellsAt[old])
+        {
+          pulled = pulled || !selected[u];
+          selected[u] = 1;
+        }
+      }
+    }
+    if (!pulled)
+    {
+      break;
+    }
+    smoothSelection(points, triangles, cellsAt, KeptAngleBar, selected);
     closePinches(triangles, cellsAt, selected);
   }
   if (!patch.Ok)
@@ -498,14 +623,40 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
       {
         after = (after + 1) % m;
       }
-      const std::int32_t a = r.From[loop[before]], b = r.From[loop[after]];
-      if (kept(loop[before]) && kept(loop[after]) && nextOld[a] == b)
+      if (!kept(loop[before]) || !kept(loop[after]))
       {
-        const std::int32_t v = loop[k];
-        r.From[v] = a;
-        r.To[v] = b;
-        r.T[v] = std::clamp(dot(r.Points[v] - points[a], points[b] - points[a]) / dist2(points[a], points[b]), 0.0, 1.0);
-        r.Markers[v] = markers.empty() ? -1 : markers[a];
+        continue;
+      }
+      // The old edges from a to b (old vertices between them may have been
+      // dropped): the point lies on the nearest, at its projection.
+      const std::int32_t a = r.From[loop[before]], b = r.From[loop[after]];
+      const std::int32_t v = loop[k];
+      double best = std::numeric_limits<double>::infinity();
+      std::int32_t c = a;
+      for (std::size_t s = 0; s < points.size() && c >= 0 && c != b; ++s, c = nextOld[c])
+      {
+        const std::int32_t d = nextOld[c];
+        if (d < 0)
+        {
+          break;
+        }
+        const double t = std::clamp(dot(r.Points[v] - points[c], points[d] - points[c]) / dist2(points[c], points[d]), 0.0, 1.0);
+        const double gap = dist2(r.Points[v], points[c] + t * (points[d] - points[c]));
+        if (gap < best)
+        {
+          best = gap;
+          r.From[v] = c;
+          r.To[v] = d;
+          r.T[v] = t;
+          r.Markers[v] = markers.empty() ? -1 : markers[c];
+        }
+      }
+      if (c != b)
+      {
+        r.From[v] = -1; // not found along the old boundary: located instead
+        r.To[v] = -1;
+        r.T[v] = 0.0;
+        r.Markers[v] = -1;
       }
     }
   }

@@ -19,7 +19,9 @@ struct AdaptiveRemeshOptions
   SizeFromSolutionOptions Size;
   /// Remesh only the cells whose new size differs from their edge lengths by
   /// more than PatchFactor (either way), grown by rings of neighbours so the
-  /// gradation can be met; every other cell stays as it is.
+  /// gradation can be met, and by the kept cells that would make poor seams
+  /// (strips, teeth, cells below the angle bar); every other cell stays as
+  /// it is. The patches may coarsen the mesh's own boundary (FeatureAngle).
   bool Patches = false;
   double PatchFactor = 1.5;
   /// Boundary vertices turning by more than this (degrees) stay.

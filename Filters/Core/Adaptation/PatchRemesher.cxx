@@ -37,50 +37,25 @@ struct InputOrigin
   double T = 0.0;
 };
 
-// Replaces the runs of the patch's loops on the mesh's own boundary by new
-// points split by the sizes (see PatchInput::FeatureAngle); every edge of
-// the loops is then kept whole, so each boundary node's origin is known.
+// Drops vertices of the patch's loops on the mesh's own boundary where the
+// new sizes are coarser than their spacing, so a patch can coarsen the
+// boundary (see PatchInput::FeatureAngle); the edges left are split by the
+// mesher. A vertex stays where the boundary turns by more than the feature
+// angle, where the markers change, where a kept triangle uses it, or where
+// dropping it would make an edge longer than the new sizes at the ends of
+// the chord and at the vertex; a loop keeps at least three vertices.
 // `local` maps input points to the mesher's input (-1 for a dropped vertex).
-void resplitOwnBoundary(const PatchInput& in, const std::vector<char>& usedByKept, double gradation,
+// Relative distance from a chord below which boundary vertices count as on
+// it: the rounding of points split off a straight edge, far below any area
+// the tests resolve.
+constexpr double StraightTolerance = 1e-12;
+
+void coarsenOwnBoundary(const PatchInput& in, const std::vector<char>& usedByKept,
   BoundaryInput& boundary, std::vector<InputOrigin>& origin, std::vector<std::int32_t>& local)
 {
-  // The spacing of the kept edges at their ends: a run that starts or ends
-  // there grows from it by the gradation, as the mesh inside will, so its
-  // first edge is not much finer than the kept edge beside it.
-  std::vector<double> spacing(in.Points.size(), 0.0);
-  std::vector<int> keptCount(in.Points.size(), 0);
-  for (std::size_t l = 0; l < boundary.Loops.size(); ++l)
-  {
-    const auto& loop = boundary.Loops[l];
-    for (std::size_t i = 0; i < loop.size(); ++i)
-    {
-      if (boundary.KeptLoopEdges[l][i])
-      {
-        const std::int32_t a = origin[loop[i]].From, b = origin[loop[(i + 1) % loop.size()]].From;
-        const double len = dist(in.Points[a], in.Points[b]);
-        for (std::int32_t w : { a, b })
-        {
-          spacing[w] += len;
-          ++keptCount[w];
-        }
-      }
-    }
-  }
-  for (std::size_t v = 0; v < spacing.size(); ++v)
-  {
-    spacing[v] = keptCount[v] > 0 ? spacing[v] / keptCount[v] : 0.0;
-  }
-  const double slope = gradation - 1.0;
+  const double featureCos = std::cos(in.FeatureAngle * M_PI / 180.0);
   BoundaryInput out;
   std::vector<InputOrigin> outOrigin;
-  const double featureCos = std::cos(in.FeatureAngle * M_PI / 180.0);
-  auto add = [&](std::int32_t a, std::int32_t b, double t) {
-    const Vec2 p = t == 0.0 ? in.Points[a] : in.Points[a] + t * (in.Points[b] - in.Points[a]);
-    out.Points.push_back(p);
-    out.Sizes.push_back(in.Sizes[a] + t * (in.Sizes[b] - in.Sizes[a]));
-    outOrigin.push_back({ a, t == 0.0 ? a : b, t });
-    return static_cast<std::int32_t>(out.Points.size() - 1);
-  };
   std::fill(local.begin(), local.end(), -1);
   for (std::size_t l = 0; l < boundary.Loops.size(); ++l)
   {
@@ -92,7 +67,7 @@ void resplitOwnBoundary(const PatchInput& in, const std::vector<char>& usedByKep
     {
       id[i] = origin[loop[i]].From;
     }
-    std::vector<char> stays(m, 0);
+    std::vector<int> stays(m, 0); // 1 stays, 0 may go, -1 dropped
     for (std::size_t i = 0; i < m; ++i)
     {
       const std::size_t before = (i + m - 1) % m, after = (i + 1) % m;
@@ -107,74 +82,56 @@ void resplitOwnBoundary(const PatchInput& in, const std::vector<char>& usedByKep
     {
       stays[0] = 1;
     }
+    // Greedy along each run between vertices that stay: a vertex goes while
+    // the vertices from the last one kept to the next one lie on one line
+    // (to rounding: the mesher then splits that edge by the sizes, as the
+    // whole-domain step does), or, on a curve, while the chord from the last
+    // vertex kept to the next one is no longer than the new sizes at the
+    // three.
+    std::size_t left = m;
     const std::size_t first = static_cast<std::size_t>(std::find(stays.begin(), stays.end(), 1) - stays.begin());
-    std::vector<std::int32_t> newLoop;
-    std::vector<char> newKept;
-    std::size_t i = first;
-    do
+    std::size_t anchor = first;
+    for (std::size_t s = 1; s < m; ++s)
     {
-      local[id[i]] = add(id[i], id[i], 0.0);
-      newLoop.push_back(local[id[i]]);
-      if (kept[i])
+      const std::size_t i = (first + s) % m, after = (i + 1) % m;
+      if (stays[i] || left <= 3)
       {
-        newKept.push_back(1); // an interface edge, as it is
-        i = (i + 1) % m;
+        anchor = i;
         continue;
       }
-      // The run of the mesh's own boundary up to the next vertex that stays.
-      std::vector<std::size_t> run{ i };
-      std::size_t j = (i + 1) % m;
-      while (!stays[j])
+      const Vec2 a = in.Points[id[anchor]], b = in.Points[id[after]];
+      const double h = std::min({ in.Sizes[id[anchor]], in.Sizes[id[i]], in.Sizes[id[after]] });
+      bool straight = true;
+      for (std::size_t k = (anchor + 1) % m; k != after && straight; k = (k + 1) % m)
       {
-        run.push_back(j);
-        j = (j + 1) % m;
+        straight = std::fabs(cross(b - a, in.Points[id[k]] - a)) <= StraightTolerance * dist2(a, b);
       }
-      run.push_back(j);
-      // Sizes along the run, raised near kept edges at its ends.
-      std::vector<double> along(run.size(), 0.0), size(run.size());
-      for (std::size_t k = 1; k < run.size(); ++k)
+      if (straight || dist(a, b) <= h)
       {
-        along[k] = along[k - 1] + dist(in.Points[id[run[k - 1]]], in.Points[id[run[k]]]);
+        stays[i] = -1; // dropped
+        --left;
       }
-      for (std::size_t k = 0; k < run.size(); ++k)
+      else
       {
-        size[k] = std::max({ in.Sizes[id[run[k]]], spacing[id[run.front()]] - slope * along[k],
-          spacing[id[run.back()]] - slope * (along.back() - along[k]) });
+        anchor = i;
       }
-      std::vector<double> integral(run.size(), 0.0);
-      for (std::size_t k = 0; k + 1 < run.size(); ++k)
+    }
+    std::vector<std::int32_t> newLoop;
+    std::vector<char> newKept;
+    for (std::size_t s = 0; s < m; ++s)
+    {
+      const std::size_t i = (first + s) % m;
+      if (stays[i] < 0)
       {
-        const std::int32_t a = id[run[k]], b = id[run[k + 1]];
-        const double len = dist(in.Points[a], in.Points[b]);
-        const double ha = size[k], hb = size[k + 1];
-        integral[k + 1] = integral[k] +
-          (std::fabs(hb - ha) <= 1e-9 * ha ? len / ha : len / (hb - ha) * std::log(hb / ha));
+        continue;
       }
-      const double total = integral.back();
-      const std::size_t edges = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(total)));
-      std::size_t k = 0;
-      for (std::size_t e = 1; e < edges; ++e)
-      {
-        const double F = total * static_cast<double>(e) / static_cast<double>(edges);
-        while (k + 2 < run.size() && integral[k + 1] < F)
-        {
-          ++k;
-        }
-        const std::int32_t a = id[run[k]], b = id[run[k + 1]];
-        const double len = dist(in.Points[a], in.Points[b]);
-        const double ha = size[k], hb = size[k + 1], f = F - integral[k];
-        double t = std::fabs(hb - ha) <= 1e-9 * ha ? f * ha / len : ha * std::expm1(f * (hb - ha) / len) / (hb - ha);
-        t = std::clamp(t, 0.0, 1.0);
-        newKept.push_back(1);
-        newLoop.push_back(t >= 1.0 ? add(b, b, 0.0) : add(a, b, t));
-        if (t >= 1.0)
-        {
-          local[b] = newLoop.back();
-        }
-      }
-      newKept.push_back(1);
-      i = j;
-    } while (i != first);
+      local[id[i]] = static_cast<std::int32_t>(out.Points.size());
+      out.Points.push_back(in.Points[id[i]]);
+      out.Sizes.push_back(boundary.Sizes[loop[i]]);
+      outOrigin.push_back(origin[loop[i]]);
+      newLoop.push_back(local[id[i]]);
+      newKept.push_back(kept[i]); // dropped vertices only ever follow own edges
+    }
     out.Loops.push_back(std::move(newLoop));
     out.KeptLoopEdges.push_back(std::move(newKept));
   }
@@ -362,7 +319,7 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
         }
       }
     }
-    resplitOwnBoundary(in, usedByKept, options.Gradation, boundary, origin, local);
+    coarsenOwnBoundary(in, usedByKept, boundary, origin, local);
     boundaryVertices.clear();
     for (std::size_t v = 0; v < in.Points.size(); ++v)
     {

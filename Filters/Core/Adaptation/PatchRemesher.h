@@ -3,9 +3,9 @@
 // at the mesh's nodes. Every other triangle stays exactly as it was, and so
 // does every edge where the patch meets them, so the new patch and the kept
 // mesh meet edge to edge; where the patch reaches the mesh's own boundary,
-// that boundary is split by the new sizes (its vertices stay). Next to the
-// interface the new sizes are raised where they are finer than the gradation
-// allows from the interface's spacing.
+// that boundary is split by the new sizes (and, with a feature angle,
+// coarsened). Next to the interface the new sizes are raised where they are
+// finer than the gradation allows from the interface's spacing.
 #pragma once
 
 #include "Meshing/Geometry.h"
@@ -28,12 +28,11 @@ struct PatchInput
   std::vector<std::array<std::int32_t, 3>> Triangles;
   /// Non-zero for the triangles to remesh.
   std::vector<char> Selected;
-  /// At least 0: where the patch lies on the mesh's own boundary, its
-  /// vertices are dropped and the stretch split again by the sizes, except
-  /// vertices where the boundary turns by more than this (degrees), where
-  /// Markers (when given, one per point) changes, or that a kept triangle
-  /// uses. Negative (default): every vertex stays, and the mesher splits the
-  /// edges between them.
+  /// At least 0: where the patch lies on the mesh's own boundary, vertices
+  /// closer than the new sizes are dropped, except where the boundary turns
+  /// by more than this (degrees), where Markers (when given, one per point)
+  /// changes, or that a kept triangle uses. Negative (default): every vertex
+  /// stays. Either way the mesher splits the boundary edges left by the sizes.
   double FeatureAngle = -1.0;
   std::vector<std::int32_t> Markers;
   /// Threads for a selection of several patches (separate regions): each is
