@@ -49,6 +49,7 @@ struct InputOrigin
 // it: the rounding of points split off a straight edge, far below any area
 // the tests resolve.
 constexpr double StraightTolerance = 1e-12;
+constexpr std::size_t StraightRun = 4096;
 
 void coarsenOwnBoundary(const PatchInput& in, const std::vector<char>& usedByKept,
   BoundaryInput& boundary, std::vector<InputOrigin>& origin, std::vector<std::int32_t>& local)
@@ -101,7 +102,9 @@ void coarsenOwnBoundary(const PatchInput& in, const std::vector<char>& usedByKep
       }
       const Vec2 a = in.Points[id[anchor]], b = in.Points[id[after]];
       const double h = std::min({ in.Sizes[id[anchor]], in.Sizes[id[i]], in.Sizes[id[after]] });
-      bool straight = true;
+      // At most StraightRun vertices are checked against one chord, so a
+      // long straight side costs linear time (one vertex stays per run).
+      bool straight = (i + m - anchor) % m < StraightRun;
       for (std::size_t k = (anchor + 1) % m; k != after && straight; k = (k + 1) % m)
       {
         straight = std::fabs(cross(b - a, in.Points[id[k]] - a)) <= StraightTolerance * dist2(a, b);
