@@ -332,9 +332,9 @@ int vtkAdvancingFrontMesher::RequestData(
   arm::ParallelOptions parallel;
   parallel.Threads = threads;
   // With all cores (0) a mesh is cut into parts only above 20,000 predicted
-  // triangles: below, one thread takes about 0.06 s, of which the second pass
-  // of the input checks, the decomposition, the threads' start and the seams'
-  // optimisation would take back much of what the threads save; and small
+  // triangles: below, one thread is quick, and the second pass of the input
+  // checks, the decomposition, the threads' start and the seams' optimisation
+  // would take back much of what the threads save; and small
   // meshes (the test shapes, users' first tries) stay the one-thread meshes.
   parallel.MinTriangles = this->NumberOfThreads == 0 ? 20000.0 : 0.0;
   if (ranks)
@@ -388,7 +388,7 @@ int vtkAdvancingFrontMesher::RequestData(
   vtkNew<vtkUnstructuredGrid> whole;
   vtkUnstructuredGrid* target = ranks ? whole.GetPointer() : output;
   // The VTK arrays are filled in ranges on the mesher's threads (the
-  // per-triangle quality and angle are a tenth of a one-thread run).
+  // per-triangle quality and angle are a visible share of a one-thread run).
   const auto nPts = static_cast<vtkIdType>(mesh.Points.size());
   const auto nTri = static_cast<vtkIdType>(mesh.Triangles.size());
   vtkNew<vtkPoints> points;

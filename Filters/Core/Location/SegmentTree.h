@@ -35,10 +35,10 @@ class SegmentTree
 public:
   /// Ranks per leaf, and list length below which a node scans instead of
   /// holding a subtree of the next axis, from the benchmark. In 3D a query
-  /// passes three levels, so smaller leaves pay off there: 4 and 8 answer 1e6
-  /// tetrahedra 1.2x faster than 8 and 16 (84 against 59 bytes a cell). In 2D,
-  /// 4/8, 8/8 and 16/16 were no faster than 8/16 beyond this machine's noise,
-  /// and 4/8 and 8/8 cost more than 150 bytes a cell on graded meshes.
+  /// passes three levels, so smaller leaves pay off there: 4 and 8 answer
+  /// tetrahedra faster than 8 and 16, for somewhat more memory a cell. In 2D,
+  /// 4/8, 8/8 and 16/16 are no faster than 8/16 beyond the machine's noise,
+  /// and 4/8 and 8/8 cost far more memory on graded meshes (docs/design.md).
   static constexpr int LeafRanks = Dim == 3 ? 4 : 8;
   static constexpr int ScanCutoff = Dim == 3 ? 8 : 16;
 

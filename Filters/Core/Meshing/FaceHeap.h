@@ -13,9 +13,9 @@ namespace arm
 // The work list: the active faces by key, smallest first (ties by index), in
 // a binary heap that holds each active face once and knows where it sits, so
 // a face leaves it as soon as the front removes it. The heap thus stays as
-// small as the front and in cache; a heap with lazy deletion held every face
-// ever made (1.6e6 entries at 1e6 triangles), most of them removed long
-// before they reached the top, and popping those took 7% of the run.
+// small as the front and in cache; a heap with lazy deletion would hold every
+// face ever made, most of them removed long before they reach the top, and
+// popping those is a visible share of the run (see docs/design.md).
 class FaceHeap
 {
 public:

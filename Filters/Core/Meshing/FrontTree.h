@@ -16,9 +16,9 @@
 // slab is walked one load a step, and an insertion first walks a few steps
 // from the last node inserted (the front adds faces next to each other)
 // before it falls back to a descent from the root. Each node keeps the face's other coordinate
-// too, so filtering the shorter slab reads no other array. (The trees were
-// std::set before; walking its nodes, one library call a step, took a fifth of
-// the run on a square with 3,600 holes.)
+// too, so filtering the shorter slab reads no other array. (Walking a
+// std::set's nodes costs one library call a step, a large share of the run on
+// fronts with many holes.)
 #pragma once
 
 #include "Meshing/LargeArray.h"

@@ -145,7 +145,7 @@ double radiusRatio(Vec2 a, Vec2 b, Vec2 c)
 double minAngleDeg(Vec2 a, Vec2 b, Vec2 c)
 {
   // The smallest angle lies opposite the shortest side (law of sines): one
-  // arctangent instead of three (they were 3% of a 1e6-triangle run).
+  // arctangent instead of three, which were a visible share of a run.
   const double la = dist2(b, c);
   const double lb = dist2(c, a);
   const double lc = dist2(a, b);

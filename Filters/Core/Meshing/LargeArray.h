@@ -1,14 +1,14 @@
 // An allocator for large flat arrays: the static search structures' and the
-// advancing front's per-face arrays (page faults were 8% of a 1e6-triangle
-// run with plain vectors).
+// advancing front's per-face arrays (with plain vectors, page faults are a
+// visible share of a large run; docs/design.md has the figures).
 //
-// A segment tree over a million cells is about 100 MB read at random: with
+// A segment tree over a million cells is large and read at random: with
 // 4 KB pages nearly every query step also misses the TLB, and building it
-// touches tens of thousands of fresh pages, each a page fault (a quarter of
-// the build time measured on this project's Debian VM). Arrays of 4 MB or more
-// are therefore aligned to 2 MB and, on Linux, marked for transparent huge
-// pages (madvise; a no-op where the kernel has them off). Smaller arrays, and
-// other systems, use plain operator new.
+// touches tens of thousands of fresh pages, each a page fault (a large share
+// of the build time). Arrays of 4 MB or more are therefore aligned to 2 MB
+// and, on Linux, marked for transparent huge pages (madvise; a no-op where the
+// kernel has them off). Smaller arrays, and other systems, use plain operator
+// new.
 #pragma once
 
 #include <cstddef>

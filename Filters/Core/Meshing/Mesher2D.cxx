@@ -32,8 +32,8 @@ std::function<bool(double)> progressPart(const MesherOptions& options, double fr
   };
 }
 
-// With the post-pass the front reports the first 85% of the progress (the
-// post-pass takes about 15% of the time at 1e6 triangles).
+// With the post-pass the front reports the first 85% of the progress and the
+// post-pass the rest, about the post-pass's share of the time.
 double frontShare(const MesherOptions& options)
 {
   return options.OptimizePasses > 0 ? 0.85 : 1.0;

@@ -25,8 +25,8 @@ SizeField::SizeField(
   }
   // Sources within 1% of the cap are one size: splitting a boundary into a
   // whole number n of edges makes them up to 1/(2n) shorter than asked, and
-  // the front's uniform path (one size, no second lookup toward the apex)
-  // cannot tell 1% apart (a 1e6 square in 2.3 s instead of 2.7).
+  // the front's uniform path (one size, no second lookup toward the apex),
+  // which is clearly faster than the graded one, cannot tell 1% apart.
   if (this->HMin >= (1.0 - UniformTolerance) * this->HMax)
   {
     this->HMin = this->HMax;
