@@ -160,12 +160,38 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
   return r;
 }
 
+// The cell across each edge k (corner k to k + 1) of each triangle, -1 on
+// the mesh's boundary; the triangles may have either orientation.
+std::vector<std::array<std::int32_t, 3>> cellsAcross(const std::vector<std::array<std::int32_t, 3>>& triangles,
+  const std::vector<std::vector<std::int32_t>>& cellsAt)
+{
+  std::vector<std::array<std::int32_t, 3>> across(triangles.size(), { -1, -1, -1 });
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      for (std::int32_t u : cellsAt[a])
+      {
+        if (u != static_cast<std::int32_t>(t) &&
+          std::find(triangles[u].begin(), triangles[u].end(), b) != triangles[u].end())
+        {
+          across[t][k] = u;
+          break;
+        }
+      }
+    }
+  }
+  return across;
+}
+
 // Adds every cell around each vertex where the selection's boundary passes
 // more than once (two patches, or a patch and a kept island, touching at one
 // vertex), until there is none: the patch mesher needs simple loops. The
 // selection only grows, so this ends within the number of cells.
 void closePinches(const std::vector<std::array<std::int32_t, 3>>& triangles,
-  const std::vector<std::vector<std::int32_t>>& cellsAt, std::vector<char>& selected)
+  const std::vector<std::vector<std::int32_t>>& cellsAt,
+  const std::vector<std::array<std::int32_t, 3>>& across, std::vector<char>& selected)
 {
   for (std::size_t round = 0; round <= triangles.size(); ++round)
   {
@@ -180,21 +206,11 @@ void closePinches(const std::vector<std::array<std::int32_t, 3>>& triangles,
       }
       for (int k = 0; k < 3; ++k)
       {
-        const std::int32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-        bool shared = false;
-        for (std::int32_t u : cellsAt[a])
+        const std::int32_t u = across[t][k];
+        if (u < 0 || !selected[u])
         {
-          if (u != static_cast<std::int32_t>(t) && selected[u] &&
-            std::find(triangles[u].begin(), triangles[u].end(), b) != triangles[u].end())
-          {
-            shared = true;
-            break;
-          }
-        }
-        if (!shared)
-        {
-          ++passes[a];
-          ++passes[b];
+          ++passes[triangles[t][k]];
+          ++passes[triangles[t][(k + 1) % 3]];
         }
       }
     }
@@ -225,26 +241,9 @@ void closePinches(const std::vector<std::array<std::int32_t, 3>>& triangles,
 // of each cell that joins, so this ends within the number of cells.
 void smoothSelection(const std::vector<Vec2>& points,
   const std::vector<std::array<std::int32_t, 3>>& triangles,
-  const std::vector<std::vector<std::int32_t>>& cellsAt, double angleBar, std::vector<char>& selected)
+  const std::vector<std::array<std::int32_t, 3>>& across, double angleBar, std::vector<char>& selected)
 {
   const std::size_t m = triangles.size();
-  // The cell across each edge (-1 on the mesh's boundary).
-  std::vector<std::array<std::int32_t, 3>> across(m, { -1, -1, -1 });
-  for (std::size_t t = 0; t < m; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::int32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      for (std::int32_t u : cellsAt[a])
-      {
-        if (u != static_cast<std::int32_t>(t) &&
-          std::find(triangles[u].begin(), triangles[u].end(), b) != triangles[u].end())
-        {
-          across[t][k] = u;
-        }
-      }
-    }
-  }
   std::vector<std::int32_t> work;
   for (std::size_t t = 0; t < m; ++t)
   {
@@ -457,6 +456,7 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
       cellsAt[v].push_back(static_cast<std::int32_t>(t));
     }
   }
+  const std::vector<std::array<std::int32_t, 3>> across = cellsAcross(triangles, cellsAt);
   auto grow = [&]() {
     std::vector<char> grown = selected;
     for (std::size_t t = 0; t < triangles.size(); ++t)
@@ -478,12 +478,12 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   {
     grow();
   }
-  smoothSelection(points, triangles, cellsAt, KeptAngleBar, selected);
+  smoothSelection(points, triangles, across, KeptAngleBar, selected);
   growForGradation(points, triangles, cellsAt, sizes, options.Size.Gradation, options.PatchFactor, selected);
-  smoothSelection(points, triangles, cellsAt, KeptAngleBar, selected);
+  smoothSelection(points, triangles, across, KeptAngleBar, selected);
   const double selectSeconds = secondsSince(start);
   const auto meshStart = std::chrono::steady_clock::now();
-  closePinches(triangles, cellsAt, selected);
+  closePinches(triangles, cellsAt, across, selected);
   PatchInput in{ points, sizes, triangles, selected };
   // Old boundary vertices closer than the new sizes go, but for corners and
   // marker changes: otherwise a boundary once refined stays fine behind a
@@ -523,7 +523,7 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
         break;
       }
       grow();
-      closePinches(triangles, cellsAt, selected);
+      closePinches(triangles, cellsAt, across, selected);
     }
     if (!patch.Ok || repair == SeamRepairs)
     {
@@ -558,8 +558,8 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
     {
       break;
     }
-    smoothSelection(points, triangles, cellsAt, KeptAngleBar, selected);
-    closePinches(triangles, cellsAt, selected);
+    smoothSelection(points, triangles, across, KeptAngleBar, selected);
+    closePinches(triangles, cellsAt, across, selected);
   }
   if (!patch.Ok)
   {
