@@ -27,6 +27,27 @@ std::vector<arm::Vec2> rectLoop(double x0, double y0, double x1, double y1, bool
   return pts;
 }
 
+std::vector<double> starAngles(int n, bool spiky, const std::function<double()>& uniform)
+{
+  std::vector<double> angles;
+  for (int i = 0; i < n; ++i)
+  {
+    angles.push_back(spiky ? 2.0 * M_PI * uniform() : 2.0 * M_PI * (i + 0.8 * uniform()) / n);
+  }
+  std::sort(angles.begin(), angles.end());
+  angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
+  for (std::size_t i = 0; i < angles.size(); ++i)
+  {
+    const double next = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * M_PI;
+    if (next - angles[i] > 0.9 * M_PI)
+    {
+      angles.insert(angles.begin() + static_cast<std::ptrdiff_t>(i) + 1, 0.5 * (angles[i] + next));
+    }
+  }
+  std::sort(angles.begin(), angles.end());
+  return angles;
+}
+
 std::vector<RandomHole> randomHoles(std::mt19937& rng, double hBase)
 {
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -40,6 +41,13 @@ struct RandomHole
   double Size = 0.0;
 };
 std::vector<RandomHole> randomHoles(std::mt19937& rng, double hBase);
+
+/// The sorted angles (radians) of a random star-shaped polygon of n
+/// vertices: jittered around an even spacing, or (spiky) fully random, which
+/// gives thin spikes. A gap wider than 0.9 pi gets a vertex in its middle, so
+/// the polygon sorted by angle stays simple. `uniform` (values in [0, 1)) is
+/// called n times, in order.
+std::vector<double> starAngles(int n, bool spiky, const std::function<double()>& uniform);
 
 /// The checker's input for a mesh of the unit square (corners as the input).
 CheckInput unitSquareCheck(

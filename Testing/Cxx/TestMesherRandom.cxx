@@ -20,25 +20,7 @@ armtest::Shape randomShape(std::mt19937& rng)
   // vertices are sorted by angle around the origin).
   const int n = 5 + static_cast<int>(rng() % 40);
   const bool spiky = rng() % 2 == 0;
-  std::vector<double> angles;
-  for (int i = 0; i < n; ++i)
-  {
-    angles.push_back(spiky ? 2.0 * M_PI * u(rng) : 2.0 * M_PI * (i + 0.8 * u(rng)) / n);
-  }
-  std::sort(angles.begin(), angles.end());
-  angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
-  // With an angular gap wider than pi the polygon sorted by angle may cross
-  // itself; a vertex in the middle of each such gap (without drawing from rng,
-  // so the other cases stay as they were) keeps it simple.
-  for (std::size_t i = 0; i < angles.size(); ++i)
-  {
-    const double next = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * M_PI;
-    if (next - angles[i] > 0.9 * M_PI)
-    {
-      angles.insert(angles.begin() + static_cast<std::ptrdiff_t>(i) + 1, 0.5 * (angles[i] + next));
-    }
-  }
-  std::sort(angles.begin(), angles.end());
+  const std::vector<double> angles = armtest::starAngles(n, spiky, [&] { return u(rng); });
   std::vector<arm::Vec2> outer;
   std::vector<double> sizes;
   const double hBase = 0.03 + 0.1 * u(rng);

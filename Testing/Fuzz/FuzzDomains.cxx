@@ -4,6 +4,7 @@
 // domain passes.
 #include "FuzzCases.h"
 #include "FuzzDraw.h"
+#include "MesherCases.h"
 
 #include <algorithm>
 #include <array>
@@ -58,26 +59,11 @@ bool inside(const Loop& loop, Vec2 p)
   return in;
 }
 
-// A star-shaped loop about c: n vertices at radii in [rMin, rMax] of r, with
-// jittered or fully random angles (spikes); gaps wider than 0.9 pi get a vertex.
+// A star-shaped loop about c: n vertices at radii in [rMin, 1] of r, at the
+// angles of armtest::starAngles.
 Loop starLoop(Draw& d, Vec2 c, double r, int n, bool spiky, double rMin)
 {
-  std::vector<double> angles;
-  for (int i = 0; i < n; ++i)
-  {
-    angles.push_back(spiky ? 2.0 * M_PI * d.u() : 2.0 * M_PI * (i + 0.8 * d.u()) / n);
-  }
-  std::sort(angles.begin(), angles.end());
-  angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
-  for (std::size_t i = 0; i < angles.size(); ++i)
-  {
-    const double next = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * M_PI;
-    if (next - angles[i] > 0.9 * M_PI)
-    {
-      angles.insert(angles.begin() + static_cast<std::ptrdiff_t>(i) + 1, 0.5 * (angles[i] + next));
-    }
-  }
-  std::sort(angles.begin(), angles.end());
+  const std::vector<double> angles = armtest::starAngles(n, spiky, [&d] { return d.u(); });
   Loop loop;
   for (double a : angles)
   {
