@@ -90,6 +90,32 @@ inline bool gatherOnRankZero(vtkMultiProcessController* controller, vtkDataSet* 
   }
   return true;
 }
+
+/// Every rank's `local` gathered on rank 0 (gatherOnRankZero), made one
+/// there by `merge(pieces, merged)`, and broadcast into `whole` on every
+/// rank. False if communication failed.
+template <class Data, class Merge>
+bool mergeOnAll(vtkMultiProcessController* controller, vtkDataSet* local, bool needCells,
+  const Merge& merge, vtkDataSet* whole)
+{
+  vtkNew<Data> empty;
+  std::vector<vtkSmartPointer<vtkDataSet>> pieces;
+  if (!gatherOnRankZero(controller, local, empty, needCells, pieces))
+  {
+    return false;
+  }
+  vtkNew<Data> merged;
+  if (controller->GetLocalProcessId() == 0)
+  {
+    merge(pieces, merged.GetPointer());
+  }
+  if (!controller->Broadcast(merged, 0))
+  {
+    return false;
+  }
+  whole->ShallowCopy(merged);
+  return true;
+}
 #endif
 
 /// The union of every rank's `local` polydata (points, lines, polygons and
@@ -100,113 +126,101 @@ inline bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData*
 {
 #if ARM_MESHER_PARALLEL
   auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
-  vtkNew<vtkPolyData> empty;
-  std::vector<vtkSmartPointer<vtkDataSet>> pieces;
-  if (!gatherOnRankZero(controller, local, empty, false, pieces))
-  {
-    return false;
-  }
-  vtkNew<vtkPolyData> merged;
-  if (controller->GetLocalProcessId() == 0)
-  {
-    std::vector<vtkPolyData*> full;
-    for (const auto& p : pieces)
-    {
-      if (auto* pd = vtkPolyData::SafeDownCast(p))
+  return mergeOnAll<vtkPolyData>(controller, local, false,
+    [](const std::vector<vtkSmartPointer<vtkDataSet>>& pieces, vtkPolyData* merged) {
+      std::vector<vtkPolyData*> full;
+      for (const auto& p : pieces)
       {
-        full.push_back(pd);
+        if (auto* pd = vtkPolyData::SafeDownCast(p))
+        {
+          full.push_back(pd);
+        }
       }
-    }
-    if (full.size() == 1)
-    {
-      merged->ShallowCopy(full[0]);
-    }
-    else if (full.size() > 1)
-    {
-      // Points by their coordinates, cells renumbered, the point arrays of
-      // the first piece that every piece has.
-      vtkNew<vtkPoints> points;
-      points->SetDataTypeToDouble();
-      vtkPointData* out = merged->GetPointData();
-      vtkPointData* first = full[0]->GetPointData();
-      for (int a = 0; a < first->GetNumberOfArrays(); ++a)
+      if (full.size() == 1)
       {
-        const char* name = first->GetArrayName(a);
-        bool everywhere = name != nullptr;
+        merged->ShallowCopy(full[0]);
+      }
+      else if (full.size() > 1)
+      {
+        // Points by their coordinates, cells renumbered, the point arrays of
+        // the first piece that every piece has.
+        vtkNew<vtkPoints> points;
+        points->SetDataTypeToDouble();
+        vtkPointData* out = merged->GetPointData();
+        vtkPointData* first = full[0]->GetPointData();
+        for (int a = 0; a < first->GetNumberOfArrays(); ++a)
+        {
+          const char* name = first->GetArrayName(a);
+          bool everywhere = name != nullptr;
+          for (vtkPolyData* pd : full)
+          {
+            everywhere = everywhere && pd->GetPointData()->GetArray(name);
+          }
+          if (everywhere)
+          {
+            vtkDataArray* like = first->GetArray(a);
+            vtkSmartPointer<vtkDataArray> copy;
+            copy.TakeReference(like->NewInstance());
+            copy->SetName(name);
+            copy->SetNumberOfComponents(like->GetNumberOfComponents());
+            out->AddArray(copy);
+          }
+        }
+        std::map<std::array<double, 3>, vtkIdType> where;
+        vtkNew<vtkCellArray> lines, polys;
+        std::set<std::vector<vtkIdType>> seenLines, seenPolys;
         for (vtkPolyData* pd : full)
         {
-          everywhere = everywhere && pd->GetPointData()->GetArray(name);
-        }
-        if (everywhere)
-        {
-          vtkDataArray* like = first->GetArray(a);
-          vtkSmartPointer<vtkDataArray> copy;
-          copy.TakeReference(like->NewInstance());
-          copy->SetName(name);
-          copy->SetNumberOfComponents(like->GetNumberOfComponents());
-          out->AddArray(copy);
-        }
-      }
-      std::map<std::array<double, 3>, vtkIdType> where;
-      vtkNew<vtkCellArray> lines, polys;
-      std::set<std::vector<vtkIdType>> seenLines, seenPolys;
-      for (vtkPolyData* pd : full)
-      {
-        std::vector<vtkIdType> id(pd->GetNumberOfPoints());
-        for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-        {
-          double x[3];
-          pd->GetPoint(i, x);
-          const auto found = where.find({ x[0], x[1], x[2] });
-          if (found != where.end())
+          std::vector<vtkIdType> id(pd->GetNumberOfPoints());
+          for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
           {
-            id[i] = found->second;
-            continue;
-          }
-          id[i] = points->InsertNextPoint(x);
-          where.emplace(std::array<double, 3>{ x[0], x[1], x[2] }, id[i]);
-          for (int a = 0; a < out->GetNumberOfArrays(); ++a)
-          {
-            vtkDataArray* to = out->GetArray(a);
-            to->InsertNextTuple(pd->GetPointData()->GetArray(to->GetName())->GetTuple(i));
-          }
-        }
-        // A cell that another piece holds too (a source that gives all of
-        // itself to every rank) is taken once.
-        auto copyCells = [&id](vtkCellArray* from, vtkCellArray* to,
-                           std::set<std::vector<vtkIdType>>& seen) {
-          if (!from)
-          {
-            return;
-          }
-          vtkNew<vtkIdList> ids;
-          for (from->InitTraversal(); from->GetNextCell(ids);)
-          {
-            std::vector<vtkIdType> cell(static_cast<std::size_t>(ids->GetNumberOfIds()));
-            for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+            double x[3];
+            pd->GetPoint(i, x);
+            const auto found = where.find({ x[0], x[1], x[2] });
+            if (found != where.end())
             {
-              cell[k] = id[ids->GetId(k)];
+              id[i] = found->second;
+              continue;
             }
-            if (seen.insert(cell).second)
+            id[i] = points->InsertNextPoint(x);
+            where.emplace(std::array<double, 3>{ x[0], x[1], x[2] }, id[i]);
+            for (int a = 0; a < out->GetNumberOfArrays(); ++a)
             {
-              to->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+              vtkDataArray* to = out->GetArray(a);
+              to->InsertNextTuple(pd->GetPointData()->GetArray(to->GetName())->GetTuple(i));
             }
           }
-        };
-        copyCells(pd->GetLines(), lines, seenLines);
-        copyCells(pd->GetPolys(), polys, seenPolys);
+          // A cell that another piece holds too (a source that gives all of
+          // itself to every rank) is taken once.
+          auto copyCells = [&id](vtkCellArray* from, vtkCellArray* to,
+                             std::set<std::vector<vtkIdType>>& seen) {
+            if (!from)
+            {
+              return;
+            }
+            vtkNew<vtkIdList> ids;
+            for (from->InitTraversal(); from->GetNextCell(ids);)
+            {
+              std::vector<vtkIdType> cell(static_cast<std::size_t>(ids->GetNumberOfIds()));
+              for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+              {
+                cell[k] = id[ids->GetId(k)];
+              }
+              if (seen.insert(cell).second)
+              {
+                to->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+              }
+            }
+          };
+          copyCells(pd->GetLines(), lines, seenLines);
+          copyCells(pd->GetPolys(), polys, seenPolys);
+        }
+        merged->SetPoints(points);
+        merged->SetLines(lines);
+        merged->SetPolys(polys);
       }
-      merged->SetPoints(points);
-      merged->SetLines(lines);
-      merged->SetPolys(polys);
-    }
-  }
-  if (!controller->Broadcast(merged, 0))
-  {
-    return false;
-  }
-  whole->ShallowCopy(merged);
-  return true;
+    },
+    whole);
 #else
   (void)controllerHandle;
   whole->ShallowCopy(local);
@@ -223,88 +237,77 @@ inline bool gatherCellsOnAll(void* controllerHandle, vtkDataSet* local, vtkUnstr
 {
 #if ARM_MESHER_PARALLEL
   auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
-  vtkNew<vtkUnstructuredGrid> empty;
-  std::vector<vtkSmartPointer<vtkDataSet>> pieces;
-  if (!gatherOnRankZero(controller, local, empty, true, pieces))
-  {
-    return false;
-  }
-  vtkNew<vtkUnstructuredGrid> merged;
-  if (controller->GetLocalProcessId() == 0)
-  {
-    for (vtkDataSet* ds : pieces)
-    {
-      for (vtkDataSetAttributes* a : { static_cast<vtkDataSetAttributes*>(ds->GetPointData()),
-             static_cast<vtkDataSetAttributes*>(ds->GetCellData()) })
+  return mergeOnAll<vtkUnstructuredGrid>(controller, local, true,
+    [](const std::vector<vtkSmartPointer<vtkDataSet>>& pieces, vtkUnstructuredGrid* merged) {
+      for (vtkDataSet* ds : pieces)
       {
-        a->SetGlobalIds(nullptr);
-        a->RemoveArray("GlobalIds");
-      }
-      ds->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-    }
-    const int n = static_cast<int>(pieces.size());
-    vtkDataSetAttributes::FieldList pointFields(n), cellFields(n);
-    for (vtkDataSet* ds : pieces)
-    {
-      pointFields.IntersectFieldList(ds->GetPointData());
-      cellFields.IntersectFieldList(ds->GetCellData());
-    }
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    merged->SetPoints(points);
-    merged->GetPointData()->CopyAllocate(pointFields);
-    merged->GetCellData()->CopyAllocate(cellFields);
-    merged->Allocate();
-    std::map<std::array<double, 3>, vtkIdType> where;
-    std::set<std::vector<vtkIdType>> seen;
-    vtkNew<vtkIdList> ids;
-    for (int k = 0; k < n; ++k)
-    {
-      vtkDataSet* ds = pieces[k];
-      vtkDataArray* ghosts = ds->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
-      std::vector<vtkIdType> id(ds->GetNumberOfPoints(), -1);
-      for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c)
-      {
-        if (ghosts && (static_cast<int>(ghosts->GetComponent(c, 0)) & vtkDataSetAttributes::DUPLICATECELL))
+        for (vtkDataSetAttributes* a : { static_cast<vtkDataSetAttributes*>(ds->GetPointData()),
+               static_cast<vtkDataSetAttributes*>(ds->GetCellData()) })
         {
-          continue;
+          a->SetGlobalIds(nullptr);
+          a->RemoveArray("GlobalIds");
         }
-        ds->GetCellPoints(c, ids);
-        for (vtkIdType j = 0; j < ids->GetNumberOfIds(); ++j)
+        ds->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+      }
+      const int n = static_cast<int>(pieces.size());
+      vtkDataSetAttributes::FieldList pointFields(n), cellFields(n);
+      for (vtkDataSet* ds : pieces)
+      {
+        pointFields.IntersectFieldList(ds->GetPointData());
+        cellFields.IntersectFieldList(ds->GetCellData());
+      }
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToDouble();
+      merged->SetPoints(points);
+      merged->GetPointData()->CopyAllocate(pointFields);
+      merged->GetCellData()->CopyAllocate(cellFields);
+      merged->Allocate();
+      std::map<std::array<double, 3>, vtkIdType> where;
+      std::set<std::vector<vtkIdType>> seen;
+      vtkNew<vtkIdList> ids;
+      for (int k = 0; k < n; ++k)
+      {
+        vtkDataSet* ds = pieces[k];
+        vtkDataArray* ghosts = ds->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+        std::vector<vtkIdType> id(ds->GetNumberOfPoints(), -1);
+        for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c)
         {
-          const vtkIdType i = ids->GetId(j);
-          if (id[i] < 0)
+          if (ghosts && (static_cast<int>(ghosts->GetComponent(c, 0)) & vtkDataSetAttributes::DUPLICATECELL))
           {
-            double x[3];
-            ds->GetPoint(i, x);
-            const auto found = where.emplace(std::array<double, 3>{ x[0], x[1], x[2] }, points->GetNumberOfPoints());
-            if (found.second)
-            {
-              points->InsertNextPoint(x);
-              merged->GetPointData()->CopyData(pointFields, ds->GetPointData(), k, i, found.first->second);
-            }
-            id[i] = found.first->second;
+            continue;
           }
-          ids->SetId(j, id[i]);
+          ds->GetCellPoints(c, ids);
+          for (vtkIdType j = 0; j < ids->GetNumberOfIds(); ++j)
+          {
+            const vtkIdType i = ids->GetId(j);
+            if (id[i] < 0)
+            {
+              double x[3];
+              ds->GetPoint(i, x);
+              const auto found =
+                where.emplace(std::array<double, 3>{ x[0], x[1], x[2] }, points->GetNumberOfPoints());
+              if (found.second)
+              {
+                points->InsertNextPoint(x);
+                merged->GetPointData()->CopyData(pointFields, ds->GetPointData(), k, i, found.first->second);
+              }
+              id[i] = found.first->second;
+            }
+            ids->SetId(j, id[i]);
+          }
+          std::vector<vtkIdType> key(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+          std::sort(key.begin(), key.end());
+          if (!seen.insert(key).second)
+          {
+            continue; // held by another piece too
+          }
+          const vtkIdType to = merged->InsertNextCell(ds->GetCellType(c), ids);
+          merged->GetCellData()->CopyData(cellFields, ds->GetCellData(), k, c, to);
         }
-        std::vector<vtkIdType> key(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
-        std::sort(key.begin(), key.end());
-        if (!seen.insert(key).second)
-        {
-          continue; // held by another piece too
-        }
-        const vtkIdType to = merged->InsertNextCell(ds->GetCellType(c), ids);
-        merged->GetCellData()->CopyData(cellFields, ds->GetCellData(), k, c, to);
       }
-    }
-    merged->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-  }
-  if (!controller->Broadcast(merged, 0))
-  {
-    return false;
-  }
-  whole->ShallowCopy(merged);
-  return true;
+      merged->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+    },
+    whole);
 #else
   (void)controllerHandle;
   whole->Initialize();
