@@ -496,17 +496,16 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   mo.OptimizePasses = options.OptimizePasses;
   mo.TargetSize = *std::max_element(sizes.begin(), sizes.end());
   mo.Front.Progress = progress;
-  // Old points on the mesh's boundary: a miss there is the boundary's, not
-  // the seam's (a sharp corner has a lower bar).
-  std::vector<char> onOldBoundary(points.size(), 0);
+  // The old boundary's next vertex along its loop (-1 inside): a miss at an
+  // old boundary point is the boundary's, not the seam's (a sharp corner has
+  // a lower bar), and new boundary points are traced along it below.
+  std::string error;
+  std::vector<std::int32_t> nextOld(points.size(), -1);
+  for (const auto& loop : meshBoundary(points, triangles, {}, 180.0, error).Loops)
   {
-    std::string unused;
-    for (const auto& loop : meshBoundary(points, triangles, {}, 180.0, unused).Loops)
+    for (std::size_t k = 0; k < loop.size(); ++k)
     {
-      for (std::int32_t v : loop)
-      {
-        onOldBoundary[v] = 1;
-      }
+      nextOld[loop[k]] = loop[(k + 1) % loop.size()];
     }
   }
   PatchResult patch;
@@ -543,7 +542,7 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
       for (std::int32_t v : tri)
       {
         const std::int32_t old = patch.InputIndex[v];
-        if (old < 0 || onOldBoundary[old])
+        if (old < 0 || nextOld[old] >= 0)
         {
           continue;
         }
@@ -593,17 +592,7 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   }
   // Points the mesher added on the old boundary: on the old boundary edge
   // between the kept points before and after them along the new boundary.
-  std::string error;
-  const MeshBoundary oldBoundary = meshBoundary(points, triangles, {}, 180.0, error);
   const MeshBoundary newBoundary = meshBoundary(r.Points, r.Triangles, {}, 180.0, error);
-  std::vector<std::int32_t> nextOld(points.size(), -1);
-  for (const auto& loop : oldBoundary.Loops)
-  {
-    for (std::size_t k = 0; k < loop.size(); ++k)
-    {
-      nextOld[loop[k]] = loop[(k + 1) % loop.size()];
-    }
-  }
   auto kept = [&](std::int32_t v) { return r.From[v] >= 0 && r.From[v] == r.To[v]; };
   for (const auto& loop : newBoundary.Loops)
   {
