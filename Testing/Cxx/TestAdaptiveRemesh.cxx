@@ -254,7 +254,7 @@ TEST(AdaptiveRemesh, PatchesKeepTheCellsWhoseSizeDoesNotChange)
 // every step meets the angle bar (30 degrees; the square's corners are right
 // angles) and mean quality 0.90, and the boundary behind the front coarsens
 // again. Kept strips one cell wide between patches, bad kept cells and old
-// boundary vertices that stayed behind the front used to break the bar.
+// boundary vertices left behind the front each break the bar otherwise.
 TEST(AdaptiveRemesh, PatchesMeetTheBarsWhileAFrontMoves)
 {
   Shape s;

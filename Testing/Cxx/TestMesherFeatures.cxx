@@ -321,11 +321,11 @@ TEST(Mesher, ConstraintAlmostOnAWallGivesAValidMesh)
   EXPECT_EQ(r.Validity, "");
 }
 
-// A constraint that folds back on itself at 1.8 degrees (found by fuzzing):
-// next to the fold the post-pass slid a node on the constraint thousands of
-// times by steps of 1e-5, and adding each step to the last position left it
-// 3.6e-12 off the line, so the checker no longer counted its edges as the
-// constraint's. Slides are now measured from where the node started.
+// A constraint that folds back on itself at 1.8 degrees: next to the fold the
+// post-pass slides a node on the constraint thousands of times by steps of
+// 1e-5. Slides are measured from where the node started; adding each step to
+// the last position would leave it 3.6e-12 off the line, and the checker
+// would not count its edges as the constraint's.
 TEST(Mesher, NodesSlidingOnAConstraintStayOnIt)
 {
   Shape s;
