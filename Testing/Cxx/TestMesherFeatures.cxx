@@ -339,3 +339,30 @@ TEST(Mesher, NodesSlidingOnAConstraintStayOnIt)
     EXPECT_EQ(r.Validity, "") << "size " << h;
   }
 }
+
+// Two shapes whose triangles the post-pass cannot bring to the bar without
+// a new point: a bridge 1 wide in a grid walk meshed at 0.62, whose walls the
+// front joins directly (28.07 degrees), and a 14-gon 0.07 across meshed at
+// 0.038, which the post-pass closes with one point (a fan of 25.7 degrees).
+// Splitting the triangles' long inner edges (BarMends.cxx) meets the bar.
+TEST(Mesher, StripsAndSmallLoopsGetThePointsTheBarNeeds)
+{
+  Shape walk;
+  walk.Loops = { { { -6, -2 }, { -4, -2 }, { -4, -1 }, { -3, -1 }, { -3, 0 }, { -1, 0 }, { -1, 1 },
+    { 0, 1 }, { 0, 0 }, { 1, 0 }, { 1, 2 }, { -2, 2 }, { -2, 1 }, { -4, 1 }, { -4, 0 }, { -5, 0 },
+    { -5, -1 }, { -6, -1 } } };
+  arm::MesherOptions o;
+  o.TargetSize = 0x1.3e136d81bb4f9p-1; // 0.621
+  o.Gradation = 0x1.7e06d67979661p+0;  // 1.49
+  const armtest::Report strip = armtest::meshAndCheck(walk, o);
+  ASSERT_EQ(strip.Validity, "");
+  EXPECT_LE(strip.AngleShortfall, 0.0);
+
+  Shape island;
+  island.Loops = { circleLoop(0, 0, 0.035, 14, false) };
+  o.TargetSize = 0.0377;
+  o.Gradation = 1.74;
+  const armtest::Report loop = armtest::meshAndCheck(island, o);
+  ASSERT_EQ(loop.Validity, "");
+  EXPECT_LE(loop.AngleShortfall, 0.0);
+}

@@ -109,6 +109,19 @@ std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<doub
   return corner;
 }
 
+double triangleBar(const std::vector<double>& corner, const std::array<std::int32_t, 3>& t)
+{
+  double bar = AngleBar;
+  for (const std::int32_t v : t)
+  {
+    if (static_cast<std::size_t>(v) < corner.size() && corner[v] < SharpBelow)
+    {
+      bar = std::min(bar, 0.5 * corner[v]);
+    }
+  }
+  return bar;
+}
+
 // A warning naming the worst triangle below the bar and the sharp corner
 // nearest to it, or an empty string, for a mesh in the user's coordinates
 // (where the angles are judged): the mesher cannot meet the bar everywhere
@@ -123,14 +136,7 @@ std::string angleBarWarning(const std::vector<double>& corner, const MeshResult&
   Vec2 worstAt{ 0.0, 0.0 };
   for (const auto& t : mesh.Triangles)
   {
-    double bar = AngleBar;
-    for (const std::int32_t v : t)
-    {
-      if (corner[v] < SharpBelow)
-      {
-        bar = std::min(bar, 0.5 * corner[v]);
-      }
-    }
+    const double bar = triangleBar(corner, t);
     const Vec2 a = mesh.Points[t[0]];
     const Vec2 b = mesh.Points[t[1]];
     const Vec2 c = mesh.Points[t[2]];

@@ -73,13 +73,14 @@ std::string advanceTheFront(const MesherOptions& options, const InitialFront& in
   return {};
 }
 
-// The post-pass: corner splits, then optimizeMesh. Boundary nodes stay (or
+// The post-pass: corner splits, optimizeMesh, then the mends of the angle bar. Boundary nodes stay (or
 // slide along their input edge); boundary faces and the fans' edges are
 // never flipped. Returns an error, or an empty string.
 std::string optimize(const BoundaryInput& in, const MesherOptions& options,
   const CheckedBoundary& boundary, const std::vector<std::vector<std::int32_t>>& chains,
   const InitialFront& initial, const std::vector<std::array<std::int32_t, 2>>& fanEdges,
-  std::size_t boundaryNodes, const SizeField& field, MeshResult& result)
+  std::size_t boundaryNodes, const SizeField& field, const std::vector<double>& corner,
+  MeshResult& result)
 {
   const std::vector<Segment>& segs = boundary.Segments;
   // Right-angled corners get two triangles (see splitCornerTriangles), but
@@ -120,6 +121,11 @@ std::string optimize(const BoundaryInput& in, const MesherOptions& options,
       slide[chains[k][i]] = (1.0 / len) * d;
     }
   }
+  std::vector<std::pair<std::int32_t, Vec2>> fans;
+  for (const auto& e : fanEdges)
+  {
+    fans.push_back({ e[0], result.Points[e[1]] });
+  }
   const OptimizeStats stats = optimizeMesh(result.Points, result.Triangles, result.Sizes,
     [&field](Vec2 x) { return field(x); }, fixedNodes, fixedEdges, options.OptimizePasses, slide,
     progressPart(options, frontShare(options), 1.0));
@@ -127,6 +133,7 @@ std::string optimize(const BoundaryInput& in, const MesherOptions& options,
   {
     return "meshing was aborted";
   }
+  mendBarMisses(corner, field, boundaryNodes, initial.Faces, fans, slide, result);
   result.Markers.resize(result.Points.size()); // only interior nodes were removed
   // Moved nodes: the size reported is the field's where the node ended up.
   for (std::size_t i = boundaryNodes; i < result.Points.size(); ++i)
@@ -196,8 +203,10 @@ MeshResult generateMeshInFrame(
     interior, gap, result, fanEdges);
   if (error.empty() && options.OptimizePasses > 0)
   {
-    error =
-      optimize(in, options, boundary, chains, initial, fanEdges, boundaryNodes, interior, result);
+    const std::vector<double> corner =
+      cornerAngles(in, nesting.Area, nesting.Depth, result.InputToMesh, boundaryNodes);
+    error = optimize(
+      in, options, boundary, chains, initial, fanEdges, boundaryNodes, interior, corner, result);
   }
   if (!error.empty())
   {

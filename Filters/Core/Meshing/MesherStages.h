@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace arm
@@ -223,6 +224,19 @@ std::vector<double> inputCornerDegrees(const BoundaryInput& in, const std::vecto
 /// the input's vertices), for angleBarWarning.
 std::vector<double> cornerAngles(const BoundaryInput& in, const std::vector<double>& area,
   const std::vector<int>& depth, const std::vector<std::int32_t>& inputToMesh, std::size_t nPoints);
+/// The angle bar of a triangle: 30 degrees, or half the corner's angle at a
+/// vertex that is an input corner sharper than 60 (`corner` as cornerAngles
+/// gives it; points beyond its end are not corners).
+double triangleBar(const std::vector<double>& corner, const std::array<std::int32_t, 3>& t);
+/// Splits the longest inner edge of the triangles below the bar and settles
+/// the new points with one more post-pass round, while that helps (see
+/// BarMends.cxx). The first boundaryNodes nodes and boundaryFaces stay, and
+/// so do the sharp corners' fans: each a corner node and the position of the
+/// fan point joined to it.
+void mendBarMisses(const std::vector<double>& corner, const SizeField& field,
+  std::size_t boundaryNodes, const std::vector<std::array<std::int32_t, 2>>& boundaryFaces,
+  const std::vector<std::pair<std::int32_t, Vec2>>& fans, const std::vector<Vec2>& slide,
+  MeshResult& result);
 /// A warning naming the worst triangle below the angle bar, or an empty string.
 std::string angleBarWarning(const std::vector<double>& corner, const MeshResult& mesh);
 
