@@ -362,7 +362,11 @@ TEST(Mesher, StripsAndSmallLoopsGetThePointsTheBarNeeds)
   island.Loops = { circleLoop(0, 0, 0.035, 14, false) };
   o.TargetSize = 0.0377;
   o.Gradation = 1.74;
-  const armtest::Report loop = armtest::meshAndCheck(island, o);
+  arm::MeshResult mesh;
+  const armtest::Report loop = armtest::meshAndCheck(island, o, &mesh);
   ASSERT_EQ(loop.Validity, "");
   EXPECT_LE(loop.AngleShortfall, 0.0);
+  // The new points are inner ones: only the 14 input vertices carry a loop.
+  ASSERT_EQ(mesh.Markers.size(), mesh.Points.size());
+  EXPECT_EQ(std::count_if(mesh.Markers.begin(), mesh.Markers.end(), [](std::int32_t m) { return m >= 0; }), 14);
 }

@@ -188,7 +188,6 @@ void mendBarMisses(const std::vector<double>& corner, const SizeField& field,
       const Vec2 mid = 0.5 * (result.Points[a] + result.Points[b]);
       result.Points.push_back(mid);
       result.Sizes.push_back(field(mid));
-      result.Markers.push_back(-1);
       fixedNodes.push_back(0);
       result.Triangles[t] = { a, m, c };
       result.Triangles.push_back({ m, b, c });

@@ -134,7 +134,8 @@ std::string optimize(const BoundaryInput& in, const MesherOptions& options,
     return "meshing was aborted";
   }
   mendBarMisses(corner, field, boundaryNodes, initial.Faces, fans, slide, result);
-  result.Markers.resize(result.Points.size()); // only interior nodes were removed
+  // Only interior nodes (marker -1) were removed, or added by the mends.
+  result.Markers.resize(result.Points.size(), -1);
   // Moved nodes: the size reported is the field's where the node ended up.
   for (std::size_t i = boundaryNodes; i < result.Points.size(); ++i)
   {
