@@ -8,13 +8,14 @@
 // A round that raises the worst shortfall, or does not lower their sum, is
 // undone, and at most MendRounds are made, only while few triangles miss (a
 // local defect, not a gap the mesh cannot resolve).
-#include "Meshing/MeshOptimizer.h"
 #include "Meshing/MesherStages.h"
+#include "Meshing/OptimizerPasses.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace arm
 {
@@ -65,12 +66,6 @@ Misses missesOf(const std::vector<double>& corner, const MeshResult& mesh)
   return m;
 }
 
-std::uint64_t undirected(std::int32_t a, std::int32_t b)
-{
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
 } // namespace
 
 void mendBarMisses(const std::vector<double>& corner, const SizeField& field,
@@ -114,10 +109,11 @@ void mendBarMisses(const std::vector<double>& corner, const SizeField& field,
       fixedEdges.push_back({ cornerNode, node });
     }
   }
-  std::unordered_map<std::uint64_t, char> fixed;
+  using optimizer::undirected;
+  std::unordered_set<std::uint64_t> fixed;
   for (const auto& e : fixedEdges)
   {
-    fixed[undirected(e[0], e[1])] = 1;
+    fixed.insert(undirected(e[0], e[1]));
   }
   for (int round = 0; round < MendRounds && before.Count > 0; ++round)
   {
