@@ -1,6 +1,7 @@
 // An allocator for large flat arrays: the static search structures' and the
 // advancing front's per-face arrays (with plain vectors, page faults are a
-// visible share of a large run; docs/design.md has the figures).
+// visible share of a large run; docs/design.md, "Segment tree", and
+// docs/parallel.md, "Meshing in parts", have the figures).
 //
 // A segment tree over a million cells is large and read at random: with
 // 4 KB pages nearly every query step also misses the TLB, and building it

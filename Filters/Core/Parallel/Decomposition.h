@@ -8,7 +8,7 @@
 // size field of the input: its vertices and control points, samples along its
 // edges at the sizes the boundary would be split by, its background mesh.
 // Where 1/h^2 varies by more than a factor 2 within a cell, the cell is
-// sampled on 12 x 12 points rather than 3 x 3 (docs/design.md).
+// sampled on 12 x 12 points rather than 3 x 3 (docs/parallel.md).
 //
 // A cut is a line x = c or y = c through the cell of the cut tree it splits,
 // along the cell's longer side first. It is placed where the work on both

@@ -432,7 +432,7 @@ std::string Decomposer::buildParts()
       }
       // The loop starts after its last cut edge, at an input edge: the serial
       // mesher's front starts at the first faces, and starting along the cut
-      // it is markedly slower (docs/design.md, Meshing in parts).
+      // it is markedly slower (docs/parallel.md, Meshing in parts).
       for (std::size_t i = 0; i < owner.size(); ++i)
       {
         if (owner[i] < 0 && owner[(i + 1) % owner.size()] >= 0)
