@@ -68,15 +68,15 @@ Misses missesOf(const std::vector<double>& corner, const MeshResult& mesh)
 
 } // namespace
 
-void mendBarMisses(const std::vector<double>& corner, const SizeField& field,
+bool mendBarMisses(const std::vector<double>& corner, const SizeField& field,
   std::size_t boundaryNodes, const std::vector<std::array<std::int32_t, 2>>& boundaryFaces,
   const std::vector<std::pair<std::int32_t, Vec2>>& fans, const std::vector<Vec2>& slide,
-  MeshResult& result)
+  const std::function<bool(double)>& progress, MeshResult& result)
 {
   Misses before = missesOf(corner, result);
   if (before.Count == 0 || before.Count > MendMostMisses)
   {
-    return;
+    return true;
   }
   // The nodes and edges the post-pass keeps: the boundary's, and the sharp
   // corners' fans, whose points the post-pass neither moves nor removes, so
@@ -103,7 +103,7 @@ void mendBarMisses(const std::vector<double>& corner, const SizeField& field,
       }
       if (node < 0)
       {
-        return; // not found as it was: leave the mesh as the post-pass made it
+        return true; // not found as it was: the mesh stays as the post-pass made it
       }
       fixedNodes[node] = 1;
       fixedEdges.push_back({ cornerNode, node });
@@ -194,20 +194,26 @@ void mendBarMisses(const std::vector<double>& corner, const SizeField& field,
     }
     if (!split)
     {
-      return;
+      return true;
     }
     // No collapses (an empty size function): they would undo the splits, and
     // they renumber the nodes that fixedNodes and fixedEdges name.
-    optimizeMesh(result.Points, result.Triangles, result.Sizes, {}, fixedNodes, fixedEdges, 1, slide);
+    if (optimizeMesh(result.Points, result.Triangles, result.Sizes, {}, fixedNodes, fixedEdges, 1, slide,
+          progress)
+          .Aborted)
+    {
+      return false;
+    }
     const Misses after = missesOf(corner, result);
     if (!(after.Worst <= before.Worst + 1e-9 && after.Sum < before.Sum - 1e-9))
     {
       result = std::move(saved);
       fixedNodes.resize(fixedCount);
-      return;
+      return true;
     }
     before = after;
   }
+  return true;
 }
 
 } // namespace mesher

@@ -133,7 +133,11 @@ std::string optimize(const BoundaryInput& in, const MesherOptions& options,
   {
     return "meshing was aborted";
   }
-  mendBarMisses(corner, field, boundaryNodes, initial.Faces, fans, slide, result);
+  if (!mendBarMisses(corner, field, boundaryNodes, initial.Faces, fans, slide,
+        progressPart(options, 1.0, 1.0), result))
+  {
+    return "meshing was aborted";
+  }
   // Only interior nodes (marker -1) were removed, or added by the mends.
   result.Markers.resize(result.Points.size(), -1);
   // Moved nodes: the size reported is the field's where the node ended up.

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -232,11 +233,12 @@ double triangleBar(const std::vector<double>& corner, const std::array<std::int3
 /// the new points with one more post-pass round, while that helps (see
 /// BarMends.cxx). The first boundaryNodes nodes and boundaryFaces stay, and
 /// so do the sharp corners' fans: each a corner node and the position of the
-/// fan point joined to it.
-void mendBarMisses(const std::vector<double>& corner, const SizeField& field,
+/// fan point joined to it. False when `progress` asked to stop (the mesh is
+/// valid then, but not mended).
+bool mendBarMisses(const std::vector<double>& corner, const SizeField& field,
   std::size_t boundaryNodes, const std::vector<std::array<std::int32_t, 2>>& boundaryFaces,
   const std::vector<std::pair<std::int32_t, Vec2>>& fans, const std::vector<Vec2>& slide,
-  MeshResult& result);
+  const std::function<bool(double)>& progress, MeshResult& result);
 /// A warning naming the worst triangle below the angle bar, or an empty string.
 std::string angleBarWarning(const std::vector<double>& corner, const MeshResult& mesh);
 
