@@ -1,7 +1,8 @@
 // A bounded sample of the fuzz driver's cases (Testing/Fuzz/run_fuzz.sh runs
 // any count from any seed): every random valid domain must give a valid mesh,
-// checked exactly, that meets the angle bar or carries a warning, and every
-// bad input an error and no triangles.
+// checked exactly, that meets the angle bar or carries a warning (and, among
+// the domains the default mesher can resolve, 99% meet it away from sharp
+// corners), and every bad input an error and no triangles.
 #include "FuzzCases.h"
 
 #include <gtest/gtest.h>
@@ -28,6 +29,10 @@ TEST(FuzzSample, RandomValidDomainsGiveValidMeshesThatMeetTheAngleBarOrWarn)
 {
   int failures = 0;
   long missed = 0;
+  // Domains the default mesher can resolve (not the channels, whose gaps are
+  // below 1/100 of the size, nor the front alone): at most 1% of them may
+  // miss the bar more than a size from a sharp corner.
+  long resolvable = 0, resolvableMissed = 0;
   const long n = caseCount(300);
   for (long k = 0; k < n && failures < 10; ++k)
   {
@@ -35,6 +40,11 @@ TEST(FuzzSample, RandomValidDomainsGiveValidMeshesThatMeetTheAngleBarOrWarn)
     const armfuzz::ValidCase c = armfuzz::randomValidCase(seed);
     const armfuzz::ValidOutcome r = armfuzz::runValidCase(c);
     missed += r.MissedBar ? 1 : 0;
+    if (c.Kind.rfind("channel", 0) != 0 && c.Kind.find("front-alone") == std::string::npos)
+    {
+      ++resolvable;
+      resolvableMissed += r.MissedBar && r.SizesFromSharpCorner > 1.0 ? 1 : 0;
+    }
     if (!r.Failure.empty())
     {
       ++failures;
@@ -47,6 +57,8 @@ TEST(FuzzSample, RandomValidDomainsGiveValidMeshesThatMeetTheAngleBarOrWarn)
     }
   }
   RecordProperty("MissedAngleBar", static_cast<int>(missed));
+  EXPECT_GT(resolvable, n / 3);
+  EXPECT_LE(100 * resolvableMissed, resolvable) << resolvableMissed << " of " << resolvable;
 }
 
 TEST(FuzzSample, RandomBadInputsGiveAnErrorAndNoTriangles)
