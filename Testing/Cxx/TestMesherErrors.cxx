@@ -135,3 +135,13 @@ TEST(MesherErrors, DegenerateLoop)
   expectError(in, "cross or overlap");
 }
 
+
+// A strip 1e8 long at size 1 would need 2e8 boundary nodes: refused, and at
+// once (the split's bound from the end sizes), not after marching its length.
+TEST(MesherErrors, BoundaryNeedingOverTenMillionNodes)
+{
+  arm::BoundaryInput in;
+  in.Points = { { 0, 0 }, { 1e8, 0 }, { 1e8, 1e6 }, { 0, 1e6 } };
+  in.Loops = { { 0, 1, 2, 3 } };
+  expectError(in, "more than ten million nodes", 1.0);
+}

@@ -20,6 +20,13 @@ bool SegmentSplitter::split(
   this->Params.clear();
   this->Sizes.clear();
   const double len = dist(a, b);
+  // The size along the segment is at most the larger end size, so it needs
+  // at least len / max(ha, hb) edges; the march below (five steps an edge at
+  // least) would stop at its bound after seconds of field queries.
+  if (len > 1e7 * std::max(ha, hb))
+  {
+    return false;
+  }
   auto sizeAt = [&](double t) { return sizeAlong(a, b, ha, hb, field, t); };
   this->Cumulative.assign(1, 0.0);
   this->Steps.assign(1, 0.0);
