@@ -61,24 +61,24 @@
           an absolute error in the solution's units.
         </Documentation>
       </IntVectorProperty>
-      <IdTypeVectorProperty name="TargetNumberOfPoints" label="Target Number Of Points"
-                            command="SetTargetNumberOfPoints"
-                            number_of_elements="1" default_values="0">
+      <IntVectorProperty name="TargetNumberOfPoints" label="Target Number Of Points"
+                         command="SetTargetNumberOfPoints"
+                         number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           When above 0, the error level is the one whose mesh has about this
           many points (Target Error is then unused).
         </Documentation>
-      </IdTypeVectorProperty>
-      <IdTypeVectorProperty name="TargetNumberOfCells" label="Target Number Of Cells"
-                            command="SetTargetNumberOfCells"
-                            number_of_elements="1" default_values="0">
+      </IntVectorProperty>
+      <IntVectorProperty name="TargetNumberOfCells" label="Target Number Of Cells"
+                         command="SetTargetNumberOfCells"
+                         number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           When above 0 (and no point count is set), the error level is the one
           whose mesh has about this many cells.
         </Documentation>
-      </IdTypeVectorProperty>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MinimumSize" label="Minimum Size" command="SetMinimumSize"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
