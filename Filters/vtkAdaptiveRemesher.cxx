@@ -1,5 +1,7 @@
 #include "vtkAdaptiveRemesher.h"
 
+#include "OutOfMemory.h"
+
 #include "MeshPieces.h"
 
 #include "AbortRequested.h"
@@ -71,6 +73,13 @@ int vtkAdaptiveRemesher::RequestDataObject(
 }
 
 int vtkAdaptiveRemesher::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return arm_vtk::withinMemory(
+    this, outputVector, [&] { return this->Run(request, inputVector, outputVector); });
+}
+
+int vtkAdaptiveRemesher::Run(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);

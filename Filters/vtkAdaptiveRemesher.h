@@ -115,6 +115,8 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The work of RequestData, which turns running out of memory into an error.
+  int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   int Mode = WHOLE_DOMAIN;
   double PatchFactor = 1.5;

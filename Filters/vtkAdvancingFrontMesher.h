@@ -70,7 +70,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Target edge length where no size array gives one. Default 0.05.
+  /// Target edge length where no size array gives one. Default 0: a
+  /// twentieth of the larger side of the boundary's bounding box.
   vtkSetClampMacro(TargetSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TargetSize, double);
   ///@}
@@ -148,12 +149,14 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The work of RequestData, which turns running out of memory into an error.
+  int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   /// The size array named by input array 0 (see the class comment), or null for
   /// TargetSize everywhere. False, after an error message, for a bad choice.
   bool FindSizeArray(vtkPolyData* input, vtkDataArray*& sizes);
 
-  double TargetSize = 0.05;
+  double TargetSize = 0.0;
   double Gradation = 1.25;
   bool KeepBoundaryVertices = false;
   double SineTolerance = 0.1;

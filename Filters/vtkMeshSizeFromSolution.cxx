@@ -1,5 +1,7 @@
 #include "vtkMeshSizeFromSolution.h"
 
+#include "OutOfMemory.h"
+
 #include "Adaptation/SizeFromSolution.h"
 #include "PlanarTriangles.h"
 
@@ -15,6 +17,7 @@
 #include "vtkPointSet.h"
 
 #include <cmath>
+#include <cstring>
 
 vtkStandardNewMacro(vtkMeshSizeFromSolution);
 
@@ -37,15 +40,64 @@ void vtkMeshSizeFromSolution::FillSizeOptions(arm::SizeFromSolutionOptions& o) c
   o.Gradation = this->Gradation;
 }
 
+namespace
+{
+// The arrays the project's own filters add: never a solution.
+bool IsBookkeeping(const char* name)
+{
+  static const char* const names[] = { "MeshSize", "Metric", "BoundaryMarker", "InputPointId",
+    "vtkValidPointMask", "vtkGhostType", "GlobalIds", "vtkOriginalPointIds" };
+  for (const char* own : names)
+  {
+    if (name && std::strcmp(name, own) == 0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+} // namespace
+
+vtkDataArray* vtkMeshSizeFromSolution::DefaultSolution(vtkPointData* pd)
+{
+  if (vtkDataArray* scalars = pd->GetScalars())
+  {
+    if (!IsBookkeeping(scalars->GetName()))
+    {
+      return scalars;
+    }
+  }
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    if (array && !IsBookkeeping(array->GetName()))
+    {
+      return array;
+    }
+  }
+  return nullptr;
+}
+
 std::vector<std::vector<double>> vtkMeshSizeFromSolution::ReadSolution(
   vtkPointSet* input, std::string& error)
 {
   int association = -1;
-  vtkDataArray* u = this->GetInputArrayToProcess(0, input, association);
   vtkInformation* info = this->GetInputArrayInformation(0);
   const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
     ? info->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
+  vtkDataArray* u = nullptr;
+  if (name && *name)
+  {
+    u = this->GetInputArrayToProcess(0, input, association);
+  }
+  else
+  {
+    // No array named (pvpython before the input ran, or C++ without
+    // SetInputArrayToProcess): the one ParaView's Contour would take.
+    u = DefaultSolution(input->GetPointData());
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  }
   if (!u || association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
     error = std::string("The input has no point array ") +
@@ -66,6 +118,13 @@ std::vector<std::vector<double>> vtkMeshSizeFromSolution::ReadSolution(
 }
 
 int vtkMeshSizeFromSolution::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return arm_vtk::withinMemory(
+    this, outputVector, [&] { return this->Run(request, inputVector, outputVector); });
+}
+
+int vtkMeshSizeFromSolution::Run(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
@@ -93,6 +152,10 @@ int vtkMeshSizeFromSolution::RequestData(
   {
     vtkErrorMacro("Mesh Size From Solution failed: " << r.Error);
     return 1;
+  }
+  if (r.WarningCode != arm::SizeWarning::None)
+  {
+    vtkWarningMacro("" << r.Warning);
   }
   output->ShallowCopy(input);
   vtkNew<vtkDoubleArray> sizes;

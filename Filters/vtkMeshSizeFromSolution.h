@@ -16,12 +16,15 @@
  *
  * Input: a vtkPointSet (vtkUnstructuredGrid or vtkPolyData) of triangles in
  * a plane of constant z, with the solution as point data, chosen with
- * SetInputArrayToProcess(0, ...); every component of a vector array counts,
- * the size being the smallest over them. Output: the input with point
+ * SetInputArrayToProcess(0, ...) (without a name: the active scalars, else
+ * the first point array other than this module's own MeshSize, Metric,
+ * BoundaryMarker and InputPointId); every component of a vector array
+ * counts, the size being the smallest over them. Output: the input with point
  * arrays "MeshSize" and "Metric" (the tensor (2/9) |H| / eps as xx, xy, yy)
  * and the cell array "ErrorEstimate". Cells other than triangles, points off
- * the plane, a missing or non-finite solution and targets the bounds cannot
- * meet get an error and an empty output.
+ * the plane and a missing or non-finite solution get an error and an empty
+ * output. A target count the size limits cannot reach gets the sizes
+ * closest to it and a warning naming the limit and the value that reaches it.
  */
 #ifndef vtkMeshSizeFromSolution_h
 #define vtkMeshSizeFromSolution_h
@@ -31,6 +34,9 @@
 
 #include <string>
 #include <vector>
+
+class vtkDataArray;
+class vtkPointData;
 
 namespace arm
 {
@@ -92,11 +98,16 @@ protected:
   ~vtkMeshSizeFromSolution() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The work of RequestData, which turns running out of memory into an error.
+  int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   /// The size options from the properties.
   void FillSizeOptions(arm::SizeFromSolutionOptions& options) const;
   /// The solution's components as fields (empty and an error when missing).
+  /// Without an array name: the active scalars, else the first point array
+  /// that no filter of this module adds (DefaultSolution).
   std::vector<std::vector<double>> ReadSolution(vtkPointSet* input, std::string& error);
+  static vtkDataArray* DefaultSolution(vtkPointData* pointData);
 
   double TargetError = 0.01;
   bool RelativeError = true;

@@ -1,5 +1,7 @@
 #include "vtkPatchRemesher.h"
 
+#include "OutOfMemory.h"
+
 #include "MeshPieces.h"
 #include "Parallel/ThreadPool.h"
 
@@ -46,6 +48,13 @@ int vtkPatchRemesher::FillInputPortInformation(int, vtkInformation* info)
 }
 
 int vtkPatchRemesher::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return arm_vtk::withinMemory(
+    this, outputVector, [&] { return this->Run(request, inputVector, outputVector); });
+}
+
+int vtkPatchRemesher::Run(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);

@@ -80,6 +80,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The work of RequestData, which turns running out of memory into an error.
+  int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   char* PatchArrayName = nullptr;
   char* SizeArrayName = nullptr;

@@ -1,5 +1,7 @@
 #include "vtkSegmentTreeProbeFilter.h"
 
+#include "OutOfMemory.h"
+
 #include "ProbeExchange.h"
 #include "vtkSegmentTreeCellLocator.h"
 
@@ -132,6 +134,13 @@ int vtkSegmentTreeProbeFilter::RequestUpdateExtent(
 }
 
 int vtkSegmentTreeProbeFilter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return arm_vtk::withinMemory(
+    this, outputVector, [&] { return this->Run(request, inputVector, outputVector); });
+}
+
+int vtkSegmentTreeProbeFilter::Run(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);

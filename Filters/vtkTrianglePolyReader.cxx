@@ -1,5 +1,7 @@
 #include "vtkTrianglePolyReader.h"
 
+#include "OutOfMemory.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -114,6 +116,13 @@ int vtkTrianglePolyReader::CanReadFile(const char* fileName)
 }
 
 int vtkTrianglePolyReader::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return arm_vtk::withinMemory(
+    this, outputVector, [&] { return this->Run(request, inputVector, outputVector); });
+}
+
+int vtkTrianglePolyReader::Run(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);

@@ -37,6 +37,8 @@ protected:
   ~vtkTrianglePolyReader() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The work of RequestData, which turns running out of memory into an error.
+  int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   char* FileName = nullptr;
 

@@ -90,11 +90,12 @@
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="TargetSize" label="Target Size" command="SetTargetSize"
-                            number_of_elements="1" default_values="0.05">
+                            number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Target edge length where no size array gives one. It must not exceed
-          the domain's extent.
+          Target edge length where no size array gives one; 0 (default): a
+          twentieth of the larger side of the boundary's bounding box. It must
+          not exceed the domain's extent.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Gradation" command="SetGradation"

@@ -28,6 +28,7 @@ void usage(const char* program, std::FILE* to)
     "  Meshes the closed loops (and open constraint lines) of a boundary file and\n"
     "  writes the triangle mesh (default: <input name>_mesh.vtu in this folder).\n"
     "  --size h       target edge length where the input has no MeshSize array\n"
+    "                 (default: a twentieth of the boundary's larger side)\n"
     "  --gradation g  largest ratio between neighbouring sizes (above 1, at most 10)\n",
     program);
 }

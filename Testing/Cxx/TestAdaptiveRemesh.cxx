@@ -367,4 +367,12 @@ TEST(AdaptiveRemesh, BadInputIsRefused)
   plain.Size.MaximumRefinement = 1.0;
   const auto r = arm::adaptiveRemesh(bow, two, {}, { { 0, 1, 2, 3, 4 } }, plain);
   EXPECT_NE(r.Error.find("meets itself"), std::string::npos) << r.Error;
+  // Sizes whose mesh cannot fit in memory: refused before meshing.
+  arm::AdaptiveRemeshOptions tiny;
+  tiny.Size.TargetError = 1e-14;
+  tiny.Size.MaximumRefinement = 1e9;
+  const auto huge = arm::adaptiveRemesh(old.Points, old.Triangles, {}, { u }, tiny);
+  EXPECT_FALSE(huge.Ok);
+  EXPECT_TRUE(huge.Triangles.empty());
+  EXPECT_NE(huge.Error.find("of memory, where"), std::string::npos) << huge.Error;
 }

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <map>
 
@@ -177,9 +178,73 @@ TEST(MeshSizeFromSolution, BadInputGivesAnErrorAndAnEmptyOutput)
   qu->Fill(1.0);
   quads->GetPointData()->AddArray(qu);
   run(quads, "u", "not a triangle");
-  run(mesh, "u", "cannot be met", [](vtkMeshSizeFromSolution* f) {
-    f->SetTargetNumberOfPoints(100000000);
-  });
+}
+
+// A point count beyond one step's Maximum Refinement gives the closest mesh
+// and a warning with the Maximum Refinement that reaches the count, which
+// then does.
+TEST(AdaptiveRemesher, UnreachableTargetGivesTheClosestMeshAndTheLimitToChange)
+{
+  auto mesh = meshWith(Square, 0.1, [](double x, double y) { return std::tanh(10.0 * (x + y - 1.0)); });
+  auto remeshTo = [&](double refinement, std::string& warnings) {
+    vtkNew<vtkAdaptiveRemesher> remesh;
+    vtkNew<ErrorCatcher> messages;
+    messages->watch(remesh);
+    messages->watchWarnings(remesh);
+    remesh->SetInputData(mesh);
+    remesh->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+    remesh->SetTargetNumberOfPoints(20000);
+    remesh->SetMaximumRefinement(refinement);
+    remesh->Update();
+    warnings = messages->Messages;
+    return remesh->GetOutput()->GetNumberOfPoints();
+  };
+  std::string warnings;
+  const vtkIdType closest = remeshTo(4.0, warnings);
+  EXPECT_GT(closest, 4 * mesh->GetNumberOfPoints()) << warnings;
+  EXPECT_LT(closest, 15000) << warnings;
+  const std::string words = "Maximum Refinement (now 4) of ";
+  const std::size_t at = warnings.find(words);
+  ASSERT_NE(at, std::string::npos) << warnings;
+  const double advised = std::atof(warnings.c_str() + at + words.size());
+  ASSERT_GT(advised, 4.0) << warnings;
+  const vtkIdType reached = remeshTo(advised, warnings);
+  EXPECT_NEAR(reached, 20000, 1000) << warnings;
+  EXPECT_EQ(warnings.find("Maximum Refinement"), std::string::npos) << warnings;
+}
+
+// Without a solution array named, the filters take the first point array
+// that is not one of the module's own (here u, after MeshSize and
+// BoundaryMarker), as ParaView's Contour takes the first array.
+TEST(AdaptiveRemesher, WithoutASolutionArrayTheFirstOtherPointArrayIsTaken)
+{
+  auto mesh = meshWith(Square, 0.1, [](double x, double y) { return std::tanh(10.0 * (x - y)); });
+  ASSERT_EQ(std::string(mesh->GetPointData()->GetArrayName(0)), "MeshSize");
+  auto sizes = [&](const char* name) {
+    vtkNew<vtkMeshSizeFromSolution> f;
+    vtkNew<ErrorCatcher> errors;
+    errors->watch(f);
+    f->SetInputData(mesh);
+    if (name)
+    {
+      f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
+    }
+    f->Update();
+    EXPECT_TRUE(errors->Messages.empty()) << errors->Messages;
+    std::vector<double> h;
+    if (vtkDataArray* a = vtkPointSet::SafeDownCast(f->GetOutput())->GetPointData()->GetArray("MeshSize"))
+    {
+      for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+      {
+        h.push_back(a->GetTuple1(i));
+      }
+    }
+    return h;
+  };
+  const std::vector<double> byName = sizes("u");
+  ASSERT_EQ(byName.size(), static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  EXPECT_EQ(sizes(nullptr), byName);
+  EXPECT_EQ(sizes(""), byName); // pvpython's empty choice
 }
 
 // One Apply: a linear solution is carried exactly, the count is met, cell

@@ -27,6 +27,11 @@
 #include <string>
 #include <vector>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 namespace
 {
 // The filter's output as the checker's arrays: its points (x, y) and its
@@ -546,3 +551,59 @@ TEST(PatchRemesherFilter, RefinesTheFlaggedCellsOnly)
   EXPECT_EQ(checkOutput(boundary, remesher->GetOutput(), 1.0), "");
   EXPECT_GT(remesher->GetOutput()->GetNumberOfCells(), old->GetNumberOfCells());
 }
+
+#ifdef __linux__
+// Running out of memory in RequestData ends in an error and an empty output,
+// not in an uncaught std::bad_alloc. The sizes fall to 1e-4 at one corner
+// of a unit square, so the largest size (0.5) promises a small mesh while
+// the graded one needs about 5e6 triangles; the address space is capped at
+// 300 MB above what the process holds.
+TEST(AdvancingFrontMesher, RunningOutOfMemoryGivesAnErrorAndAnEmptyOutput)
+{
+  vtkNew<vtkPolyData> square;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> loop;
+  vtkNew<vtkDoubleArray> sizes;
+  sizes->SetName("MeshSize");
+  const double corners[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  loop->InsertNextCell(5);
+  for (int i = 0; i < 4; ++i)
+  {
+    loop->InsertCellPoint(points->InsertNextPoint(corners[i][0], corners[i][1], 0.0));
+    sizes->InsertNextValue(i == 0 ? 1e-4 : 0.5);
+  }
+  loop->InsertCellPoint(0);
+  square->SetPoints(points);
+  square->SetLines(loop);
+  square->GetPointData()->AddArray(sizes);
+
+  vtkNew<vtkAdvancingFrontMesher> mesher;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(mesher);
+  mesher->SetInputData(square);
+  mesher->SetGradation(1.001);
+  mesher->SetNumberOfThreads(1);
+
+  long pages = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r"))
+  {
+    if (std::fscanf(f, "%ld", &pages) != 1)
+    {
+      pages = 0;
+    }
+    std::fclose(f);
+  }
+  ASSERT_GT(pages, 0);
+  rlimit before{};
+  ASSERT_EQ(getrlimit(RLIMIT_AS, &before), 0);
+  rlimit capped = before;
+  capped.rlim_cur = static_cast<rlim_t>(pages) * sysconf(_SC_PAGESIZE) + (300u << 20);
+  ASSERT_EQ(setrlimit(RLIMIT_AS, &capped), 0);
+  mesher->Update();
+  ASSERT_EQ(setrlimit(RLIMIT_AS, &before), 0);
+
+  EXPECT_TRUE(errors->saw("memory ran out")) << errors->Messages;
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
+}
+#endif

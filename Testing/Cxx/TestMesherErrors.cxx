@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace
@@ -136,12 +137,32 @@ TEST(MesherErrors, DegenerateLoop)
 }
 
 
-// A strip 1e8 long at size 1 would need 2e8 boundary nodes: refused, and at
-// once (the split's bound from the end sizes), not after marching its length.
+// A sliver 1e8 long at size 1 would need 2e8 boundary nodes (its area, 5e4,
+// fits in memory): refused, and at once (the split's bound from the end
+// sizes), not after marching its length.
 TEST(MesherErrors, BoundaryNeedingOverTenMillionNodes)
 {
   arm::BoundaryInput in;
-  in.Points = { { 0, 0 }, { 1e8, 0 }, { 1e8, 1e6 }, { 0, 1e6 } };
+  in.Points = { { 0, 0 }, { 1e8, 0 }, { 1e8, 1e-3 }, { 0, 1e-3 } };
   in.Loops = { { 0, 1, 2, 3 } };
   expectError(in, "more than ten million nodes", 1.0);
+}
+
+// A unit square at size 1e-5 needs about 2e10 triangles (some 2 TB): refused
+// before anything is allocated, with the factor the sizes must grow by; and
+// a 40-gon in metres 1,000 km across at size 0.05 (no side above ten million
+// nodes) is refused the same way.
+TEST(MesherErrors, MeshLargerThanTheMemoryIsRefusedBeforeMeshing)
+{
+  expectError(square(), "would have at least 1.8e+10 triangles", 1e-5);
+  expectError(square(), "times larger", 1e-5);
+  arm::BoundaryInput wide;
+  wide.Loops.emplace_back();
+  for (int i = 0; i < 40; ++i)
+  {
+    const double a = 2.0 * M_PI * i / 40.0;
+    wide.Points.push_back({ 5e5 * std::cos(a), 5e5 * std::sin(a) });
+    wide.Loops[0].push_back(i);
+  }
+  expectError(wide, "of memory, where", 0.05);
 }

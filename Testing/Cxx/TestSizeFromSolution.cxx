@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 using armtest::circleLoop;
@@ -218,10 +219,51 @@ TEST(SizeFromSolution, BadInputIsRefused)
   bad.MinimumSize = 2.0;
   bad.MaximumSize = 1.0;
   EXPECT_NE(error({ u }, bad).find("minimum size"), std::string::npos);
-  bad = o;
-  bad.TargetPoints = 1e12; // beyond what the refinement limit allows
-  EXPECT_NE(error({ u }, bad).find("cannot be met"), std::string::npos);
-  bad.TargetPoints = 2; // fewer than a mesh of the maximum size has (4.6)
-  bad.MaximumSize = 0.5;
-  EXPECT_NE(error({ u }, bad).find("cannot be met"), std::string::npos);
+}
+
+// The number after `words` in `text` (0 when `words` is not there).
+double numberAfter(const std::string& text, const std::string& words)
+{
+  const std::size_t at = text.find(words);
+  return at == std::string::npos ? 0.0 : std::atof(text.c_str() + at + words.size());
+}
+
+// A count the limits cannot reach gets the closest sizes, not an error, and a
+// warning naming the limit and a value of it that does reach the count.
+TEST(SizeFromSolution, UnreachableCountsGetTheClosestSizesAndTheLimitToChange)
+{
+  const arm::MeshResult m = jiggledGrid(4, 5);
+  const auto u = sample(m, quadratic);
+  arm::SizeFromSolutionOptions o;
+  o.TargetPoints = 2000; // 25 points: 4 times finer edges give about 16 times more
+  auto r = arm::sizeFromSolution(m.Points, m.Triangles, { u }, o);
+  ASSERT_TRUE(r.Ok) << r.Error;
+  EXPECT_EQ(r.WarningCode, arm::SizeWarning::CountAboveLimits);
+  EXPECT_LT(r.PredictedPoints, 1000.0);
+  EXPECT_EQ(r.Sizes.size(), m.Points.size());
+  const double refinement = numberAfter(r.Warning, "Maximum Refinement (now 4) of ");
+  ASSERT_GT(refinement, 4.0) << r.Warning;
+  EXPECT_NE(r.Warning.find("about " + std::to_string(std::llround(r.PredictedPoints)) + " points"),
+    std::string::npos)
+    << r.Warning;
+  auto advised = o;
+  advised.MaximumRefinement = refinement;
+  r = arm::sizeFromSolution(m.Points, m.Triangles, { u }, advised);
+  ASSERT_TRUE(r.Ok) << r.Error;
+  EXPECT_EQ(r.WarningCode, arm::SizeWarning::None) << r.Warning;
+  EXPECT_NEAR(r.PredictedPoints, 2000.0, 2.0);
+
+  // Fewer points than a mesh of the maximum size has: the coarsest sizes,
+  // and the Maximum Size that reaches the count.
+  auto few = o;
+  few.TargetPoints = 2;
+  few.MaximumSize = 0.5;
+  r = arm::sizeFromSolution(m.Points, m.Triangles, { u }, few);
+  ASSERT_TRUE(r.Ok) << r.Error;
+  EXPECT_EQ(r.WarningCode, arm::SizeWarning::CountBelowLimits);
+  EXPECT_GT(numberAfter(r.Warning, "Maximum Size (now 0.5) must be at least "), 0.5) << r.Warning;
+  for (double h : r.Sizes)
+  {
+    EXPECT_LE(h, 0.5);
+  }
 }

@@ -39,13 +39,26 @@ def equilateral_count(area, h):
     return area / (math.sqrt(3.0) / 4.0 * h * h)
 
 
-# Advancing Front Mesher on contraction.vtp: an L-shaped channel of area 50 whose
-# MeshSize runs from 0.05 to 0.6 (see the file). Target Size is 0.05.
+# Advancing Front Mesher on contraction.vtp: an L-shaped channel of area 50,
+# 20 by 4, whose MeshSize runs from 0.05 to 0.6 (see the file).
 contraction = os.path.join(data, "contraction.vtp")
 graded = fetch(AdvancingFrontMesher(Input=XMLPolyDataReader(FileName=[contraction])))
 uniform = fetch(AdvancingFrontMesher(Input=XMLPolyDataReader(FileName=[contraction]),
-                                     SizeArray=["POINTS", "None"]))
+                                     SizeArray=["POINTS", "None"], TargetSize=0.05))
 expected_uniform = equilateral_count(50.0, 0.05)
+# Without sizes, the default Target Size (0) is a twentieth of the larger
+# side: 20 / 20 = 1, whatever the unit; the same domain 1e5 times larger
+# (metres for centimetres) gets the same triangles.
+automatic = AdvancingFrontMesher(Input=XMLPolyDataReader(FileName=[contraction]),
+                                 SizeArray=["POINTS", "None"])
+assert automatic.TargetSize == 0.0, automatic.TargetSize
+n_automatic = fetch(automatic).GetNumberOfCells()
+expected_automatic = equilateral_count(50.0, 1.0)
+assert abs(n_automatic - expected_automatic) < 0.25 * expected_automatic, (n_automatic, expected_automatic)
+scaled = Transform(Input=XMLPolyDataReader(FileName=[contraction]))
+scaled.Transform.Scale = [1e5, 1e5, 1.0]
+n_scaled = fetch(AdvancingFrontMesher(Input=scaled, SizeArray=["POINTS", "None"])).GetNumberOfCells()
+assert n_scaled == n_automatic, (n_scaled, n_automatic)
 n_graded, n_uniform = graded.GetNumberOfCells(), uniform.GetNumberOfCells()
 assert abs(n_uniform - expected_uniform) < 0.1 * expected_uniform, (n_uniform, expected_uniform)
 assert 0 < n_graded < n_uniform / 10, "default ignored MeshSize: %d vs uniform %d" % (n_graded, n_uniform)
@@ -137,6 +150,21 @@ for i in range(probed.GetNumberOfPoints()):
         assert abs(f.GetTuple1(i) - (x + 2 * y)) < 1e-9, i
     else:
         assert in_hole and math.isnan(f.GetTuple1(i)), (i, x, y)
+
+# Adaptive Remesh and Mesh Size From Solution without a Solution Array (a
+# fresh pipeline lists no arrays, so pvpython leaves the choice empty): the
+# solution is the first point array that is not the mesher's own, u here,
+# and the result is the one u named explicitly gives.
+solved = Calculator(Input=AdvancingFrontMesher(Input=XMLPolyDataReader(FileName=[contraction])),
+                    ResultArrayName="u", Function="tanh(4*(coordsX-8))")
+implicit = AdaptiveRemesh(Input=solved, TargetNumberOfPoints=2000)
+explicit = AdaptiveRemesh(Input=solved, TargetNumberOfPoints=2000, SolutionArray=["POINTS", "u"])
+n_implicit = fetch(implicit).GetNumberOfPoints()
+assert n_implicit > 1000, n_implicit
+n_explicit = fetch(explicit).GetNumberOfPoints()
+assert n_implicit == n_explicit, (n_implicit, n_explicit)
+sizes = fetch(MeshSizeFromSolution(Input=solved)).GetPointData().GetArray("MeshSize")
+assert sizes is not None and sizes.GetNumberOfTuples() > 0
 
 print("defaults test passed: contraction %d graded vs %d uniform, square_hole %d vs %d, "
       "patch %d from %d" % (n_graded, n_uniform, poly_graded.GetNumberOfCells(),

@@ -1,5 +1,6 @@
 #include "Adaptation/AdaptiveRemesh.h"
 
+#include "Meshing/MemoryBudget.h"
 #include "Parallel/ParallelMesher.h"
 
 #include "Adaptation/BoundaryCurves.h"
@@ -687,13 +688,20 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
     const auto sizeStart = std::chrono::steady_clock::now();
     SizeFromSolutionResult field = sizeFromSolution(points, triangles, fields, sizeOptions);
     sizeSeconds += secondsSince(sizeStart);
-    if (!field.Ok && attempt > 0)
+    if (attempt > 0 && (!field.Ok || field.WarningCode != SizeWarning::None))
     {
       break; // the corrected count is out of reach: keep the closest mesh
     }
     if (!field.Ok)
     {
       return fail(field.Error);
+    }
+    // Refused before meshing when the predicted mesh cannot fit in memory.
+    if (const std::string tooLarge = meshMemoryRefusal(field.PredictedCells,
+          availableMemoryBytes(), "the sizes (a larger Target Error or Minimum Size, a smaller target count)");
+        !tooLarge.empty())
+    {
+      return fail(tooLarge);
     }
     std::function<bool(double)> progress;
     if (options.Progress)
@@ -708,6 +716,12 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
       return r;
     }
     r.Ok = true;
+    // A count out of the limits' reach: this mesh is the closest one.
+    const bool outOfReach = field.WarningCode != SizeWarning::None;
+    if (outOfReach)
+    {
+      r.Warning = r.Warning.empty() ? field.Warning : field.Warning + "; " + r.Warning;
+    }
     r.SizeField = std::move(field);
     r.MeshesMade = attempt + 1;
     boundarySeconds += r.BoundarySeconds;
@@ -727,7 +741,7 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
       bestMiss = miss;
       best = std::move(r);
     }
-    if (miss <= options.CountTolerance)
+    if (miss <= options.CountTolerance || outOfReach)
     {
       break;
     }

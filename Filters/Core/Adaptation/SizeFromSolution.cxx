@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <queue>
 #include <sstream>
 
@@ -93,6 +94,196 @@ struct FieldCurvature
   std::vector<double> Largest; // per node, max |eigenvalue|
   double Range = 0.0;
 };
+
+// The bounds on the sizes: against the current edge lengths and absolute.
+struct SizeLimits
+{
+  double Refinement, Coarsening, HMin, HMax;
+};
+
+// The result for nodal sizes at error level `level`: the predicted counts,
+// the metric and each cell's estimated error.
+SizeFromSolutionResult finishSizes(const std::vector<Vec2>& points,
+  const std::vector<std::array<std::int32_t, 3>>& triangles,
+  const std::vector<std::vector<Sym2>>& hessians, const std::vector<FieldCurvature>& curvature,
+  std::vector<double> sizes, double level, const SizeLimits& limits,
+  const std::function<double(std::size_t)>& scaleOf)
+{
+  const std::size_t n = points.size();
+  SizeFromSolutionResult r;
+  r.Sizes = std::move(sizes);
+  r.ErrorLevel = level * scaleOf(0);
+  predictCounts(points, triangles, r.Sizes, r.PredictedPoints, r.PredictedCells);
+
+  // Metric: (C / eps) |H| of the field that asks the most, eigenvalues
+  // clamped to the sizes' bounds.
+  r.Metric.assign(n, Sym2{ 0.0, 0.0, 0.0 });
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::size_t worst = 0;
+    double worstValue = -1.0;
+    for (std::size_t f = 0; f < curvature.size(); ++f)
+    {
+      const double v = curvature[f].Largest[i] / scaleOf(f);
+      if (v > worstValue)
+      {
+        worstValue = v;
+        worst = f;
+      }
+    }
+    double l1, l2;
+    Vec2 v;
+    eigenSym2(hessians[worst][i], l1, l2, v);
+    const double eps = level * scaleOf(worst);
+    const double lowest = 1.0 / (limits.HMax * limits.HMax);
+    const double highest = limits.HMin > 0.0 ? 1.0 / (limits.HMin * limits.HMin) : HUGE_VAL;
+    const double m1 = std::clamp(InterpolationConstant * std::fabs(l1) / eps, lowest, highest);
+    const double m2 = std::clamp(InterpolationConstant * std::fabs(l2) / eps, lowest, highest);
+    // M = m1 v v^T + m2 w w^T with w perpendicular to v.
+    r.Metric[i] = { m1 * v.x * v.x + m2 * v.y * v.y, (m1 - m2) * v.x * v.y,
+      m1 * v.y * v.y + m2 * v.x * v.x };
+  }
+
+  // Each triangle's estimated error: C max over its edges of e^T |H| e with
+  // |H| the mean of its nodes', the worst field (relative to its scale).
+  r.CellError.assign(triangles.size(), 0.0);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const auto& tri = triangles[t];
+    for (std::size_t f = 0; f < curvature.size(); ++f)
+    {
+      Sym2 absH{ 0.0, 0.0, 0.0 };
+      for (std::int32_t v : tri)
+      {
+        double l1, l2;
+        Vec2 e1;
+        eigenSym2(hessians[f][v], l1, l2, e1);
+        const double a1 = std::fabs(l1), a2 = std::fabs(l2);
+        absH[0] += (a1 * e1.x * e1.x + a2 * e1.y * e1.y) / 3.0;
+        absH[1] += (a1 - a2) * e1.x * e1.y / 3.0;
+        absH[2] += (a1 * e1.y * e1.y + a2 * e1.x * e1.x) / 3.0;
+      }
+      double worstEdge = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const Vec2 e = points[tri[(k + 1) % 3]] - points[tri[k]];
+        worstEdge = std::max(worstEdge, absH[0] * e.x * e.x + 2.0 * absH[1] * e.x * e.y + absH[2] * e.y * e.y);
+      }
+      r.CellError[t] = std::max(r.CellError[t], InterpolationConstant * worstEdge / scaleOf(f) * scaleOf(0));
+    }
+  }
+  r.Ok = true;
+  return r;
+}
+
+// The smallest factor in [from, 1e9] at which `reaches(factor)` holds, within
+// 1%, for a property that reaches more the larger it is; 0 when even 1e9 does
+// not. Doubling, then bisection in log space.
+double smallestReaching(double from, const std::function<bool(double)>& reaches)
+{
+  double lo = from, hi = from;
+  while (!reaches(hi))
+  {
+    lo = hi;
+    hi *= 2.0;
+    if (hi > 1e9)
+    {
+      return 0.0;
+    }
+  }
+  while (hi > lo * 1.01)
+  {
+    const double mid = std::sqrt(lo * hi);
+    (reaches(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+// x to two significant digits, rounded up or down (to stay on the side that
+// reaches the target): a value a user can type.
+std::string twoDigits(double x, bool up)
+{
+  const double unit = std::pow(10.0, std::floor(std::log10(x)) - 1.0);
+  std::ostringstream out;
+  out.precision(12);
+  out << (up ? std::ceil(x / unit - 1e-9) : std::floor(x / unit + 1e-9)) * unit;
+  return out.str();
+}
+
+// The warning for a count the limits cannot reach: what the mesh will have,
+// the property that stops it and the value that reaches the target.
+std::string countAdvice(double target, bool byPoints, bool above, double closest,
+  const SizeLimits& limits, bool maximumSizeSet,
+  const std::function<double(const SizeLimits&)>& countWith)
+{
+  const char* what = byPoints ? " points" : " cells";
+  std::ostringstream msg;
+  msg << "the target of " << std::llround(target) << what << " is "
+      << (above ? "above" : "below") << " what the limits allow in one step; the mesh has about "
+      << std::llround(closest) << what << ". ";
+  auto reach = [&](SizeLimits lim) {
+    return above ? countWith(lim) >= target : countWith(lim) <= target;
+  };
+  if (above)
+  {
+    const double r = smallestReaching(limits.Refinement, [&](double f) {
+      SizeLimits lim = limits;
+      lim.Refinement = f;
+      return reach(lim);
+    });
+    if (r > 0.0)
+    {
+      msg << "Maximum Refinement (now " << limits.Refinement << ") of " << twoDigits(r, true)
+          << " or more reaches it";
+      return msg.str();
+    }
+    if (limits.HMin > 0.0)
+    {
+      const double f = smallestReaching(1.0, [&](double shrink) {
+        SizeLimits lim = limits;
+        lim.Refinement = 1e9;
+        lim.HMin = limits.HMin / shrink;
+        return reach(lim);
+      });
+      if (f > 0.0)
+      {
+        msg << "Minimum Size (now " << limits.HMin << ") must be at most "
+            << twoDigits(limits.HMin / f, false) << ", with a larger Maximum Refinement";
+        return msg.str();
+      }
+    }
+    msg << "the gradation limits the count: raise Gradation or refine in several steps";
+    return msg.str();
+  }
+  const double c = smallestReaching(limits.Coarsening, [&](double f) {
+    SizeLimits lim = limits;
+    lim.Coarsening = f;
+    return reach(lim);
+  });
+  if (c > 0.0)
+  {
+    msg << "Maximum Coarsening (now " << limits.Coarsening << ") of " << twoDigits(c, true)
+        << " or more reaches it";
+    return msg.str();
+  }
+  if (maximumSizeSet)
+  {
+    const double f = smallestReaching(1.0, [&](double grow) {
+      SizeLimits lim = limits;
+      lim.Coarsening = 1e9;
+      lim.HMax = limits.HMax * grow;
+      return reach(lim);
+    });
+    if (f > 0.0)
+    {
+      msg << "Maximum Size (now " << limits.HMax << ") must be at least "
+          << twoDigits(limits.HMax * f, true) << ", with a larger Maximum Coarsening";
+      return msg.str();
+    }
+  }
+  msg << "the domain's extent bounds the sizes: no mesh of the domain has fewer";
+  return msg.str();
+}
 } // namespace
 
 SizeFromSolutionResult sizeFromSolution(const std::vector<Vec2>& points,
@@ -219,8 +410,9 @@ SizeFromSolutionResult sizeFromSolution(const std::vector<Vec2>& points,
     }
     return curvature[f].Range > 0.0 ? curvature[f].Range : 1.0;
   };
-  auto sizesFor = [&](double level) {
-    std::vector<double> h(n, hMax);
+  const SizeLimits limits{ options.MaximumRefinement, options.MaximumCoarsening, hMin, hMax };
+  auto sizesWith = [&](double level, const SizeLimits& lim) {
+    std::vector<double> h(n, lim.HMax);
     for (std::size_t f = 0; f < fields.size(); ++f)
     {
       const double eps = level * scaleOf(f);
@@ -235,25 +427,27 @@ SizeFromSolutionResult sizeFromSolution(const std::vector<Vec2>& points,
     }
     for (std::size_t i = 0; i < n; ++i)
     {
-      h[i] = std::min(h[i], current[i] * options.MaximumCoarsening);
-      h[i] = std::max(h[i], current[i] / options.MaximumRefinement);
-      h[i] = std::clamp(h[i], hMin, hMax);
+      h[i] = std::min(h[i], current[i] * lim.Coarsening);
+      h[i] = std::max(h[i], current[i] / lim.Refinement);
+      h[i] = std::clamp(h[i], lim.HMin, lim.HMax);
       h[i] = std::max(h[i], 1e-12 * extent); // never zero
     }
     limitGradation(points, neighbours, options.Gradation, h);
     return h;
   };
+  auto sizesFor = [&](double level) { return sizesWith(level, limits); };
 
   double level = options.TargetError;
   if (countAsked)
   {
     const bool byPoints = options.TargetPoints > 0.0;
     const double target = byPoints ? options.TargetPoints : options.TargetCells;
-    auto count = [&](double lv) {
+    auto countWith = [&](double lv, const SizeLimits& lim) {
       double p, c;
-      predictCounts(points, triangles, sizesFor(lv), p, c);
+      predictCounts(points, triangles, sizesWith(lv, lim), p, c);
       return byPoints ? p : c;
     };
+    auto count = [&](double lv) { return countWith(lv, limits); };
     // First, without clamps and gradation the count is K / level, K the
     // integral of the count's density at level 1: a guess from K, then steps
     // by the slope measured in log-log space settle in two or three counts.
@@ -325,11 +519,17 @@ SizeFromSolutionResult sizeFromSolution(const std::vector<Vec2>& points,
       const double most = count(loLevel), fewest = count(hiLevel);
       if (target > most * 1.0000001 || target < fewest * 0.9999999)
       {
-        std::ostringstream msg;
-        msg << "the target of " << target << (byPoints ? " points" : " cells")
-            << " cannot be met: the size bounds and the limits on refinement and coarsening allow "
-            << fewest << " to " << most;
-        return fail(msg.str());
+        // Out of reach: the closest sizes the limits allow, and the limit to
+        // change with the value that reaches the target.
+        const bool above = target > most;
+        SizeFromSolutionResult r = finishSizes(points, triangles, hessians, curvature,
+          sizesFor(above ? loLevel : hiLevel), above ? loLevel : hiLevel, limits, scaleOf);
+        r.WarningCode = above ? SizeWarning::CountAboveLimits : SizeWarning::CountBelowLimits;
+        r.Warning = countAdvice(target, byPoints, above, above ? most : fewest, limits,
+          options.MaximumSize > 0.0, [&](const SizeLimits& lim) {
+            return countWith(above ? loLevel : hiLevel, lim);
+          });
+        return r;
       }
       // Without clamps the count is proportional to 1 / level, so a secant step
       // in log-log space lands near the answer; bisection keeps the bracket.
@@ -367,70 +567,7 @@ SizeFromSolutionResult sizeFromSolution(const std::vector<Vec2>& points,
     }
   }
 
-  SizeFromSolutionResult r;
-  r.Sizes = sizesFor(level);
-  r.ErrorLevel = level * scaleOf(0);
-  predictCounts(points, triangles, r.Sizes, r.PredictedPoints, r.PredictedCells);
-
-  // Metric: (C / eps) |H| of the field that asks the most, eigenvalues
-  // clamped to the sizes' bounds.
-  r.Metric.assign(n, Sym2{ 0.0, 0.0, 0.0 });
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    std::size_t worst = 0;
-    double worstValue = -1.0;
-    for (std::size_t f = 0; f < fields.size(); ++f)
-    {
-      const double v = curvature[f].Largest[i] / scaleOf(f);
-      if (v > worstValue)
-      {
-        worstValue = v;
-        worst = f;
-      }
-    }
-    double l1, l2;
-    Vec2 v;
-    eigenSym2(hessians[worst][i], l1, l2, v);
-    const double eps = level * scaleOf(worst);
-    const double lowest = 1.0 / (hMax * hMax);
-    const double highest = hMin > 0.0 ? 1.0 / (hMin * hMin) : HUGE_VAL;
-    const double m1 = std::clamp(InterpolationConstant * std::fabs(l1) / eps, lowest, highest);
-    const double m2 = std::clamp(InterpolationConstant * std::fabs(l2) / eps, lowest, highest);
-    // M = m1 v v^T + m2 w w^T with w perpendicular to v.
-    r.Metric[i] = { m1 * v.x * v.x + m2 * v.y * v.y, (m1 - m2) * v.x * v.y,
-      m1 * v.y * v.y + m2 * v.x * v.x };
-  }
-
-  // Each triangle's estimated error: C max over its edges of e^T |H| e with
-  // |H| the mean of its nodes', the worst field (relative to its scale).
-  r.CellError.assign(triangles.size(), 0.0);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-  {
-    const auto& tri = triangles[t];
-    for (std::size_t f = 0; f < fields.size(); ++f)
-    {
-      Sym2 absH{ 0.0, 0.0, 0.0 };
-      for (std::int32_t v : tri)
-      {
-        double l1, l2;
-        Vec2 e1;
-        eigenSym2(hessians[f][v], l1, l2, e1);
-        const double a1 = std::fabs(l1), a2 = std::fabs(l2);
-        absH[0] += (a1 * e1.x * e1.x + a2 * e1.y * e1.y) / 3.0;
-        absH[1] += (a1 - a2) * e1.x * e1.y / 3.0;
-        absH[2] += (a1 * e1.y * e1.y + a2 * e1.x * e1.x) / 3.0;
-      }
-      double worstEdge = 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        const Vec2 e = points[tri[(k + 1) % 3]] - points[tri[k]];
-        worstEdge = std::max(worstEdge, absH[0] * e.x * e.x + 2.0 * absH[1] * e.x * e.y + absH[2] * e.y * e.y);
-      }
-      r.CellError[t] = std::max(r.CellError[t], InterpolationConstant * worstEdge / scaleOf(f) * scaleOf(0));
-    }
-  }
-  r.Ok = true;
-  return r;
+  return finishSizes(points, triangles, hessians, curvature, sizesFor(level), level, limits, scaleOf);
 }
 
 } // namespace arm

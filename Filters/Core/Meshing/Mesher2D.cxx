@@ -6,6 +6,7 @@
 #include "Meshing/Mesher2D.h"
 
 #include "Meshing/Frame.h"
+#include "Meshing/MemoryBudget.h"
 #include "Meshing/MeshOptimizer.h"
 #include "Meshing/MesherStages.h"
 
@@ -167,6 +168,18 @@ MeshResult generateMeshInFrame(
     return fail(error);
   }
   SizeField field = boundaryField(sources, options.Gradation);
+  // No size exceeds maxSize, so the domain needs about this many triangles
+  // or more (equilateral ones of side maxSize; 0.8 for edges somewhat
+  // longer than their sizes): refused here, before the boundary or the
+  // front allocate (the gap pass only lowers sizes).
+  const double fewestTriangles =
+    0.8 * nesting.DomainArea / (std::sqrt(3.0) / 4.0 * field.maxSize() * field.maxSize());
+  const double available = availableMemoryBytes();
+  error = meshMemoryRefusal(fewestTriangles, available, "the sizes (Target Size, the size array)");
+  if (!error.empty())
+  {
+    return fail(error);
+  }
 
   // Sharp corners get guards, then narrow gaps cap the sizes; not with kept
   // vertices, where no edge can follow a gap.
@@ -191,6 +204,10 @@ MeshResult generateMeshInFrame(
   MeshResult result;
   result.DomainArea = nesting.DomainArea;
   result.Warning = unresolvedGapWarning(gap);
+  if (const std::string large = largeMeshWarning(fewestTriangles, available); !large.empty())
+  {
+    result.Warning = result.Warning.empty() ? large : result.Warning + "; " + large;
+  }
   std::vector<std::vector<std::int32_t>> chains; // per segment, its nodes from U to V
   error = splitBoundary(in, options, boundary, sources, field, result, chains);
   if (!error.empty())
