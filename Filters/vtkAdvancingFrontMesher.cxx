@@ -4,6 +4,8 @@
 
 #include "Meshing/BoundaryGraph.h"
 #include "Meshing/Mesher2D.h"
+#include "Meshing/MemoryBudget.h"
+#include "Parallel/Decomposition.h"
 #include "Parallel/ParallelMesher.h"
 #include "Parallel/ThreadPool.h"
 #include "Meshing/LargeArray.h"
@@ -367,6 +369,14 @@ int vtkAdvancingFrontMesher::Run(
   options.Front.SineTolerance = this->SineTolerance;
   options.OptimizePasses = this->OptimizationPasses;
   options.Front.Progress = arm_vtk::progressReporter(this);
+
+  // A large mesh takes minutes and gigabytes: said before it is made.
+  const std::string large = arm::largeMeshWarning(
+    arm::predictTriangleCount(boundary, options), arm::availableMemoryBytes());
+  if (!large.empty())
+  {
+    vtkWarningMacro("" << large << "; meshing it now.");
+  }
 
   arm::ParallelOptions parallel;
   parallel.Threads = threads;

@@ -17,7 +17,8 @@ add_executable(CoreTests
   Cxx/TestSegmentTree.cxx
   Cxx/TestSimplexLocator.cxx
   Cxx/TestMesherRandom.cxx
-  Cxx/TestMesherFrame.cxx)
+  Cxx/TestMesherFrame.cxx
+  Cxx/TestMemoryBudget.cxx)
 target_link_libraries(CoreTests PRIVATE AdaptiveRemeshingCore MeshChecker GTest::gtest_main)
 gtest_discover_tests(CoreTests DISCOVERY_MODE PRE_TEST)
 

@@ -118,7 +118,7 @@ std::string largeMeshWarning(double triangles, double available)
     return {};
   }
   std::ostringstream msg;
-  msg << "a large mesh: at least " << count(triangles) << " triangles, about "
+  msg << "a large mesh: about " << count(triangles) << " triangles, which need about "
       << gigabytes(triangles * MeshBytesPerTriangle) << " of memory";
   if (std::isfinite(available))
   {

@@ -27,8 +27,8 @@ double availableMemoryBytes();
 /// and the factor by which the sizes must grow. `what` names the sizes.
 std::string meshMemoryRefusal(double triangles, double available, const std::string& what);
 
-/// A warning for a mesh of at least `triangles` triangles above
-/// LargeMeshTriangles (empty below).
+/// A warning for a mesh of about `triangles` triangles (a prediction) above
+/// LargeMeshTriangles (empty below), for the filters to give before meshing.
 std::string largeMeshWarning(double triangles, double available);
 
 } // namespace arm

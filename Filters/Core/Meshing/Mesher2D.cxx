@@ -174,8 +174,8 @@ MeshResult generateMeshInFrame(
   // front allocate (the gap pass only lowers sizes).
   const double fewestTriangles =
     0.8 * nesting.DomainArea / (std::sqrt(3.0) / 4.0 * field.maxSize() * field.maxSize());
-  const double available = availableMemoryBytes();
-  error = meshMemoryRefusal(fewestTriangles, available, "the sizes (Target Size, the size array)");
+  error = meshMemoryRefusal(
+    fewestTriangles, availableMemoryBytes(), "the sizes (Target Size, the size array)");
   if (!error.empty())
   {
     return fail(error);
@@ -204,10 +204,6 @@ MeshResult generateMeshInFrame(
   MeshResult result;
   result.DomainArea = nesting.DomainArea;
   result.Warning = unresolvedGapWarning(gap);
-  if (const std::string large = largeMeshWarning(fewestTriangles, available); !large.empty())
-  {
-    result.Warning = result.Warning.empty() ? large : result.Warning + "; " + large;
-  }
   std::vector<std::vector<std::int32_t>> chains; // per segment, its nodes from U to V
   error = splitBoundary(in, options, boundary, sources, field, result, chains);
   if (!error.empty())
