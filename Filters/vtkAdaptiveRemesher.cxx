@@ -14,6 +14,7 @@
 #include "vtkCharArray.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -368,6 +369,7 @@ int vtkAdaptiveRemesher::Run(
   outCD->AddArray(remeshed);
   outCD->AddArray(quality);
   outCD->AddArray(minAngle);
+  AddEstimate(output->GetFieldData(), r.SizeField);
   if (ranks)
   {
     arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);

@@ -32,8 +32,11 @@
  * the new "MeshSize", "BoundaryMarker" (kept from the old boundary edge each
  * point lies on; -1 inside), the input's cell data (a kept cell its own, a
  * new cell that of the old cell its centroid lies in), and cell arrays
- * "Remeshed" (1 for new cells), "Quality" (2r/R) and "MinAngle" (degrees).
- * Bad input gets an error and an empty output.
+ * "Remeshed" (1 for new cells), "Quality" (2r/R) and "MinAngle" (degrees),
+ * and the field data of vtkMeshSizeFromSolution (ErrorLevel and the
+ * predicted counts of the sizes used). A count beyond what Maximum
+ * Refinement or Coarsening allow gets the closest mesh and a warning naming
+ * the value that reaches it. Bad input gets an error and an empty output.
  */
 #ifndef vtkAdaptiveRemesher_h
 #define vtkAdaptiveRemesher_h

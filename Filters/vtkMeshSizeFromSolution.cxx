@@ -9,6 +9,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -18,6 +19,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 vtkStandardNewMacro(vtkMeshSizeFromSolution);
 
@@ -76,6 +78,22 @@ vtkDataArray* vtkMeshSizeFromSolution::DefaultSolution(vtkPointData* pd)
     }
   }
   return nullptr;
+}
+
+void vtkMeshSizeFromSolution::AddEstimate(
+  vtkFieldData* fieldData, const arm::SizeFromSolutionResult& result)
+{
+  const std::pair<const char*, double> values[] = { { "ErrorLevel", result.ErrorLevel },
+    { "PredictedNumberOfPoints", std::round(result.PredictedPoints) },
+    { "PredictedNumberOfCells", std::round(result.PredictedCells) } };
+  for (const auto& [name, value] : values)
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->InsertNextValue(value);
+    fieldData->RemoveArray(name);
+    fieldData->AddArray(array);
+  }
 }
 
 std::vector<std::vector<double>> vtkMeshSizeFromSolution::ReadSolution(
@@ -180,6 +198,7 @@ int vtkMeshSizeFromSolution::Run(
   output->GetPointData()->AddArray(sizes);
   output->GetPointData()->AddArray(metric);
   output->GetCellData()->AddArray(estimate);
+  AddEstimate(output->GetFieldData(), r);
   return 1;
 }
 

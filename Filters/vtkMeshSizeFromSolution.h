@@ -21,7 +21,10 @@
  * BoundaryMarker and InputPointId); every component of a vector array
  * counts, the size being the smallest over them. Output: the input with point
  * arrays "MeshSize" and "Metric" (the tensor (2/9) |H| / eps as xx, xy, yy)
- * and the cell array "ErrorEstimate". Cells other than triangles, points off
+ * and the cell array "ErrorEstimate", and field data ErrorLevel,
+ * PredictedNumberOfPoints and PredictedNumberOfCells (what a mesh of these
+ * sizes will have: ParaView's Information panel shows them, so a Target
+ * Error can be tuned before meshing). Cells other than triangles, points off
  * the plane and a missing or non-finite solution get an error and an empty
  * output. A target count the size limits cannot reach gets the sizes
  * closest to it and a warning naming the limit and the value that reaches it.
@@ -36,11 +39,13 @@
 #include <vector>
 
 class vtkDataArray;
+class vtkFieldData;
 class vtkPointData;
 
 namespace arm
 {
 struct SizeFromSolutionOptions;
+struct SizeFromSolutionResult;
 }
 
 class ADAPTIVEREMESHINGFILTERS_EXPORT vtkMeshSizeFromSolution : public vtkPointSetAlgorithm
@@ -108,6 +113,10 @@ protected:
   /// that no filter of this module adds (DefaultSolution).
   std::vector<std::vector<double>> ReadSolution(vtkPointSet* input, std::string& error);
   static vtkDataArray* DefaultSolution(vtkPointData* pointData);
+  /// Field data for ParaView's Information panel: ErrorLevel (the absolute
+  /// error the sizes reach, first component), PredictedNumberOfPoints and
+  /// PredictedNumberOfCells (of a mesh of these sizes).
+  static void AddEstimate(vtkFieldData* fieldData, const arm::SizeFromSolutionResult& result);
 
   double TargetError = 0.01;
   bool RelativeError = true;

@@ -13,9 +13,13 @@
         (relative to the solution's range when Relative Error is on), or the
         one whose mesh has about Target Number Of Points points (or Target
         Number Of Cells cells). Output: the input with point arrays MeshSize
-        and Metric (the tensor (2/9)|H|/eps as xx, xy, yy) and the cell array
-        ErrorEstimate; feed it to Advancing Front Mesher (as size control
-        points) or Patch Remesher, or use Adaptive Remesh for the whole step.
+        and Metric (the tensor (2/9)|H|/eps as xx, xy, yy), the cell array
+        ErrorEstimate, and field data ErrorLevel, PredictedNumberOfPoints and
+        PredictedNumberOfCells (the Information panel shows what a mesh of
+        these sizes will have); feed it to Advancing Front Mesher (as size
+        control points) or Patch Remesher, or use Adaptive Remesh for the
+        whole step. A target count the limits cannot reach gets the closest
+        sizes and a warning naming the limit to change.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

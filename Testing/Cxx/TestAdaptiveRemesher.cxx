@@ -10,6 +10,7 @@
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -245,6 +246,38 @@ TEST(AdaptiveRemesher, WithoutASolutionArrayTheFirstOtherPointArrayIsTaken)
   ASSERT_EQ(byName.size(), static_cast<std::size_t>(mesh->GetNumberOfPoints()));
   EXPECT_EQ(sizes(nullptr), byName);
   EXPECT_EQ(sizes(""), byName); // pvpython's empty choice
+}
+
+// The output's field data says what a mesh of the sizes will have, for
+// ParaView's Information panel: here a count asked, so the prediction is it.
+TEST(MeshSizeFromSolution, FieldDataPredictsTheMesh)
+{
+  auto mesh = meshWith(Square, 0.1, [](double x, double y) { return std::tanh(5.0 * (x - y)); });
+  vtkNew<vtkMeshSizeFromSolution> f;
+  f->SetInputData(mesh);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  f->SetTargetNumberOfPoints(500);
+  f->Update();
+  vtkFieldData* fd = vtkPointSet::SafeDownCast(f->GetOutput())->GetFieldData();
+  ASSERT_NE(fd->GetArray("PredictedNumberOfPoints"), nullptr);
+  EXPECT_NEAR(fd->GetArray("PredictedNumberOfPoints")->GetTuple1(0), 500.0, 1.0);
+  ASSERT_NE(fd->GetArray("PredictedNumberOfCells"), nullptr);
+  EXPECT_NEAR(fd->GetArray("PredictedNumberOfCells")->GetTuple1(0), 1000.0, 2.0);
+  ASSERT_NE(fd->GetArray("ErrorLevel"), nullptr);
+  const double level = fd->GetArray("ErrorLevel")->GetTuple1(0);
+  EXPECT_GT(level, 0.0);
+  // That error level asked directly gives the same sizes, hence the same count.
+  vtkNew<vtkMeshSizeFromSolution> direct;
+  direct->SetInputData(mesh);
+  direct->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  direct->SetRelativeError(false);
+  direct->SetTargetError(level);
+  direct->Update();
+  EXPECT_NEAR(vtkPointSet::SafeDownCast(direct->GetOutput())
+                ->GetFieldData()
+                ->GetArray("PredictedNumberOfPoints")
+                ->GetTuple1(0),
+    500.0, 2.0);
 }
 
 // One Apply: a linear solution is carried exactly, the count is met, cell
