@@ -27,9 +27,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 # The algorithms on plain arrays, without VTK: tests and benchmarks use this
 # library directly; the VTK module compiles the same sources into itself.
-# Every .cxx of a Core folder is part of it (a new file needs no edit here).
+# Every .cxx of a Core folder or of its parts' folders is part of it (a new
+# file needs no edit here).
 file(GLOB ADAPTIVE_REMESHING_CORE_SOURCES CONFIGURE_DEPENDS
-  RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/*/*.cxx")
+  RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/*/*.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/*/*/*.cxx")
 add_library(AdaptiveRemeshingCore STATIC ${ADAPTIVE_REMESHING_CORE_SOURCES})
 target_include_directories(AdaptiveRemeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core")
 # Filters/Core/Parallel meshes subdomains on a std::thread pool of its own.

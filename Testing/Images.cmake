@@ -1,7 +1,8 @@
 # The ParaView pictures of docs/images, rendered into the build tree (never
-# into docs/images) and checked to be written and not blank; with Xvfb,
-# xdotool and ImageMagick also the GUI screenshot. Skipped (77) without an X
-# display or xvfb-run: Debian's ParaView renders through X only.
+# into docs/images) on private Xvfb servers (never the user's display) and
+# checked to be written and not blank; with xdotool and ImageMagick also the
+# GUI screenshot. Skipped (77) without Xvfb and xvfb-run: Debian's ParaView
+# renders through X only.
 if (ADAPTIVE_REMESHING_PARAVIEW)
   find_program(BASH_EXECUTABLE bash)
   if (BASH_EXECUTABLE)

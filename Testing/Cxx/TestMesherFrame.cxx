@@ -1,5 +1,5 @@
 // Input far from the origin and at any scale: the mesher computes in a frame
-// centred on the input with an extent near 1 (Meshing/Frame.h), so a domain
+// centred on the input with an extent near 1 (Common/Frame.h), so a domain
 // translated to map coordinates or scaled by 1e-9..1e9 meshes as at home.
 #include "MesherCases.h"
 

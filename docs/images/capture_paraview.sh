@@ -23,25 +23,50 @@ done
 
 work=$(mktemp -d)
 pids=()
+# stop <pid>: SIGTERM, SIGKILL if still there after 5 s, then reaped.
+stop() {
+  kill "$1" 2>/dev/null || return 0
+  (sleep 5; kill -KILL "$1" 2>/dev/null) >/dev/null 2>&1 &
+  local watchdog=$!
+  wait "$1" 2>/dev/null || true
+  kill "$watchdog" 2>/dev/null || true
+  wait "$watchdog" 2>/dev/null || true
+}
+# ParaView before its X server: a ParaView that loses its display exits through
+# Qt's exit handlers, and a SIGTERM arriving then can deadlock in loguru's
+# signal handler (malloc inside malloc), leaving the script waiting forever.
 cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  wait 2>/dev/null || true
+  local i
+  for ((i = ${#pids[@]} - 1; i >= 0; i--)); do stop "${pids[i]}"; done
   rm -rf "$work"
 }
 trap cleanup EXIT
 
-# A free display number: the first without an X lock file.
-display=90
-while [ -e "/tmp/.X${display}-lock" ] || [ -e "/tmp/.X11-unix/X${display}" ]; do
-  display=$((display + 1))
-done
-Xvfb ":${display}" -screen 0 1400x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+# Xvfb picks a free display number itself (-displayfd): it takes the first
+# whose sockets it can bind, so two scripts starting servers at once never
+# share one, and it writes the number only once it accepts connections.
+# -noreset: xdotool's and ParaView's short connections would otherwise reset
+# the server whenever the last client leaves.
+: >"$work/display"
+Xvfb -displayfd 3 -noreset -screen 0 1400x1000x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
 pids+=($!)
-export DISPLAY=":${display}"
-for _ in $(seq 50); do
-  xdotool getmouselocation >/dev/null 2>&1 && break
-  sleep 0.2
+display=""
+for _ in $(seq 300); do
+  IFS= read -r display <"$work/display" && [ -n "$display" ] && break
+  display=""
+  kill -0 "${pids[0]}" 2>/dev/null || break
+  sleep 0.1
 done
+if [ -z "$display" ]; then
+  echo "capture_paraview.sh: Xvfb did not start; its log:" >&2
+  cat "$work/xvfb.log" >&2
+  exit 1
+fi
+export DISPLAY=":${display}"
+unset XAUTHORITY
+# ParaView's MPI start-up (hwloc's gl component) would open displays :0 to :9,
+# the user's among them; it needs none.
+export HWLOC_COMPONENTS="${HWLOC_COMPONENTS:+$HWLOC_COMPONENTS,}-gl"
 
 mkdir -p "$work/config/ParaView"
 printf '[General]\nGeneralSettings.ShowWelcomeDialog=false\n' >"$work/config/ParaView/ParaView5.11.0.ini"

@@ -7,8 +7,8 @@
 #   docs/images/make_all.sh [plugin .so] [output dir]
 #
 # The plugin defaults to the one in build/, the output to docs/images. Needs
-# python3-matplotlib, and for the ParaView pictures a display or xvfb-run
-# (package xvfb), and xdotool and imagemagick for the GUI screenshot.
+# python3-matplotlib, and for the ParaView pictures xvfb-run and Xvfb (package
+# xvfb), and xdotool and imagemagick for the GUI screenshot.
 set -euo pipefail
 
 here=$(dirname "$(realpath "$0")")
@@ -26,9 +26,11 @@ if ! "$python" -c "import matplotlib" 2>/dev/null; then
 fi
 "$python" "$here/make_figures.py" "$output"
 
-run=()
-if [ -z "${DISPLAY:-}" ]; then
-  run=(xvfb-run -a)
-fi
-"${run[@]}" pvpython --force-offscreen-rendering "$here/make_images.py" "$plugin" "$source" "$output"
+# On a private Xvfb, never the user's display: the pictures do not depend on
+# the desktop, and a busy or dead one does no harm (test_images.sh says why
+# -noreset and HWLOC_COMPONENTS).
+unset DISPLAY XAUTHORITY
+export HWLOC_COMPONENTS="${HWLOC_COMPONENTS:+$HWLOC_COMPONENTS,}-gl"
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
+  pvpython --force-offscreen-rendering "$here/make_images.py" "$plugin" "$source" "$output"
 bash "$here/capture_paraview.sh" "$plugin" "$source" "$output"

@@ -1,6 +1,6 @@
 #include "Adaptation/AdaptiveRemesh.h"
 
-#include "Meshing/MemoryBudget.h"
+#include "Common/MemoryBudget.h"
 #include "Parallel/ParallelMesher.h"
 
 #include "Adaptation/BoundaryCurves.h"

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "Adaptation/MeshBoundary.h"
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 
 #include <array>
 #include <cstdint>

@@ -7,7 +7,7 @@
 // is one-sided and loses the second derivative at the boundary.
 #pragma once
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 
 #include <array>
 #include <cstdint>

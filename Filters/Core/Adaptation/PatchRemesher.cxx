@@ -3,7 +3,7 @@
 #include "Adaptation/PatchesApart.h"
 
 #include "Location/SimplexLocator.h"
-#include "Meshing/BackgroundSizes.h"
+#include "Meshing/Sizes/BackgroundSizes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 // finer than the gradation allows from the interface's spacing.
 #pragma once
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 #include "Meshing/Mesher2D.h"
 
 #include <array>

@@ -19,7 +19,7 @@
 // caller decides with the exact cell test.
 #pragma once
 
-#include "Meshing/LargeArray.h"
+#include "Common/LargeArray.h"
 
 #include <cstddef>
 #include <cstdint>

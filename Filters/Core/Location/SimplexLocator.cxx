@@ -1,6 +1,6 @@
 #include "Location/SimplexLocator.h"
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // bounding boxes. The VTK locator uses these for such meshes.
 #pragma once
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 #include "Location/SegmentTree.h"
 
 #include <cstdint>

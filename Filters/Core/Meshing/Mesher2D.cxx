@@ -5,9 +5,9 @@
 // frame (see Frame.h) and delivers the mesh in the user's coordinates.
 #include "Meshing/Mesher2D.h"
 
-#include "Meshing/Frame.h"
-#include "Meshing/MemoryBudget.h"
-#include "Meshing/MeshOptimizer.h"
+#include "Common/Frame.h"
+#include "Common/MemoryBudget.h"
+#include "Meshing/Optimizer/MeshOptimizer.h"
 #include "Meshing/MesherStages.h"
 
 #include <algorithm>

@@ -3,8 +3,8 @@
 // field and runs the advancing front.
 #pragma once
 
-#include "Meshing/AdvancingFront.h"
-#include "Meshing/Geometry.h"
+#include "Meshing/Front/AdvancingFront.h"
+#include "Common/Geometry.h"
 
 #include <array>
 #include <cstdint>

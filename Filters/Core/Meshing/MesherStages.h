@@ -6,7 +6,7 @@
 #pragma once
 
 #include "Meshing/Mesher2D.h"
-#include "Meshing/SizeField.h"
+#include "Meshing/Sizes/SizeField.h"
 
 #include <array>
 #include <cmath>

@@ -1,8 +1,8 @@
 #include "Parallel/MeshingInParts.h"
 
-#include "Meshing/LargeArray.h"
+#include "Common/LargeArray.h"
 #include "Meshing/MesherStages.h"
-#include "Meshing/MeshOptimizer.h"
+#include "Meshing/Optimizer/MeshOptimizer.h"
 
 #include <algorithm>
 #include <chrono>

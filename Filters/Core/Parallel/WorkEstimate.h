@@ -6,9 +6,9 @@
 // Filters/Core/Parallel.
 #pragma once
 
-#include "Meshing/BackgroundSizes.h"
+#include "Meshing/Sizes/BackgroundSizes.h"
 #include "Meshing/Mesher2D.h"
-#include "Meshing/SizeField.h"
+#include "Meshing/Sizes/SizeField.h"
 
 #include <array>
 #include <cstdint>
