@@ -9,7 +9,7 @@
 // Private to the module's sources (not installed).
 #pragma once
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 #include "Parallel/RankMesher.h"
 
 #include "vtkCellArray.h"

@@ -2,7 +2,7 @@
 // Private to the module's sources (not installed).
 #pragma once
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 
 #include "vtkCellType.h"
 #include "vtkIdList.h"

@@ -2,13 +2,13 @@
 
 #include "OutOfMemory.h"
 
-#include "Meshing/BoundaryGraph.h"
+#include "Meshing/Boundary/BoundaryGraph.h"
 #include "Meshing/Mesher2D.h"
-#include "Meshing/MemoryBudget.h"
+#include "Common/MemoryBudget.h"
 #include "Parallel/Decomposition.h"
 #include "Parallel/ParallelMesher.h"
 #include "Parallel/ThreadPool.h"
-#include "Meshing/LargeArray.h"
+#include "Common/LargeArray.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

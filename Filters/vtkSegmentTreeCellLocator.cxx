@@ -1,6 +1,6 @@
 #include "vtkSegmentTreeCellLocator.h"
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 #include "Location/SegmentTree.h"
 #include "Location/SimplexLocator.h"
 

@@ -6,7 +6,7 @@
 // BenchLocator.cxx.
 #pragma once
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 
 #include "vtkAbstractCellLocator.h"
 #include "vtkCellType.h"

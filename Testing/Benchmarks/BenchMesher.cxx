@@ -3,7 +3,7 @@
 // and quality; then a summary with the rate ratios and the growth exponent of
 // the advancing front's time against the triangle count.
 #include "Meshing/Mesher2D.h"
-#include "Meshing/SizeField.h"
+#include "Meshing/Sizes/SizeField.h"
 
 #include <benchmark/benchmark.h>
 #include <gmsh.h>

@@ -3,7 +3,7 @@
 // properties a conforming triangulation of that boundary must have.
 #pragma once
 
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 
 #include <array>
 #include <cstdint>

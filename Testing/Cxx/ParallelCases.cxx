@@ -1,6 +1,6 @@
 #include "ParallelCases.h"
 
-#include "Meshing/BoundaryGraph.h"
+#include "Meshing/Boundary/BoundaryGraph.h"
 #include "Parallel/Decomposition.h"
 #include "vtkTrianglePolyReader.h"
 

@@ -1,4 +1,4 @@
-#include "Meshing/FaceHeap.h"
+#include "Meshing/Front/FaceHeap.h"
 
 #include <gtest/gtest.h>
 

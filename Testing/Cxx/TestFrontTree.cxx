@@ -1,4 +1,4 @@
-#include "Meshing/FrontTree.h"
+#include "Meshing/Front/FrontTree.h"
 
 #include <gtest/gtest.h>
 

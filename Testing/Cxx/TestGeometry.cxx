@@ -1,4 +1,4 @@
-#include "Meshing/Geometry.h"
+#include "Common/Geometry.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The memory check the mesher and the adaptive step run before meshing.
-#include "Meshing/MemoryBudget.h"
+#include "Common/MemoryBudget.h"
 
 #include <gtest/gtest.h>
 

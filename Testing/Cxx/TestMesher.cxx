@@ -1,4 +1,4 @@
-#include "Meshing/MeshOptimizer.h"
+#include "Meshing/Optimizer/MeshOptimizer.h"
 #include "MesherBars.h"
 #include "MesherCases.h"
 

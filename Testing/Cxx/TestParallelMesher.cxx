@@ -8,7 +8,7 @@
 #include "MeshChecker.h"
 #include "MesherCases.h"
 #include "ParallelCases.h"
-#include "Meshing/BoundaryGraph.h"
+#include "Meshing/Boundary/BoundaryGraph.h"
 #include "Parallel/Decomposition.h"
 #include "Parallel/ParallelMesher.h"
 #include "vtkAdvancingFrontMesher.h"

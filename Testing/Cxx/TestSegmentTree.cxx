@@ -1,4 +1,4 @@
-#include "Meshing/LargeArray.h"
+#include "Common/LargeArray.h"
 #include "Location/SegmentTree.h"
 
 #include <gtest/gtest.h>

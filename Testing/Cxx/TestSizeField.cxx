@@ -1,4 +1,4 @@
-#include "Meshing/SizeField.h"
+#include "Meshing/Sizes/SizeField.h"
 
 #include <gtest/gtest.h>
 
