@@ -105,14 +105,16 @@ std::vector<std::vector<double>> vtkMeshSizeFromSolution::ReadSolution(
     ? info->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
   vtkDataArray* u = nullptr;
-  if (name && *name)
+  // "None" is the ParaView panel's entry for no choice (the XML's
+  // none_string, which also keeps the panel's list from starting empty).
+  if (name && *name && std::strcmp(name, "None") != 0)
   {
     u = this->GetInputArrayToProcess(0, input, association);
   }
   else
   {
-    // No array named (pvpython before the input ran, or C++ without
-    // SetInputArrayToProcess): the one ParaView's Contour would take.
+    // No array named (pvpython before the input ran, None in the panel, or
+    // C++ without SetInputArrayToProcess): the one ParaView's Contour takes.
     u = DefaultSolution(input->GetPointData());
     association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   }

@@ -16,7 +16,7 @@
  *
  * Input: a vtkPointSet (vtkUnstructuredGrid or vtkPolyData) of triangles in
  * a plane of constant z, with the solution as point data, chosen with
- * SetInputArrayToProcess(0, ...) (without a name: the active scalars, else
+ * SetInputArrayToProcess(0, ...) (without a name, or named None: the active scalars, else
  * the first point array other than this module's own MeshSize, Metric,
  * BoundaryMarker and InputPointId); every component of a vector array
  * counts, the size being the smallest over them. Output: the input with point

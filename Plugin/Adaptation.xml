@@ -39,14 +39,16 @@
                             command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
                             animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
           The solution: a point array. Every component of a vector array
-          counts; the size is the smallest over them.
+          counts; the size is the smallest over them. None (or no choice):
+          the active scalars, else the first point array other than this
+          module's own (MeshSize, Metric, BoundaryMarker, InputPointId).
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="TargetError" label="Target Error" command="SetTargetError"

@@ -245,7 +245,8 @@ TEST(AdaptiveRemesher, WithoutASolutionArrayTheFirstOtherPointArrayIsTaken)
   const std::vector<double> byName = sizes("u");
   ASSERT_EQ(byName.size(), static_cast<std::size_t>(mesh->GetNumberOfPoints()));
   EXPECT_EQ(sizes(nullptr), byName);
-  EXPECT_EQ(sizes(""), byName); // pvpython's empty choice
+  EXPECT_EQ(sizes(""), byName);     // pvpython's empty choice
+  EXPECT_EQ(sizes("None"), byName); // the panel's none_string
 }
 
 // The output's field data says what a mesh of the sizes will have, for
