@@ -1,6 +1,7 @@
 # The ParaView pictures of docs/images, rendered into the build tree (never
-# into docs/images) on private Xvfb servers (never the user's display) and
-# checked to be written and not blank; with xdotool and ImageMagick also the
+# into docs/images) on private Xvfb servers (never the user's display),
+# checked to be written and not blank, and their label numbers compared with
+# the committed docs/images/images.csv; with xdotool and ImageMagick also the
 # GUI screenshot. Skipped (77) without Xvfb and xvfb-run: Debian's ParaView
 # renders through X only.
 if (ADAPTIVE_REMESHING_PARAVIEW)

@@ -1,7 +1,8 @@
 #!/bin/bash
 # Remakes every picture of docs/images:
 #   make_figures.py     the benchmark plots (from bench_*.csv) and the schematics
-#   make_images.py      the meshes, rendered with pvpython
+#   make_images.py      the meshes, rendered with pvpython, and images.csv,
+#                       the numbers in their labels (pvpython.Images compares)
 #   capture_paraview.sh the ParaView GUI with the mesher's Properties panel
 #
 #   docs/images/make_all.sh [plugin .so] [output dir]

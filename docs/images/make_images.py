@@ -3,10 +3,13 @@
     xvfb-run -a pvpython make_images.py <plugin .so> <source dir> <output dir>
 
 Writes contraction_quality.png, naca_leading_edge.png, holes_constraints.png
-and probe_before_after.png into the output folder and prints each file's
-name and its mesh's triangle count. Debian's ParaView renders through X only,
-hence xvfb-run where there is no display.
+and probe_before_after.png into the output folder, prints each file's name
+and its mesh's triangle count, and writes images.csv: each picture with the
+numbers its label shows (test_images.sh compares a fresh images.csv with the
+committed one, so a picture whose label no longer matches the code fails).
+Debian's ParaView renders through X only, hence xvfb-run.
 """
+import csv
 import math
 import os
 import sys
@@ -19,6 +22,9 @@ os.makedirs(output, exist_ok=True)
 data = os.path.join(source, "Data")
 
 WIDTH = 1000
+MANIFEST = "images.csv"
+# (picture, what the number counts, number), in the order of the pictures.
+label_numbers = []
 
 
 def reader(name):
@@ -89,12 +95,24 @@ def frame(view, center, half_width, aspect):
     view.CameraParallelScale = half_width / aspect
 
 
-def save(view, name, cells):
+def save(view, name, cells, numbers):
+    """Saves the view as name; numbers are the (what, number) pairs its label
+    shows, recorded for images.csv."""
     path = os.path.join(output, name)
     Render(view)
     SaveScreenshot(path, view, ImageResolution=view.ViewSize, TransparentBackground=0)
     shrink(path)
+    label_numbers.extend((name, what, number) for what, number in numbers)
     print("%s: %d triangles" % (path, cells))
+
+
+def write_manifest():
+    with open(os.path.join(output, MANIFEST), "w", newline="") as f:
+        f.write("# the numbers in the labels of the pictures made by make_images.py;"
+                " docs/images/make_all.sh remakes both\n")
+        rows = csv.writer(f, lineterminator="\n")
+        rows.writerow(["picture", "label", "value"])
+        rows.writerows(label_numbers)
 
 
 def shrink(path, budget=250000):
@@ -127,7 +145,7 @@ d = show_mesh(contraction, view, ("CELLS", "Quality"), edge_color=(0.1, 0.1, 0.1
 quality_colors(view, d, "Quality 2r/R", [0.6, 0.43], 0.33)
 label(view, "4:1 contraction, %d triangles" % n, [0.6, 0.72], 16)
 frame(view, (10.0, 2.0), 10.3, WIDTH / 280.0)
-save(view, "contraction_quality.png", n)
+save(view, "contraction_quality.png", n, [("triangles", n)])
 Delete(view)
 
 # NACA 0012 in a far field: the leading edge, where the boundary's sizes are
@@ -140,7 +158,7 @@ d = show_mesh(naca, view, ("CELLS", "Quality"))
 quality_colors(view, d, "Quality 2r/R", [0.5, 0.36], 0.38)
 label(view, "NACA 0012 leading edge\n(%d triangles in the whole mesh)" % n, [0.5, 0.53], 16)
 frame(view, (0.055, 0.0), 0.065, WIDTH / 600.0)
-save(view, "naca_leading_edge.png", n)
+save(view, "naca_leading_edge.png", n, [("triangles in the whole mesh", n)])
 Delete(view)
 
 # A square with two round holes and a rectangular one, plus two open
@@ -168,7 +186,7 @@ for lines, color in ((boundary, (0.0, 0.0, 0.0)), (wave, (0.85, 0.1, 0.1)),
 label(view, "three holes (black) and two internal constraints (red): %d triangles" % n,
       [0.03, 0.955], 16)
 frame(view, (0.5, 0.525), 0.52, WIDTH / 1040.0)
-save(view, "holes_constraints.png", n)
+save(view, "holes_constraints.png", n, [("triangles", n)])
 Delete(view)
 
 # One adaptive step on the L-shape: u = r^(2/3) sin(2 theta / 3) around the
@@ -216,5 +234,8 @@ bar.Visibility = 1
 label(view, "old mesh: %d triangles, u computed" % n_old, [0.04, 0.92], 16)
 label(view, "new mesh: %d triangles, u probed (SegmentTreeProbe)" % n_new, [0.47, 0.92], 16)
 frame(view, (1.22, 0.5), 1.3, WIDTH / 560.0)
-save(view, "probe_before_after.png", n_new)
+save(view, "probe_before_after.png", n_new,
+     [("old mesh triangles", n_old), ("new mesh triangles", n_new)])
 Delete(view)
+
+write_manifest()

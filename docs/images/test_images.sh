@@ -1,10 +1,12 @@
 #!/bin/bash
 # ctest's pvpython.Images: renders the ParaView pictures into a scratch folder
-# and checks they are written and not blank; with xdotool and ImageMagick, the
-# ParaView GUI screenshot too. Everything draws on private Xvfb servers, never
-# on the user's display (which may be busy, locked or gone): xvfb-run -a for
-# the pvpython renders, capture_paraview.sh's own Xvfb for the GUI. Exit 77
-# (skipped) without Xvfb, as Debian's ParaView renders through X only.
+# and checks they are written and not blank, and that the numbers in their
+# labels are those of the committed pictures (docs/images/images.csv); with
+# xdotool and ImageMagick, the ParaView GUI screenshot too. Everything draws
+# on private Xvfb servers, never on the user's display (which may be busy,
+# locked or gone): xvfb-run -a for the pvpython renders, capture_paraview.sh's
+# own Xvfb for the GUI. Exit 77 (skipped) without Xvfb, as Debian's ParaView
+# renders through X only.
 #
 #   test_images.sh <pvpython> <plugin .so> <source dir> <output dir>
 set -uo pipefail
@@ -47,4 +49,4 @@ else
   echo "note: no GUI screenshot (missing: ${missing[*]})"
 fi
 
-"$pvpython" "$here/check_images.py" "$output" "${names[@]}"
+"$pvpython" "$here/check_images.py" --manifest "$here/images.csv" "$output" "${names[@]}"
