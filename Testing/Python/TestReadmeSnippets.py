@@ -5,9 +5,11 @@ tracked Markdown file links only to Markdown files that exist and does not
 speak of the work's history (FORBIDDEN_WORD).
 
 Each snippet runs in a fresh temporary folder that holds a link `Data` to the
-project's Data folder, so the README's relative paths (`Data/...`) work as
-they do from the project's folder and the files a snippet writes land in the
-temporary folder. The README's plugin path
+project's Data folder and an empty folder `build`, so the README's relative
+paths (`Data/...`, `build/...`) work as they do from the project's folder.
+A snippet must write its files into build/ and nothing else: a file in its
+working folder (the project's root, for a user) or in Data fails the test,
+and so does a snippet that writes no file. The README's plugin path
 `build/lib/paraview-5.11/plugins/AdaptiveRemeshing/AdaptiveRemeshing.so` is
 replaced by the plugin given on the command line.
 
@@ -100,7 +102,13 @@ def run_snippet(pvpython, plugin, source, line, code):
         return "README.md:%d: the snippet does not load the plugin from %s" % (line, README_PLUGIN)
     code = code.replace(README_PLUGIN, plugin)
     with tempfile.TemporaryDirectory(prefix="readme-snippet-") as folder:
-        os.symlink(os.path.join(source, "Data"), os.path.join(folder, "Data"))
+        data = os.path.join(source, "Data")
+        os.symlink(data, os.path.join(folder, "Data"))
+        # A folder of its own, not a link to the real build: what a snippet
+        # writes stays in the temporary folder.
+        build = os.path.join(folder, "build")
+        os.mkdir(build)
+        data_before = files_under(data)
         script = os.path.join(folder, "snippet.py")
         with open(script, "w", encoding="utf-8") as f:
             f.write(code)
@@ -117,10 +125,23 @@ def run_snippet(pvpython, plugin, source, line, code):
         log = re.sub(r"\x1b\[[0-9;]*m", "", run.stderr)
         if re.search(r"\bERR\||^ERROR|^Traceback", log, re.M):
             return "README.md:%d: the snippet reported an error" % line
-        written = [n for n in os.listdir(folder) if n not in ("Data", "snippet.py")]
-        if not any(os.path.getsize(os.path.join(folder, n)) > 0 for n in written):
-            return "README.md:%d: the snippet wrote no file" % line
+        outside = sorted(set(os.listdir(folder)) - {"Data", "build", "snippet.py"})
+        if outside:
+            return ("README.md:%d: the snippet wrote %s into its working folder (the project's"
+                    " root, for a user); write into build/" % (line, ", ".join(outside)))
+        into_data = sorted(set(files_under(data)) - set(data_before))
+        if into_data:
+            return ("README.md:%d: the snippet wrote %s into Data/; write into build/"
+                    % (line, ", ".join(into_data)))
+        if not any(os.path.getsize(os.path.join(build, n)) > 0 for n in files_under(build)):
+            return "README.md:%d: the snippet wrote no file into build/" % line
     return None
+
+
+def files_under(folder):
+    """The files below folder, as paths relative to it."""
+    return [os.path.relpath(os.path.join(root, name), folder)
+            for root, _, names in os.walk(folder) for name in names]
 
 
 def main():
