@@ -1,7 +1,5 @@
-# The adaptive loop: the size field from a solution's error, and adaptive remeshing.
-target_sources(CoreTests PRIVATE Cxx/TestSizeFromSolution.cxx)
-target_sources(CoreTests PRIVATE Cxx/TestAdaptiveRemesh.cxx)
-target_sources(FilterTests PRIVATE Cxx/TestAdaptiveRemesher.cxx)
+# The adaptive loop in pvpython: the size field from a solution's error, and
+# adaptive remeshing (Python/TestAdaptiveRemesh.py).
 if (ADAPTIVE_REMESHING_PARAVIEW)
   add_test(NAME pvpython.AdaptiveRemesh
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering

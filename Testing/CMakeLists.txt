@@ -5,6 +5,10 @@ add_library(MeshChecker STATIC Cxx/MeshChecker.cxx Cxx/MesherCases.cxx)
 target_link_libraries(MeshChecker PUBLIC AdaptiveRemeshingCore)
 target_include_directories(MeshChecker PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
 
+# Each test executable's sources are listed here, in one place; the *.cmake
+# files included at the end hold only the tests that run scripts.
+
+# The Core on its own, without VTK.
 add_executable(CoreTests
   Cxx/TestGeometry.cxx
   Cxx/TestFrontTree.cxx
@@ -12,13 +16,16 @@ add_executable(CoreTests
   Cxx/TestSizeField.cxx
   Cxx/TestMesher.cxx
   Cxx/TestMesherFeatures.cxx
+  Cxx/TestMesherGaps.cxx
   Cxx/TestPatchRemesher.cxx
   Cxx/TestMesherErrors.cxx
   Cxx/TestSegmentTree.cxx
   Cxx/TestSimplexLocator.cxx
   Cxx/TestMesherRandom.cxx
   Cxx/TestMesherFrame.cxx
-  Cxx/TestMemoryBudget.cxx)
+  Cxx/TestMemoryBudget.cxx
+  Cxx/TestSizeFromSolution.cxx
+  Cxx/TestAdaptiveRemesh.cxx)
 target_link_libraries(CoreTests PRIVATE AdaptiveRemeshingCore MeshChecker GTest::gtest_main)
 gtest_discover_tests(CoreTests DISCOVERY_MODE PRE_TEST)
 
@@ -37,17 +44,65 @@ target_compile_definitions(CoreInvariantTests PRIVATE ARM_FRONT_CHECKS ARM_RANDO
 target_link_libraries(CoreInvariantTests PRIVATE GTest::gtest_main)
 add_test(NAME CoreInvariants.RandomPolygons COMMAND CoreInvariantTests)
 
+# The VTK classes, and helpers that make their inputs.
 add_executable(FilterTests
   Cxx/TestAdvancingFrontMesher.cxx
   Cxx/TestTrianglePolyReader.cxx
   Cxx/TestSegmentTreeCellLocator.cxx
   Cxx/TestSegmentTreeProbeFilter.cxx
+  Cxx/TestAdaptiveRemesher.cxx
   Cxx/SquareMeshes.cxx)
 target_link_libraries(FilterTests PRIVATE AdaptiveRemeshing::Filters MeshChecker VTK::IOXML
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore GTest::gtest_main)
 target_compile_definitions(FilterTests PRIVATE
   "ARM_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 gtest_discover_tests(FilterTests DISCOVERY_MODE PRE_TEST)
+
+# The mesher on several threads and across ranks (Filters/Core/Parallel):
+# Core and the VTK filter.
+add_executable(ParallelTests
+  Cxx/ParallelCases.cxx
+  Cxx/TestParallelMesher.cxx
+  Cxx/TestRankMesher.cxx)
+target_link_libraries(ParallelTests PRIVATE AdaptiveRemeshing::Filters MeshChecker VTK::IOXML
+  VTK::CommonCore VTK::CommonDataModel GTest::gtest_main)
+target_compile_definitions(ParallelTests PRIVATE "ARM_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+gtest_discover_tests(ParallelTests DISCOVERY_MODE PRE_TEST)
+
+# Robustness: random valid and bad inputs (Testing/Fuzz), and, with clang,
+# libFuzzer targets (Testing/Fuzz/run_libfuzzer.sh).
+add_library(FuzzCases STATIC
+  Fuzz/FuzzDomains.cxx
+  Fuzz/FuzzBadInputs.cxx
+  Fuzz/FuzzCases.cxx)
+target_link_libraries(FuzzCases PUBLIC MeshChecker AdaptiveRemeshingCore)
+target_include_directories(FuzzCases PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz")
+
+# A bounded sample (300 valid domains and 300 bad inputs, about 10 s in Release).
+add_executable(FuzzSampleTests Fuzz/TestFuzzSample.cxx)
+target_link_libraries(FuzzSampleTests PRIVATE FuzzCases GTest::gtest_main)
+gtest_discover_tests(FuzzSampleTests DISCOVERY_MODE PRE_TEST)
+
+# Any count from any seed, failing cases kept as files (Fuzz/run_fuzz.sh).
+add_executable(fuzz_domains Fuzz/fuzz_domains.cxx)
+target_link_libraries(fuzz_domains PRIVATE FuzzCases)
+
+# libFuzzer needs clang: configure with CXX=clang++ and this option on.
+option(ADAPTIVE_REMESHING_LIBFUZZER "Build the libFuzzer targets (clang only)" OFF)
+if (ADAPTIVE_REMESHING_LIBFUZZER)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ADAPTIVE_REMESHING_LIBFUZZER needs clang (CMAKE_CXX_COMPILER=clang++)")
+  endif ()
+  add_executable(fuzz_mesher_bytes Fuzz/FuzzMesherBytes.cxx)
+  target_link_libraries(fuzz_mesher_bytes PRIVATE AdaptiveRemeshingCore)
+  target_compile_options(fuzz_mesher_bytes PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_mesher_bytes PRIVATE -fsanitize=fuzzer)
+  add_executable(fuzz_poly_reader Fuzz/FuzzPolyReader.cxx)
+  target_link_libraries(fuzz_poly_reader PRIVATE AdaptiveRemeshing::Filters VTK::CommonCore
+    VTK::CommonDataModel)
+  target_compile_options(fuzz_poly_reader PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_poly_reader PRIVATE -fsanitize=fuzzer)
+endif ()
 
 if (ADAPTIVE_REMESHING_PARAVIEW)
   find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
@@ -109,10 +164,7 @@ if (BASH_EXECUTABLE AND (CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPI
   set_tests_properties(build.Vtk91Api PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif ()
 
-# Tests kept in files of their own, one per part of the project.
-foreach (part Docs Images Defaults Adaptation Robustness Convergence)
-  include("${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake" OPTIONAL)
+# The tests that run scripts, in files of their own, one per part of the project.
+foreach (part Docs Images Defaults Adaptation Convergence GUI Parallel MPI)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake")
 endforeach ()
-include("${CMAKE_CURRENT_SOURCE_DIR}/GUI.cmake")
-include("${CMAKE_CURRENT_SOURCE_DIR}/Parallel.cmake")
-include("${CMAKE_CURRENT_SOURCE_DIR}/MPI.cmake" OPTIONAL)

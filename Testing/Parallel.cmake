@@ -1,11 +1,3 @@
-# The mesher on several threads and across ranks (Filters/Core/Parallel):
-# Core and the VTK filter.
-add_executable(ParallelTests Cxx/ParallelCases.cxx Cxx/TestParallelMesher.cxx Cxx/TestRankMesher.cxx)
-target_link_libraries(ParallelTests PRIVATE AdaptiveRemeshing::Filters MeshChecker VTK::IOXML
-  VTK::CommonCore VTK::CommonDataModel GTest::gtest_main)
-target_compile_definitions(ParallelTests PRIVATE "ARM_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
-gtest_discover_tests(ParallelTests DISCOVERY_MODE PRE_TEST)
-
 # pvpython's spelling, AdvancingFrontMesher(..., NumberOfThreads=2): the
 # default 0, and two threads meshing the square in parts within 10% of one.
 if (ADAPTIVE_REMESHING_PARAVIEW)
