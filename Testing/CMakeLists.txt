@@ -50,7 +50,10 @@ add_executable(FilterTests
   Cxx/TestTrianglePolyReader.cxx
   Cxx/TestSegmentTreeCellLocator.cxx
   Cxx/TestSegmentTreeProbeFilter.cxx
+  Cxx/TestPatchRemesherFilter.cxx
+  Cxx/TestMeshSizeFromSolution.cxx
   Cxx/TestAdaptiveRemesher.cxx
+  Cxx/FilterMeshes.cxx
   Cxx/SquareMeshes.cxx)
 target_link_libraries(FilterTests PRIVATE AdaptiveRemeshing::Filters MeshChecker VTK::IOXML
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore GTest::gtest_main)

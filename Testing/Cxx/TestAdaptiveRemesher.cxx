@@ -1,5 +1,6 @@
-// The adaptive loop's VTK filters: Mesh Size From Solution and Adaptive Remesh.
+// The Adaptive Remesh filter (vtkAdaptiveRemesher).
 #include "ErrorCatcher.h"
+#include "FilterMeshes.h"
 #include "MeshChecker.h"
 #include "vtkAdaptiveRemesher.h"
 #include "vtkAdvancingFrontMesher.h"
@@ -7,11 +8,8 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -26,58 +24,12 @@
 #include <functional>
 #include <map>
 
+using armtest::meshWith;
+using armtest::polygon;
+using armtest::Square;
+
 namespace
 {
-// A closed polygon as a vtkPolyData polyline.
-vtkSmartPointer<vtkPolyData> polygon(const std::vector<std::array<double, 2>>& corners)
-{
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> lines;
-  lines->InsertNextCell(static_cast<vtkIdType>(corners.size() + 1));
-  for (std::size_t i = 0; i < corners.size(); ++i)
-  {
-    lines->InsertCellPoint(pts->InsertNextPoint(corners[i][0], corners[i][1], 0.0));
-  }
-  lines->InsertCellPoint(0);
-  pd->SetPoints(pts);
-  pd->SetLines(lines);
-  return pd;
-}
-
-// A uniform mesh of the polygon with point array "u" = f(x, y) and cell
-// array "Material" = 1 left of x = 0.5, 2 right of it.
-vtkSmartPointer<vtkUnstructuredGrid> meshWith(const std::vector<std::array<double, 2>>& corners,
-  double h, const std::function<double(double, double)>& f)
-{
-  vtkNew<vtkAdvancingFrontMesher> mesher;
-  mesher->SetInputData(polygon(corners));
-  mesher->SetTargetSize(h);
-  mesher->Update();
-  auto mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  mesh->DeepCopy(mesher->GetOutput());
-  vtkNew<vtkDoubleArray> u;
-  u->SetName("u");
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    u->InsertNextValue(f(p[0], p[1]));
-  }
-  mesh->GetPointData()->AddArray(u);
-  vtkNew<vtkIntArray> material;
-  material->SetName("Material");
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    double b[6];
-    mesh->GetCellBounds(c, b);
-    material->InsertNextValue(0.5 * (b[0] + b[1]) < 0.5 ? 1 : 2);
-  }
-  mesh->GetCellData()->AddArray(material);
-  return mesh;
-}
-
-const std::vector<std::array<double, 2>> Square = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
 const std::vector<std::array<double, 2>> LShape = { { -1, -1 }, { 0, -1 }, { 0, 0 }, { 1, 0 },
   { 1, 1 }, { -1, 1 } };
 
@@ -109,77 +61,6 @@ double areaOf(vtkUnstructuredGrid* mesh)
   return a;
 }
 } // namespace
-
-// u = x^2 with an absolute error 1e-4 asks h = 1.5 sqrt(1e-4) = 0.015.
-TEST(MeshSizeFromSolution, SizesMetricAndEstimateOnTheInput)
-{
-  auto mesh = meshWith(Square, 0.05, [](double x, double) { return x * x; });
-  vtkNew<vtkMeshSizeFromSolution> sizes;
-  sizes->SetInputData(mesh);
-  sizes->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
-  sizes->SetTargetError(1e-4);
-  sizes->SetRelativeError(false);
-  sizes->Update();
-  vtkPointSet* out = vtkPointSet::SafeDownCast(sizes->GetOutput());
-  ASSERT_EQ(out->GetNumberOfPoints(), mesh->GetNumberOfPoints());
-  vtkDataArray* h = out->GetPointData()->GetArray("MeshSize");
-  ASSERT_NE(h, nullptr);
-  for (vtkIdType i = 0; i < h->GetNumberOfTuples(); ++i)
-  {
-    ASSERT_NEAR(h->GetTuple1(i), 0.015, 1e-9) << "point " << i;
-  }
-  ASSERT_NE(out->GetPointData()->GetArray("Metric"), nullptr);
-  EXPECT_EQ(out->GetPointData()->GetArray("Metric")->GetNumberOfComponents(), 3);
-  vtkDataArray* e = out->GetCellData()->GetArray("ErrorEstimate");
-  ASSERT_NE(e, nullptr);
-  EXPECT_EQ(e->GetNumberOfTuples(), mesh->GetNumberOfCells());
-  // The input's own arrays pass through.
-  EXPECT_NE(out->GetCellData()->GetArray("Material"), nullptr);
-}
-
-TEST(MeshSizeFromSolution, BadInputGivesAnErrorAndAnEmptyOutput)
-{
-  auto mesh = meshWith(Square, 0.2, [](double x, double y) { return x * y; });
-  auto run = [](vtkDataObject* input, const char* array, const std::string& words,
-               const std::function<void(vtkMeshSizeFromSolution*)>& set = {}) {
-    vtkNew<vtkMeshSizeFromSolution> f;
-    vtkNew<ErrorCatcher> errors;
-    errors->watch(f);
-    f->SetInputData(input);
-    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array);
-    if (set)
-    {
-      set(f);
-    }
-    f->Update();
-    EXPECT_TRUE(errors->saw(words)) << "expected \"" << words << "\", got: " << errors->Messages;
-    EXPECT_EQ(vtkPointSet::SafeDownCast(f->GetOutput())->GetNumberOfPoints(), 0);
-  };
-  run(mesh, "nope", "no point array named \"nope\"");
-  auto nan = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  nan->DeepCopy(mesh);
-  nan->GetPointData()->GetArray("u")->SetTuple1(2, std::nan(""));
-  run(nan, "u", "is nan at point 2");
-  auto lifted = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  lifted->DeepCopy(mesh);
-  lifted->GetPoints()->SetPoint(3, 0.5, 0.5, 0.25);
-  run(lifted, "u", "off the plane");
-  auto quads = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> qp;
-  for (auto c : Square)
-  {
-    qp->InsertNextPoint(c[0], c[1], 0.0);
-  }
-  quads->SetPoints(qp);
-  const vtkIdType quad[4] = { 0, 1, 2, 3 };
-  quads->InsertNextCell(VTK_QUAD, 4, quad);
-  vtkNew<vtkDoubleArray> qu;
-  qu->SetName("u");
-  qu->SetNumberOfTuples(4);
-  qu->Fill(1.0);
-  quads->GetPointData()->AddArray(qu);
-  run(quads, "u", "not a triangle");
-}
 
 // A point count beyond one step's Maximum Refinement gives the closest mesh
 // and a warning with the Maximum Refinement that reaches the count, which
@@ -247,38 +128,6 @@ TEST(AdaptiveRemesher, WithoutASolutionArrayTheFirstOtherPointArrayIsTaken)
   EXPECT_EQ(sizes(nullptr), byName);
   EXPECT_EQ(sizes(""), byName);     // pvpython's empty choice
   EXPECT_EQ(sizes("None"), byName); // the panel's none_string
-}
-
-// The output's field data says what a mesh of the sizes will have, for
-// ParaView's Information panel: here a count asked, so the prediction is it.
-TEST(MeshSizeFromSolution, FieldDataPredictsTheMesh)
-{
-  auto mesh = meshWith(Square, 0.1, [](double x, double y) { return std::tanh(5.0 * (x - y)); });
-  vtkNew<vtkMeshSizeFromSolution> f;
-  f->SetInputData(mesh);
-  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
-  f->SetTargetNumberOfPoints(500);
-  f->Update();
-  vtkFieldData* fd = vtkPointSet::SafeDownCast(f->GetOutput())->GetFieldData();
-  ASSERT_NE(fd->GetArray("PredictedNumberOfPoints"), nullptr);
-  EXPECT_NEAR(fd->GetArray("PredictedNumberOfPoints")->GetTuple1(0), 500.0, 1.0);
-  ASSERT_NE(fd->GetArray("PredictedNumberOfCells"), nullptr);
-  EXPECT_NEAR(fd->GetArray("PredictedNumberOfCells")->GetTuple1(0), 1000.0, 2.0);
-  ASSERT_NE(fd->GetArray("ErrorLevel"), nullptr);
-  const double level = fd->GetArray("ErrorLevel")->GetTuple1(0);
-  EXPECT_GT(level, 0.0);
-  // That error level asked directly gives the same sizes, hence the same count.
-  vtkNew<vtkMeshSizeFromSolution> direct;
-  direct->SetInputData(mesh);
-  direct->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
-  direct->SetRelativeError(false);
-  direct->SetTargetError(level);
-  direct->Update();
-  EXPECT_NEAR(vtkPointSet::SafeDownCast(direct->GetOutput())
-                ->GetFieldData()
-                ->GetArray("PredictedNumberOfPoints")
-                ->GetTuple1(0),
-    500.0, 2.0);
 }
 
 // One Apply: a linear solution is carried exactly, the count is met, cell

@@ -1,7 +1,7 @@
 #include "ErrorCatcher.h"
+#include "FilterMeshes.h"
 #include "MeshChecker.h"
 #include "vtkAdvancingFrontMesher.h"
-#include "vtkPatchRemesher.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -15,7 +15,6 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <gtest/gtest.h>
 
@@ -32,78 +31,13 @@
 #include <unistd.h>
 #endif
 
+using armtest::checkOutput;
+using armtest::MeshArrays;
+using armtest::meshArrays;
+using armtest::readData;
+
 namespace
 {
-// The filter's output as the checker's arrays: its points (x, y) and its
-// cells, which must all be triangles; empty when one is not (`error` says).
-struct MeshArrays
-{
-  std::vector<arm::Vec2> Points;
-  std::vector<std::array<std::int64_t, 3>> Triangles;
-  std::string Error;
-};
-
-MeshArrays meshArrays(vtkUnstructuredGrid* mesh)
-{
-  MeshArrays out;
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    out.Points.push_back({ p[0], p[1] });
-  }
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    if (mesh->GetCellType(c) != VTK_TRIANGLE)
-    {
-      out.Error = "cell " + std::to_string(c) + " is not a triangle";
-      return out;
-    }
-    vtkIdType npts;
-    const vtkIdType* ids;
-    mesh->GetCells()->GetCellAtId(c, npts, ids);
-    out.Triangles.push_back({ ids[0], ids[1], ids[2] });
-  }
-  return out;
-}
-
-// Checks a filter output against its boundary input with the independent checker.
-std::string checkOutput(vtkPolyData* boundary, vtkUnstructuredGrid* mesh, double area)
-{
-  MeshArrays arrays = meshArrays(mesh);
-  if (!arrays.Error.empty())
-  {
-    return arrays.Error;
-  }
-  armtest::CheckInput check;
-  check.Points = std::move(arrays.Points);
-  check.Triangles = std::move(arrays.Triangles);
-  vtkCellArray* lines = boundary->GetLines();
-  vtkIdType npts;
-  const vtkIdType* ids;
-  for (lines->InitTraversal(); lines->GetNextCell(npts, ids);)
-  {
-    for (vtkIdType i = 0; i + 1 < npts; ++i)
-    {
-      double a[3], b[3];
-      boundary->GetPoint(ids[i], a);
-      boundary->GetPoint(ids[i + 1], b);
-      check.BoundaryEdges.push_back({ arm::Vec2{ a[0], a[1] }, arm::Vec2{ b[0], b[1] } });
-      check.InputVertices.push_back({ a[0], a[1] });
-    }
-  }
-  check.DomainArea = area;
-  return armtest::checkMesh(check);
-}
-
-vtkSmartPointer<vtkPolyData> readData(const std::string& name)
-{
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName((std::string(ARM_DATA_DIR) + "/" + name).c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
-
 struct DataCase
 {
   const char* File;
@@ -451,105 +385,6 @@ TEST(AdvancingFrontMesher, SizeArrayAndControlPointsRefine)
   refined->SetControlSizeArrayName("h");
   refined->Update();
   EXPECT_EQ(refined->GetOutput()->GetNumberOfCells(), refinedCells);
-}
-
-TEST(PatchRemesherFilter, RefinesTheFlaggedCellsOnly)
-{
-  auto boundary = readData("square.vtp");
-  vtkNew<vtkAdvancingFrontMesher> mesher;
-  mesher->SetInputData(boundary);
-  mesher->SetTargetSize(0.1);
-  mesher->Update();
-  vtkNew<vtkUnstructuredGrid> old;
-  old->DeepCopy(mesher->GetOutput());
-  // New sizes: 0.02 at the centre, 0.1 from radius 0.2; the patch: cells
-  // whose centroid is within 0.42 of the centre (room for the gradation to
-  // get from the interface's 0.1 down to 0.02).
-  vtkNew<vtkDoubleArray> h;
-  h->SetName("MeshSize");
-  for (vtkIdType i = 0; i < old->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    old->GetPoint(i, p);
-    h->InsertNextValue(std::min(0.1, 0.02 + 0.4 * std::hypot(p[0] - 0.5, p[1] - 0.5)));
-  }
-  old->GetPointData()->AddArray(h); // replaces the mesher's MeshSize
-  vtkNew<vtkIntArray> flag;
-  flag->SetName("RemeshPatch");
-  vtkIdType flagged = 0;
-  for (vtkIdType c = 0; c < old->GetNumberOfCells(); ++c)
-  {
-    double b[6];
-    old->GetCellBounds(c, b);
-    const bool in = std::hypot(0.5 * (b[0] + b[1]) - 0.5, 0.5 * (b[2] + b[3]) - 0.5) < 0.42;
-    flag->InsertNextValue(in ? 1 : 0);
-    flagged += in;
-  }
-  old->GetCellData()->AddArray(flag);
-  // A material id by side: cells must keep theirs, new cells take their place's.
-  vtkNew<vtkIntArray> material;
-  material->SetName("Material");
-  for (vtkIdType c = 0; c < old->GetNumberOfCells(); ++c)
-  {
-    double b[6];
-    old->GetCellBounds(c, b);
-    material->InsertNextValue(0.5 * (b[0] + b[1]) < 0.5 ? 1 : 2);
-  }
-  old->GetCellData()->AddArray(material);
-
-  vtkNew<vtkPatchRemesher> remesher;
-  remesher->SetInputData(old);
-  remesher->Update();
-  vtkUnstructuredGrid* mesh = remesher->GetOutput();
-  EXPECT_EQ(checkOutput(boundary, mesh, 1.0), "");
-  vtkDataArray* remeshed = mesh->GetCellData()->GetArray("Remeshed");
-  ASSERT_NE(remeshed, nullptr);
-  ASSERT_NE(mesh->GetPointData()->GetArray("InputPointId"), nullptr);
-  vtkIdType added = 0;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    added += remeshed->GetComponent(c, 0) != 0.0;
-  }
-  EXPECT_EQ(mesh->GetNumberOfCells() - added, old->GetNumberOfCells() - flagged);
-  EXPECT_GT(added, flagged);
-  vtkDataArray* outMaterial = mesh->GetCellData()->GetArray("Material");
-  ASSERT_NE(outMaterial, nullptr);
-  vtkIdType kept = 0;
-  for (vtkIdType c = 0; c < old->GetNumberOfCells(); ++c)
-  {
-    if (flag->GetValue(c) == 0)
-    {
-      EXPECT_EQ(outMaterial->GetComponent(kept++, 0), material->GetValue(c));
-    }
-  }
-  int wrongSide = 0;
-  for (vtkIdType c = kept; c < mesh->GetNumberOfCells(); ++c)
-  {
-    double b[6];
-    mesh->GetCellBounds(c, b);
-    const double x = 0.5 * (b[0] + b[1]);
-    // Old cells straddle x = 0.5 by up to an edge length; away from it the
-    // material must match the side.
-    if (std::fabs(x - 0.5) > 0.1)
-    {
-      wrongSide += outMaterial->GetComponent(c, 0) != (x < 0.5 ? 1 : 2);
-    }
-  }
-  EXPECT_EQ(wrongSide, 0);
-
-  // Without the flags: a clear error and an empty output.
-  old->GetCellData()->RemoveArray("RemeshPatch");
-  vtkNew<ErrorCatcher> errors;
-  errors->watch(remesher);
-  remesher->Modified();
-  remesher->Update();
-  EXPECT_TRUE(errors->saw("no cell array named \"RemeshPatch\"")) << errors->Messages;
-  EXPECT_EQ(remesher->GetOutput()->GetNumberOfCells(), 0);
-  // RemeshAll needs none: the whole square at the new sizes, boundary kept.
-  remesher->RemeshAllOn();
-  remesher->Update();
-  EXPECT_EQ(checkOutput(boundary, remesher->GetOutput(), 1.0), "");
-  EXPECT_GT(remesher->GetOutput()->GetNumberOfCells(), old->GetNumberOfCells());
 }
 
 #ifdef __linux__
