@@ -176,9 +176,9 @@ int vtkAdaptiveRemesher::Run(
     vtkErrorMacro("Adaptive remeshing failed: " << r.Error);
     return 1;
   }
-  if (!r.Warning.empty())
+  if (!r.Warnings.empty())
   {
-    vtkWarningMacro("" << r.Warning);
+    vtkWarningMacro("" << r.Warnings.text());
   }
   this->SizeFieldSeconds = r.SizeSeconds;
   this->BoundarySeconds = r.BoundarySeconds;

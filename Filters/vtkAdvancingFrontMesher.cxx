@@ -410,9 +410,9 @@ int vtkAdvancingFrontMesher::Run(
     }
     if (status == 2)
     {
-      if (!divided.Mesh.Warning.empty())
+      if (!divided.Mesh.Warnings.empty())
       {
-        vtkWarningMacro("" << divided.Mesh.Warning);
+        vtkWarningMacro("" << divided.Mesh.Warnings.text());
       }
       if (!arm_vtk::outputRankPiece(ranks, divided, z0, piece, ghostLevels, output))
       {
@@ -428,9 +428,9 @@ int vtkAdvancingFrontMesher::Run(
     vtkErrorMacro("Meshing failed: " << mesh.Error);
     return 1;
   }
-  if (!mesh.Warning.empty())
+  if (!mesh.Warnings.empty())
   {
-    vtkWarningMacro("" << mesh.Warning);
+    vtkWarningMacro("" << mesh.Warnings.text());
   }
 
   // Under MPI, the whole mesh first and then this rank's piece of it.

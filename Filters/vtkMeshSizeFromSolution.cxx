@@ -173,9 +173,9 @@ int vtkMeshSizeFromSolution::Run(
     vtkErrorMacro("Mesh Size From Solution failed: " << r.Error);
     return 1;
   }
-  if (r.WarningCode != arm::SizeWarning::None)
+  if (!r.Warnings.empty())
   {
-    vtkWarningMacro("" << r.Warning);
+    vtkWarningMacro("" << r.Warnings.text());
   }
   output->ShallowCopy(input);
   vtkNew<vtkDoubleArray> sizes;

@@ -174,9 +174,9 @@ int vtkPatchRemesher::Run(
     vtkErrorMacro("Remeshing the patch failed: " << r.Error);
     return 1;
   }
-  if (!r.Warning.empty())
+  if (!r.Warnings.empty())
   {
-    vtkWarningMacro("" << r.Warning);
+    vtkWarningMacro("" << r.Warnings.text());
   }
 
   vtkNew<vtkPoints> points;

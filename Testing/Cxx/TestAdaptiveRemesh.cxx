@@ -173,7 +173,7 @@ TEST(AdaptiveRemesh, TwoThreadsMeshTheWholeDomainInPartsWithTheMarkers)
   const auto two = arm::adaptiveRemesh(m.Points, m.Triangles, markers, { sample(m.Points, singular) }, o);
   ASSERT_TRUE(one.Ok) << one.Error;
   ASSERT_TRUE(two.Ok) << two.Error;
-  EXPECT_EQ(two.Warning.find("meshed on one thread"), std::string::npos) << two.Warning;
+  EXPECT_EQ(two.Warnings.text().find("meshed on one thread"), std::string::npos) << two.Warnings.text();
   EXPECT_NE(two.Triangles, one.Triangles); // meshed in parts
   EXPECT_NEAR(double(two.Points.size()), double(one.Points.size()), 0.1 * one.Points.size());
   EXPECT_NEAR(area(two.Points, two.Triangles), 3.0, 1e-12);
@@ -300,7 +300,7 @@ TEST(AdaptiveRemesh, PatchesMeetTheBarsWhileAFrontMoves)
       wide.push_back({ t[0], t[1], t[2] });
     }
     const armtest::QualityStats q = armtest::qualityOf(points, wide);
-    EXPECT_GE(q.MinAngle, 30.0) << "step " << step << ": " << r.Warning;
+    EXPECT_GE(q.MinAngle, 30.0) << "step " << step << ": " << r.Warnings.text();
     EXPECT_GE(q.MeanQuality, 0.90) << "step " << step;
     EXPECT_NEAR(area(points, tris), 1.0, 1e-12) << "step " << step;
     EXPECT_GT(r.KeptTriangles, 0u) << "step " << step;

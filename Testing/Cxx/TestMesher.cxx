@@ -155,8 +155,8 @@ TEST(Mesher, KeptEdgesFarLongerThanTheirSizesGiveAValidMeshAndAWarning)
   const armtest::Report r = armtest::meshAndCheck(s, o, &m);
   ASSERT_EQ(r.Validity, "");
   EXPECT_EQ(r.Triangles, 2u);
-  EXPECT_NE(m.Warning.find("4 kept input edges are longer than"), std::string::npos)
-    << "the warning was: " << m.Warning;
+  EXPECT_NE(m.Warnings.text().find("4 kept input edges are longer than"), std::string::npos)
+    << "the warning was: " << m.Warnings.text();
 }
 
 // A circle of 100 kept vertices (edges 0.063) meshed at 0.02: the mesh grades
@@ -173,7 +173,7 @@ TEST(Mesher, KeptCircleGradesDownToTheSizeAsked)
   arm::MeshResult m;
   const armtest::Report r = armtest::meshAndCheck(s, o, &m);
   ASSERT_EQ(r.Validity, "");
-  EXPECT_NE(m.Warning.find("100 kept input edges"), std::string::npos) << m.Warning;
+  EXPECT_NE(m.Warnings.text().find("100 kept input edges"), std::string::npos) << m.Warnings.text();
   EXPECT_GE(r.Quality.MinAngle, 30.0);
   EXPECT_GE(r.Quality.MeanQuality, 0.90);
   // Away from the circle (radius below 0.5) the edges have the size asked.

@@ -166,3 +166,45 @@ TEST(MesherErrors, MeshLargerThanTheMemoryIsRefusedBeforeMeshing)
   }
   expectError(wide, "of memory, where", 0.05);
 }
+
+// validateBoundary runs generateMesh's checks alone: the same error word for
+// word and the same code, and Ok (without a mesh) for good input.
+TEST(MesherErrors, ValidateBoundaryGivesTheMeshersErrorsWithTheirCodes)
+{
+  arm::MesherOptions o;
+  o.TargetSize = 0.1;
+  const arm::MeshResult good = arm::validateBoundary(square(), o);
+  EXPECT_TRUE(good.Ok) << good.Error;
+  EXPECT_EQ(good.Code, arm::Outcome::Ok);
+  EXPECT_TRUE(good.Triangles.empty());
+
+  arm::BoundaryInput bow;
+  bow.Points = { { 0, 0 }, { 1, 1 }, { 1, 0 }, { 0, 1 } };
+  bow.Loops = { { 0, 1, 2, 3 } };
+  const arm::MeshResult checked = arm::validateBoundary(bow, o);
+  const arm::MeshResult meshed = arm::generateMesh(bow, o);
+  EXPECT_FALSE(checked.Ok);
+  EXPECT_EQ(checked.Code, arm::Outcome::BadInput);
+  EXPECT_EQ(checked.Error, meshed.Error);
+  EXPECT_EQ(meshed.Code, arm::Outcome::BadInput);
+
+  o.TargetSize = 1e-5;
+  EXPECT_EQ(arm::validateBoundary(square(), o).Code, arm::Outcome::TooLarge);
+}
+
+// The front's own stops carry their codes: the triangle bound and an abort.
+TEST(MesherErrors, TheFrontsStopsHaveTheirCodes)
+{
+  arm::MesherOptions o;
+  o.TargetSize = 0.1;
+  o.Front.MaxTriangles = 1;
+  const arm::MeshResult bounded = arm::generateMesh(square(), o);
+  EXPECT_FALSE(bounded.Ok);
+  EXPECT_EQ(bounded.Code, arm::Outcome::TriangleLimit) << bounded.Error;
+  o.Front.MaxTriangles = 0;
+  o.Front.Progress = [](double) { return false; };
+  const arm::MeshResult aborted = arm::generateMesh(square(), o);
+  EXPECT_FALSE(aborted.Ok);
+  EXPECT_EQ(aborted.Code, arm::Outcome::Aborted) << aborted.Error;
+  EXPECT_EQ(aborted.Error, "meshing was aborted");
+}

@@ -267,8 +267,8 @@ TEST(Mesher, GapTooNarrowToResolveGivesAValidMeshAndAWarning)
   arm::MeshResult m;
   const armtest::Report r = armtest::meshAndCheck(channel(0.0005), withSize(0.1), &m);
   EXPECT_EQ(r.Validity, "");
-  EXPECT_NE(m.Warning.find("two boundaries 0.0005 apart near"), std::string::npos)
-    << "the warning was: " << m.Warning;
+  EXPECT_NE(m.Warnings.text().find("two boundaries 0.0005 apart near"), std::string::npos)
+    << "the warning was: " << m.Warnings.text();
 }
 
 // A notch 0.005 wide cut into a square from its top: its two sides face each
@@ -283,7 +283,7 @@ TEST(Mesher, NotchOutsideTheDomainIsNoGap)
   arm::MeshResult m;
   const armtest::Report r = armtest::meshAndCheck(s, withSize(0.1), &m);
   ASSERT_EQ(r.Validity, "");
-  EXPECT_EQ(m.Warning, "");
+  EXPECT_EQ(m.Warnings.text(), "");
   // Boundary edges along the notch's sides, above 0.8: far enough from the
   // notch's short bottom (0.005) for the sizes to have grown back to 0.1.
   double shortest = HUGE_VAL;

@@ -64,8 +64,8 @@ void expectMeshedWithAGapWarning(const Channel& c, double size)
   arm::MeshResult m;
   const armtest::Report r = armtest::meshAndCheck(channelShape(c), o, &m);
   EXPECT_EQ(r.Validity, "") << describe(c, size);
-  EXPECT_NE(m.Warning.find("two boundaries"), std::string::npos)
-    << describe(c, size) << "; the warning was: " << m.Warning;
+  EXPECT_NE(m.Warnings.text().find("two boundaries"), std::string::npos)
+    << describe(c, size) << "; the warning was: " << m.Warnings.text();
 }
 } // namespace
 
@@ -116,7 +116,7 @@ TEST(MesherGaps, ChannelAFiftiethOfTheSizeIsResolved)
   arm::MeshResult m;
   const armtest::Report r = armtest::meshAndCheck(channelShape({ 0.02 * 0.05 }), o, &m);
   EXPECT_EQ(r.Validity, "");
-  EXPECT_EQ(m.Warning, "");
+  EXPECT_EQ(m.Warnings.text(), "");
   EXPECT_LE(r.AngleShortfall, 0.0);
 }
 
@@ -137,10 +137,10 @@ TEST(MesherGaps, AMissedAngleBarIsNamedInAWarning)
   const armtest::Report r = armtest::meshAndCheck(wedge, o, &m);
   ASSERT_EQ(r.Validity, "");
   ASSERT_GT(r.AngleShortfall, 0.0) << "the wedge meets the bar: pick a shape that does not";
-  EXPECT_NE(m.Warning.find("a smallest angle below the bar of 30 degrees"), std::string::npos)
-    << m.Warning;
-  EXPECT_NE(m.Warning.find("from the input corner of 5 degrees at (0, 0)"), std::string::npos)
-    << m.Warning;
+  EXPECT_NE(m.Warnings.text().find("a smallest angle below the bar of 30 degrees"), std::string::npos)
+    << m.Warnings.text();
+  EXPECT_NE(m.Warnings.text().find("from the input corner of 5 degrees at (0, 0)"), std::string::npos)
+    << m.Warnings.text();
 }
 
 // A mesh that meets the bar carries no such warning.
@@ -154,5 +154,5 @@ TEST(MesherGaps, AMetAngleBarGivesNoWarning)
   const armtest::Report r = armtest::meshAndCheck(square, o, &m);
   ASSERT_EQ(r.Validity, "");
   EXPECT_LE(r.AngleShortfall, 0.0);
-  EXPECT_EQ(m.Warning, "");
+  EXPECT_EQ(m.Warnings.text(), "");
 }

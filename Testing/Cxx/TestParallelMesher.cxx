@@ -116,7 +116,7 @@ bool expectLikeSerial(const std::string& what, const arm::BoundaryInput& in,
   }
   if (serialMargin >= 0.0 || qualityBars)
   {
-    EXPECT_TRUE(margin >= 0.0 || mesh.Warning.find("below the bar") != std::string::npos)
+    EXPECT_TRUE(margin >= 0.0 || mesh.Warnings.text().find("below the bar") != std::string::npos)
       << where << ": angle margin " << margin;
   }
   if (qualityBars)

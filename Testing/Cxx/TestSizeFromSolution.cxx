@@ -238,19 +238,19 @@ TEST(SizeFromSolution, UnreachableCountsGetTheClosestSizesAndTheLimitToChange)
   o.TargetPoints = 2000; // 25 points: 4 times finer edges give about 16 times more
   auto r = arm::sizeFromSolution(m.Points, m.Triangles, { u }, o);
   ASSERT_TRUE(r.Ok) << r.Error;
-  EXPECT_EQ(r.WarningCode, arm::SizeWarning::CountAboveLimits);
+  EXPECT_TRUE(r.Warnings.has(arm::Notice::CountAboveLimits)) << r.Warnings.text();
   EXPECT_LT(r.PredictedPoints, 1000.0);
   EXPECT_EQ(r.Sizes.size(), m.Points.size());
-  const double refinement = numberAfter(r.Warning, "Maximum Refinement (now 4) of ");
-  ASSERT_GT(refinement, 4.0) << r.Warning;
-  EXPECT_NE(r.Warning.find("about " + std::to_string(std::llround(r.PredictedPoints)) + " points"),
+  const double refinement = numberAfter(r.Warnings.text(), "Maximum Refinement (now 4) of ");
+  ASSERT_GT(refinement, 4.0) << r.Warnings.text();
+  EXPECT_NE(r.Warnings.text().find("about " + std::to_string(std::llround(r.PredictedPoints)) + " points"),
     std::string::npos)
-    << r.Warning;
+    << r.Warnings.text();
   auto advised = o;
   advised.MaximumRefinement = refinement;
   r = arm::sizeFromSolution(m.Points, m.Triangles, { u }, advised);
   ASSERT_TRUE(r.Ok) << r.Error;
-  EXPECT_EQ(r.WarningCode, arm::SizeWarning::None) << r.Warning;
+  EXPECT_TRUE(r.Warnings.empty()) << r.Warnings.text();
   EXPECT_NEAR(r.PredictedPoints, 2000.0, 2.0);
 
   // Fewer points than a mesh of the maximum size has: the coarsest sizes,
@@ -260,8 +260,8 @@ TEST(SizeFromSolution, UnreachableCountsGetTheClosestSizesAndTheLimitToChange)
   few.MaximumSize = 0.5;
   r = arm::sizeFromSolution(m.Points, m.Triangles, { u }, few);
   ASSERT_TRUE(r.Ok) << r.Error;
-  EXPECT_EQ(r.WarningCode, arm::SizeWarning::CountBelowLimits);
-  EXPECT_GT(numberAfter(r.Warning, "Maximum Size (now 0.5) must be at least "), 0.5) << r.Warning;
+  EXPECT_TRUE(r.Warnings.has(arm::Notice::CountBelowLimits)) << r.Warnings.text();
+  EXPECT_GT(numberAfter(r.Warnings.text(), "Maximum Size (now 0.5) must be at least "), 0.5) << r.Warnings.text();
   for (double h : r.Sizes)
   {
     EXPECT_LE(h, 0.5);

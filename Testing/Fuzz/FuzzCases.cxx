@@ -34,7 +34,7 @@ ValidOutcome runValidCase(const ValidCase& c)
     return out;
   }
   out.Triangles = mesh.Triangles.size();
-  out.Warned = !mesh.Warning.empty();
+  out.Warned = !mesh.Warnings.empty();
   out.Shortfall = report.AngleShortfall;
   out.MissedBar = report.AngleShortfall > 0.0;
   // Where the worst triangle is, and how far from a sharp loop corner.

@@ -27,9 +27,10 @@ double secondsSince(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-AdaptiveRemeshResult fail(const std::string& message)
+AdaptiveRemeshResult fail(const std::string& message, Outcome code = Outcome::BadInput)
 {
   AdaptiveRemeshResult r;
+  r.Code = code;
   r.Error = message;
   return r;
 }
@@ -131,12 +132,12 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
   const MeshResult mesh = generateMeshInParallel(in, mo, parallel);
   if (!mesh.Ok)
   {
-    return fail("meshing the new domain failed: " + mesh.Error);
+    return fail("meshing the new domain failed: " + mesh.Error, mesh.Code);
   }
   AdaptiveRemeshResult r;
   r.BoundarySeconds = boundarySeconds;
   r.MeshSeconds = secondsSince(meshStart);
-  r.Warning = mesh.Warning;
+  r.Warnings = mesh.Warnings;
   r.Points = mesh.Points;
   r.Sizes = mesh.Sizes;
   r.Triangles = mesh.Triangles;
@@ -518,7 +519,7 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
     {
       in.Selected = selected;
       patch = remeshPatch(in, mo);
-      if (patch.Ok || patch.Error.find("meets itself") == std::string::npos)
+      if (patch.Ok || patch.Code != Outcome::MeetsItself)
       {
         break;
       }
@@ -563,11 +564,11 @@ AdaptiveRemeshResult remeshPatches(const std::vector<Vec2>& points,
   }
   if (!patch.Ok)
   {
-    return fail("remeshing the patches failed: " + patch.Error);
+    return fail("remeshing the patches failed: " + patch.Error, patch.Code);
   }
   r.BoundarySeconds = selectSeconds;
   r.MeshSeconds = secondsSince(meshStart);
-  r.Warning = patch.Warning;
+  r.Warnings = patch.Warnings;
   r.Points = patch.Points;
   r.Sizes = patch.Sizes;
   r.Triangles = patch.Triangles;
@@ -683,12 +684,14 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
     const double from = 0.1 + 0.9 * attempt / attempts, to = 0.1 + 0.9 * (attempt + 1) / attempts;
     if (options.Progress && !options.Progress(from))
     {
-      return fail("adaptive remeshing was aborted");
+      return fail("adaptive remeshing was aborted", Outcome::Aborted);
     }
     const auto sizeStart = std::chrono::steady_clock::now();
     SizeFromSolutionResult field = sizeFromSolution(points, triangles, fields, sizeOptions);
     sizeSeconds += secondsSince(sizeStart);
-    if (attempt > 0 && (!field.Ok || field.WarningCode != SizeWarning::None))
+    const bool outOfReach = field.Warnings.has(Notice::CountAboveLimits) ||
+      field.Warnings.has(Notice::CountBelowLimits);
+    if (attempt > 0 && (!field.Ok || outOfReach))
     {
       break; // the corrected count is out of reach: keep the closest mesh
     }
@@ -701,7 +704,7 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
           availableMemoryBytes(), "the sizes (a larger Target Error or Minimum Size, a smaller target count)");
         !tooLarge.empty())
     {
-      return fail(tooLarge);
+      return fail(tooLarge, Outcome::TooLarge);
     }
     std::function<bool(double)> progress;
     if (options.Progress)
@@ -717,11 +720,9 @@ AdaptiveRemeshResult adaptiveRemesh(const std::vector<Vec2>& points,
     }
     r.Ok = true;
     // A count out of the limits' reach: this mesh is the closest one.
-    const bool outOfReach = field.WarningCode != SizeWarning::None;
-    if (outOfReach)
-    {
-      r.Warning = r.Warning.empty() ? field.Warning : field.Warning + "; " + r.Warning;
-    }
+    WarningList warnings = field.Warnings;
+    warnings.merge(r.Warnings);
+    r.Warnings = std::move(warnings);
     r.SizeField = std::move(field);
     r.MeshesMade = attempt + 1;
     boundarySeconds += r.BoundarySeconds;

@@ -50,8 +50,9 @@ struct AdaptiveRemeshOptions
 struct AdaptiveRemeshResult
 {
   bool Ok = false;
+  Outcome Code = Outcome::Ok;
   std::string Error;
-  std::string Warning;
+  WarningList Warnings;
   std::vector<Vec2> Points;
   std::vector<double> Sizes;
   std::vector<std::int32_t> Markers; // boundary marker of each new point, -1 inside

@@ -149,8 +149,9 @@ void coarsenOwnBoundary(const PatchInput& in, const std::vector<char>& usedByKep
 PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
 {
   PatchResult result;
-  auto fail = [&result](const std::string& message) {
+  auto fail = [&result](const std::string& message, Outcome code = Outcome::BadInput) {
     result = PatchResult();
+    result.Code = code;
     result.Error = message;
     return result;
   };
@@ -258,7 +259,8 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
       if (next[a] >= 0)
       {
         return fail("the patch meets itself at the single vertex " + where(in.Points[a]) +
-          "; select or deselect a triangle there so that its boundary is simple loops");
+          "; select or deselect a triangle there so that its boundary is simple loops",
+          Outcome::MeetsItself);
       }
       next[a] = b;
       boundaryVertices.push_back(a);
@@ -467,9 +469,9 @@ PatchResult remeshPatch(const PatchInput& in, MesherOptions options)
   }
   if (!mesh.Ok)
   {
-    return fail("meshing the patch failed: " + mesh.Error);
+    return fail("meshing the patch failed: " + mesh.Error, mesh.Code);
   }
-  result.Warning = mesh.Warning;
+  result.Warnings = mesh.Warnings;
 
   // Kept points: every input point but the patch's inner ones, in order.
   std::vector<std::int32_t> outIndex(in.Points.size(), -1);

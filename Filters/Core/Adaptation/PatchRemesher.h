@@ -44,8 +44,9 @@ struct PatchInput
 struct PatchResult
 {
   bool Ok = false;
+  Outcome Code = Outcome::Ok;
   std::string Error;
-  std::string Warning; // the patch mesher's (see MeshResult::Warning)
+  WarningList Warnings; // the patch mesher's (see MeshResult::Warnings)
   std::vector<Vec2> Points;
   /// Sizes of the kept points as given; of the new points, the field's.
   std::vector<double> Sizes;

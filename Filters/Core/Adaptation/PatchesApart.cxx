@@ -170,7 +170,8 @@ int meshPatchesApart(const BoundaryInput& boundary,
   const auto& progress = options.Front.Progress;
   auto aborted = [&mesh, count]() {
     mesh = MeshResult();
-    mesh.Error = "meshing was aborted";
+    mesh.Code = Outcome::Aborted;
+    mesh.Error = abortedMessage();
     return count;
   };
   if (progress && !progress(0.0))
@@ -240,10 +241,7 @@ int meshPatchesApart(const BoundaryInput& boundary,
       }
     }
     out.DomainArea += r.DomainArea;
-    if (!r.Warning.empty() && out.Warning.find(r.Warning) == std::string::npos)
-    {
-      out.Warning = out.Warning.empty() ? r.Warning : out.Warning + "; " + r.Warning;
-    }
+    out.Warnings.merge(r.Warnings);
   }
   out.Ok = true;
   mesh = std::move(out);

@@ -524,11 +524,10 @@ SizeFromSolutionResult sizeFromSolution(const std::vector<Vec2>& points,
         const bool above = target > most;
         SizeFromSolutionResult r = finishSizes(points, triangles, hessians, curvature,
           sizesFor(above ? loLevel : hiLevel), above ? loLevel : hiLevel, limits, scaleOf);
-        r.WarningCode = above ? SizeWarning::CountAboveLimits : SizeWarning::CountBelowLimits;
-        r.Warning = countAdvice(target, byPoints, above, above ? most : fewest, limits,
-          options.MaximumSize > 0.0, [&](const SizeLimits& lim) {
-            return countWith(above ? loLevel : hiLevel, lim);
-          });
+        r.Warnings.add(above ? Notice::CountAboveLimits : Notice::CountBelowLimits,
+          countAdvice(target, byPoints, above, above ? most : fewest, limits,
+            options.MaximumSize > 0.0,
+            [&](const SizeLimits& lim) { return countWith(above ? loLevel : hiLevel, lim); }));
         return r;
       }
       // Without clamps the count is proportional to 1 / level, so a secant step

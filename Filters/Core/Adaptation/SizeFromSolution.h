@@ -10,6 +10,7 @@
 #pragma once
 
 #include "Adaptation/HessianRecovery.h"
+#include "Common/Result.h"
 
 #include <array>
 #include <cstdint>
@@ -39,26 +40,15 @@ struct SizeFromSolutionOptions
   double Gradation = 1.25;
 };
 
-/// Why the sizes differ from what was asked, when they do.
-enum class SizeWarning
-{
-  None,
-  /// A point or cell count above what the limits allow: the sizes are the
-  /// finest they allow (Maximum Refinement, Minimum Size, Gradation).
-  CountAboveLimits,
-  /// A count below what the limits allow: the coarsest sizes they allow
-  /// (Maximum Coarsening, Maximum Size, the mesh's extent).
-  CountBelowLimits,
-};
-
 struct SizeFromSolutionResult
 {
   bool Ok = false;
   std::string Error;
-  SizeWarning WarningCode = SizeWarning::None;
-  /// The user's text for WarningCode: the limit that holds and the value that
-  /// would reach the count.
-  std::string Warning;
+  /// Notice::CountAboveLimits: a count above what the limits allow, the
+  /// finest sizes they allow (Maximum Refinement, Minimum Size, Gradation);
+  /// CountBelowLimits: the coarsest (Maximum Coarsening, Maximum Size, the
+  /// mesh's extent). The text names the limit and the value that reaches it.
+  WarningList Warnings;
   std::vector<double> Sizes;          // per point
   std::vector<Sym2> Metric;           // per point: (C / eps) |H|, eigenvalues clamped
   std::vector<double> CellError;      // per triangle: the estimated interpolation error

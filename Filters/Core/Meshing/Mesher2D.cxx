@@ -52,14 +52,15 @@ FrontOptions frontOptionsFor(const MesherOptions& options)
 
 // Runs the front from the split boundary in `result` and puts its mesh there;
 // `fanEdges` gets the edges of the corners' fans. Returns an error, or an
-// empty string.
-std::string advanceTheFront(const MesherOptions& options, const InitialFront& initial,
+// empty string, and the front's outcome in `code`.
+std::string advanceTheFront(Outcome& code, const MesherOptions& options, const InitialFront& initial,
   const std::vector<std::array<std::int32_t, 3>>& corners, const SizeField& field,
   const UnresolvedGap& gap, MeshResult& result, std::vector<std::array<std::int32_t, 2>>& fanEdges)
 {
   FrontResult front = advanceFront(std::move(result.Points), std::move(result.Sizes),
     initial.FrontFaces, field, result.DomainArea, frontOptionsFor(options), initial.HoleFaces,
     corners);
+  code = front.Code;
   if (!front.Ok)
   {
     // The front's failure next to a gap left to it names the gap and the
@@ -132,12 +133,12 @@ std::string optimize(const BoundaryInput& in, const MesherOptions& options,
     progressPart(options, frontShare(options), 1.0));
   if (stats.Aborted)
   {
-    return "meshing was aborted";
+    return abortedMessage();
   }
   if (!mendBarMisses(corner, field, boundaryNodes, initial.Faces, fans, slide,
         progressPart(options, 1.0, 1.0), result))
   {
-    return "meshing was aborted";
+    return abortedMessage();
   }
   // Only interior nodes (marker -1) were removed, or added by the mends.
   result.Markers.resize(result.Points.size(), -1);
@@ -154,12 +155,12 @@ std::string optimize(const BoundaryInput& in, const MesherOptions& options,
 // generateMesh in the frame it chose: the input's coordinates and lengths
 // are local ones here. `cornerAngle` gets the input corners' angles at the mesh
 // points (see cornerAngles).
-MeshResult generateMeshInFrame(
-  const BoundaryInput& in, const MesherOptions& options, std::vector<double>& cornerAngle)
+// The checks every mesh starts with (validateBoundary runs them alone): the
+// input, the loops' nesting, the sources of the sizes, and the memory. Fills
+// the stages' data and returns Ok, or the failure.
+MeshResult checkStages(const BoundaryInput& in, const MesherOptions& options,
+  CheckedBoundary& boundary, LoopNesting& nesting, BoundarySources& sources)
 {
-  CheckedBoundary boundary;
-  LoopNesting nesting;
-  BoundarySources sources;
   std::string error = checkInput(in, options, boundary);
   error = error.empty() ? nestLoops(in, boundary, nesting) : error;
   error = error.empty() ? boundarySources(in, options, boundary, sources) : error;
@@ -167,19 +168,37 @@ MeshResult generateMeshInFrame(
   {
     return fail(error);
   }
-  SizeField field = boundaryField(sources, options.Gradation);
-  // No size exceeds maxSize, so the domain needs about this many triangles
-  // or more (equilateral ones of side maxSize; 0.8 for edges somewhat
-  // longer than their sizes): refused here, before the boundary or the
-  // front allocate (the gap pass only lowers sizes).
+  // No size exceeds the largest source's, so the domain needs about this
+  // many triangles or more (equilateral ones of that side; 0.8 for edges
+  // somewhat longer than their sizes): refused here, before the boundary or
+  // the front allocate (the gap pass only lowers sizes).
+  const double largest = boundaryField(sources, options.Gradation).maxSize();
   const double fewestTriangles =
-    0.8 * nesting.DomainArea / (std::sqrt(3.0) / 4.0 * field.maxSize() * field.maxSize());
+    0.8 * nesting.DomainArea / (std::sqrt(3.0) / 4.0 * largest * largest);
   error = meshMemoryRefusal(
     fewestTriangles, availableMemoryBytes(), "the sizes (Target Size, the size array)");
   if (!error.empty())
   {
-    return fail(error);
+    return fail(error, Outcome::TooLarge);
   }
+  MeshResult ok;
+  ok.Ok = true;
+  return ok;
+}
+
+MeshResult generateMeshInFrame(
+  const BoundaryInput& in, const MesherOptions& options, std::vector<double>& cornerAngle)
+{
+  CheckedBoundary boundary;
+  LoopNesting nesting;
+  BoundarySources sources;
+  MeshResult checked = checkStages(in, options, boundary, nesting, sources);
+  if (!checked.Ok)
+  {
+    return checked;
+  }
+  SizeField field = boundaryField(sources, options.Gradation);
+  std::string error;
 
   // Sharp corners get guards, then narrow gaps cap the sizes; not with kept
   // vertices, where no edge can follow a gap.
@@ -203,7 +222,7 @@ MeshResult generateMeshInFrame(
 
   MeshResult result;
   result.DomainArea = nesting.DomainArea;
-  result.Warning = unresolvedGapWarning(gap);
+  result.Warnings.add(Notice::UnresolvedGap, unresolvedGapWarning(gap));
   std::vector<std::vector<std::int32_t>> chains; // per segment, its nodes from U to V
   error = splitBoundary(in, options, boundary, sources, field, result, chains);
   if (!error.empty())
@@ -217,18 +236,23 @@ MeshResult generateMeshInFrame(
 
   const std::size_t boundaryNodes = result.Points.size();
   std::vector<std::array<std::int32_t, 2>> fanEdges;
-  error = advanceTheFront(options, initial, frontCorners(sharpCorners, chains, result.InputToMesh),
-    interior, gap, result, fanEdges);
-  if (error.empty() && options.OptimizePasses > 0)
+  Outcome frontCode = Outcome::Ok;
+  error = advanceTheFront(frontCode, options, initial,
+    frontCorners(sharpCorners, chains, result.InputToMesh), interior, gap, result, fanEdges);
+  if (!error.empty())
+  {
+    return fail(error, frontCode);
+  }
+  if (options.OptimizePasses > 0)
   {
     const std::vector<double> corner =
       cornerAngles(in, nesting.Area, nesting.Depth, result.InputToMesh, boundaryNodes);
     error = optimize(
       in, options, boundary, chains, initial, fanEdges, boundaryNodes, interior, corner, result);
-  }
-  if (!error.empty())
-  {
-    return fail(error);
+    if (!error.empty())
+    {
+      return fail(error, Outcome::Aborted); // the post-pass fails only when aborted
+    }
   }
   cornerAngle =
     cornerAngles(in, nesting.Area, nesting.Depth, result.InputToMesh, result.Points.size());
@@ -294,12 +318,13 @@ Frame inputFrame(const BoundaryInput& in, const MesherOptions& options)
   }
   return frameFor(lo, hi);
 }
-} // namespace
 
-MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
+// The input and options in the frame the mesher works in.
+void toFrame(const BoundaryInput& in, const MesherOptions& options, Frame& frame,
+  BoundaryInput& local, MesherOptions& localOptions)
 {
-  const Frame frame = inputFrame(in, options);
-  BoundaryInput local = in;
+  frame = inputFrame(in, options);
+  local = in;
   for (Vec2& p : local.Points)
   {
     p = frame.toLocal(p);
@@ -324,8 +349,17 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   {
     h /= frame.Scale;
   }
-  MesherOptions localOptions = options;
+  localOptions = options;
   localOptions.TargetSize /= frame.Scale;
+}
+} // namespace
+
+MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
+{
+  Frame frame;
+  BoundaryInput local;
+  MesherOptions localOptions;
+  toFrame(in, options, frame, local, localOptions);
   const FrameScope scope(frame);
   std::vector<double> cornerAngle;
   MeshResult result = mesher::generateMeshInFrame(local, localOptions, cornerAngle);
@@ -352,12 +386,21 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   result.DomainArea *= frame.Scale * frame.Scale;
   // The angle bar is judged in the user's coordinates, where the mesh is
   // delivered (far from the origin their rounding moves angles by 1e-9 degrees).
-  const std::string bar = mesher::angleBarWarning(cornerAngle, result);
-  if (!bar.empty())
-  {
-    result.Warning = result.Warning.empty() ? bar : result.Warning + "; " + bar;
-  }
+  result.Warnings.add(Notice::AngleBar, mesher::angleBarWarning(cornerAngle, result));
   return result;
+}
+
+MeshResult validateBoundary(const BoundaryInput& in, const MesherOptions& options)
+{
+  Frame frame;
+  BoundaryInput local;
+  MesherOptions localOptions;
+  toFrame(in, options, frame, local, localOptions);
+  const FrameScope scope(frame);
+  mesher::CheckedBoundary boundary;
+  mesher::LoopNesting nesting;
+  mesher::BoundarySources sources;
+  return mesher::checkStages(local, localOptions, boundary, nesting, sources);
 }
 
 } // namespace arm

@@ -3,6 +3,7 @@
 // field and runs the advancing front.
 #pragma once
 
+#include "Common/Result.h"
 #include "Meshing/Front/AdvancingFront.h"
 #include "Common/Geometry.h"
 
@@ -62,11 +63,14 @@ struct MesherOptions
 struct MeshResult
 {
   bool Ok = false;
+  /// Why it failed (Ok when it did not); Error is the user's message.
+  Outcome Code = Outcome::Ok;
   std::string Error;
   /// Set when the mesh is valid but differs from what was asked: kept edges
-  /// much longer than the sizes at their ends made it coarser next to them, or
-  /// a gap between boundaries too narrow to resolve holds thin triangles.
-  std::string Warning;
+  /// much longer than the sizes at their ends made it coarser next to them, a
+  /// gap between boundaries too narrow to resolve holds thin triangles, or
+  /// triangles miss the angle bar.
+  WarningList Warnings;
   std::vector<Vec2> Points;
   std::vector<double> Sizes;
   /// Loop index (or loop count + constraint index) of each boundary node, -1 inside.
@@ -80,5 +84,10 @@ struct MeshResult
 };
 
 MeshResult generateMesh(const BoundaryInput& input, const MesherOptions& options);
+
+/// The checks generateMesh starts with, on their own and without meshing:
+/// the options, points, loops, constraints and sizes, the loops' nesting, and
+/// the memory the mesh needs. Ok (no data), or the error generateMesh gives.
+MeshResult validateBoundary(const BoundaryInput& input, const MesherOptions& options);
 
 } // namespace arm

@@ -121,7 +121,7 @@ struct InitialFront
   std::vector<std::vector<std::array<std::int32_t, 2>>> HoleFaces; // per loop; joins when reached
 };
 
-MeshResult fail(const std::string& message);
+MeshResult fail(const std::string& message, Outcome code = Outcome::BadInput);
 std::string where(Vec2 p);
 
 // Writes the bounding box of segment a-b (x min, x max, y min, y max) to box,

@@ -17,14 +17,8 @@ namespace arm
 namespace parallel
 {
 
-const char* const Aborted = "meshing was aborted";
-
 namespace
 {
-
-// The serial mesher's error when the front reaches its triangle bound: with a
-// bound of one triangle, the sign that every check of the input passed.
-const char* const BoundReached = "the front did not close within 1 triangles";
 
 double seconds(std::chrono::steady_clock::time_point since)
 {
@@ -36,44 +30,14 @@ double seconds(std::chrono::steady_clock::time_point since)
 constexpr double AngleBar = 30.0;
 constexpr double SharpBelow = 60.0;
 // A kept edge longer than this times the sizes at its ends puts a floor under
-// the serial mesher's field, and its warning begins so (Mesher2D's
+// the serial mesher's field, with Notice::KeptEdgeFloor (Mesher2D's
 // KeptEdgeFloorRatio): a cut's edges must stay below it.
 constexpr double KeptEdgeFloorRatio = 1.5;
-const char* const KeptEdgeWarning = " times the sizes asked at their ends";
 // With every boundary vertex kept (a boundary its caller spaced at the sizes
 // asked), the mesher's field, graded, can fall below those sizes: an input
 // edge longer than the sizes at its ends already explains the warning.
 constexpr double SpacedEdgeRatio = 1.0;
 
-std::string joined(const std::string& a, const std::string& b)
-{
-  return a.empty() ? b : (b.empty() ? a : a + "; " + b);
-}
-
-// A part's warning without its angle-bar sentence (always the last one): the
-// bar is judged again on the joined mesh.
-std::string withoutAngleBar(const std::string& warning)
-{
-  std::size_t at = std::string::npos;
-  for (const char* phrase : { " triangle has a smallest angle below the bar",
-         " triangles have a smallest angle below the bar" })
-  {
-    at = std::min(at, warning.find(phrase));
-  }
-  if (at == std::string::npos)
-  {
-    return warning;
-  }
-  while (at > 0 && std::isdigit(static_cast<unsigned char>(warning[at - 1])))
-  {
-    --at;
-  }
-  if (at >= 2 && warning.compare(at - 2, 2, "; ") == 0)
-  {
-    at -= 2;
-  }
-  return warning.substr(0, at);
-}
 
 // Twice the signed area of triangle t of `mesh`.
 double signedArea(const MeshResult& mesh, std::int32_t t)
@@ -201,23 +165,14 @@ PreparedParts prepareParts(const BoundaryInput& in, const MesherOptions& options
     return std::move(p);
   };
   auto clock = std::chrono::steady_clock::now();
+  p.Checked = validateBoundary(in, options);
+  p.CheckSeconds = seconds(clock);
+  if (!p.Checked.Ok)
   {
-    MesherOptions check = options;
-    check.Front.MaxTriangles = 1;
-    check.Front.Progress = {};
-    p.Checked = generateMesh(in, check);
-    p.CheckSeconds = seconds(clock);
-    if (p.Checked.Ok)
-    {
-      return serial("the domain holds one triangle", false);
-    }
-    if (p.Checked.Error.rfind(BoundReached, 0) != 0)
-    {
-      p.Kind = PreparedParts::BadInput;
-      return std::move(p);
-    }
-    p.Checked = MeshResult();
+    p.Kind = PreparedParts::BadInput;
+    return std::move(p);
   }
+  p.Checked = MeshResult();
   if (minTriangles > 0.0)
   {
     p.PredictedTriangles = predictTriangleCount(in, options);
@@ -332,7 +287,7 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
   for (std::size_t k : parts)
   {
     const Subdomain& part = dec.Parts[k];
-    if (results[k].Warning.find(KeptEdgeWarning) == std::string::npos)
+    if (!results[k].Warnings.has(Notice::KeptEdgeFloor))
     {
       continue;
     }
@@ -411,13 +366,12 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
     }
     nodeStart[k + 1] = nodeStart[k] + r.Points.size() - shared;
     triangleStart[k + 1] = triangleStart[k] + r.Triangles.size();
-    partsMissTheBar = partsMissTheBar || withoutAngleBar(r.Warning) != r.Warning;
+    // The angle bar is judged again on the joined mesh.
+    partsMissTheBar = partsMissTheBar || r.Warnings.has(Notice::AngleBar);
     out.DomainArea += r.DomainArea;
-    const std::string w = withoutAngleBar(r.Warning);
-    if (!w.empty() && out.Warning.find(w) == std::string::npos)
-    {
-      out.Warning = joined(out.Warning, w);
-    }
+    WarningList w = r.Warnings;
+    w.remove(Notice::AngleBar);
+    out.Warnings.merge(w);
   }
   const std::size_t nOut = nodeStart[nParts];
   reserveLarge(out.Points, nOut);
@@ -496,7 +450,8 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
   if (relay.Abort.load())
   {
     result.Mesh = MeshResult();
-    result.Mesh.Error = Aborted;
+    result.Mesh.Code = Outcome::Aborted;
+    result.Mesh.Error = abortedMessage();
     return result;
   }
 
@@ -712,7 +667,7 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
   if (partsMissTheBar)
   {
     corner.resize(out.Points.size(), 360.0);
-    out.Warning = joined(out.Warning, mesher::angleBarWarning(corner, out));
+    out.Warnings.add(Notice::AngleBar, mesher::angleBarWarning(corner, out));
   }
   out.Ok = true;
   return result;

@@ -20,15 +20,13 @@ namespace arm
 namespace parallel
 {
 
-extern const char* const Aborted; // the serial mesher's word for it
-
 // The input checked (the serial mesher's checks, word for word) and the
 // domain cut into `parts`, or why not.
 struct PreparedParts
 {
-  enum Outcome
+  enum Route
   {
-    BadInput, // Checked holds the serial mesher's error
+    BadInput, // Checked holds the serial mesher's error (validateBoundary)
     Serial,   // the serial mesher must mesh the domain: Reason says why
     Cut       // Dec holds two parts or more
   } Kind = BadInput;
@@ -66,7 +64,7 @@ bool meshParts(const Decomposition& dec, const std::vector<std::size_t>& parts,
 
 struct JoinedParts
 {
-  /// The joined mesh (Ok), or Error: meshing was aborted.
+  /// The joined mesh (Ok), or Code Outcome::Aborted.
   MeshResult Mesh;
   /// Not empty when the join cannot stand and the serial mesher must mesh
   /// the domain instead: why.

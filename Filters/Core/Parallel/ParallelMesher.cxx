@@ -19,11 +19,6 @@ double seconds(std::chrono::steady_clock::time_point since)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-std::string joined(const std::string& a, const std::string& b)
-{
-  return a.empty() ? b : (b.empty() ? a : a + "; " + b);
-}
-
 } // namespace
 
 MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& options,
@@ -39,7 +34,7 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
     MeshResult r = generateMesh(in, options);
     if (warn && r.Ok)
     {
-      r.Warning = joined(r.Warning, "meshed on one thread: " + reason);
+      r.Warnings.add(Notice::OneThread, "meshed on one thread: " + reason);
     }
     return r;
   };
@@ -84,7 +79,8 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
   if (!done)
   {
     MeshResult r;
-    r.Error = parallel::Aborted;
+    r.Code = Outcome::Aborted;
+    r.Error = abortedMessage();
     return r;
   }
   clock = std::chrono::steady_clock::now();

@@ -5,9 +5,9 @@
 // then reworks a band of triangles along the seams (their nodes are free to
 // move, their edges to flip), so the seams leave no mark in the quality.
 //
-// The input goes through the serial mesher's own checks first (generateMesh
-// with a one-triangle bound, which stops right after them), so bad input gets
-// the serial mesher's error word for word. Where the domain cannot be cut,
+// The input goes through the serial mesher's own checks first
+// (validateBoundary), so bad input gets the serial mesher's error word for
+// word. Where the domain cannot be cut,
 // where a part fails, or where the joined mesh misses the angle bar along a
 // seam, the serial mesher meshes the whole domain and the warning says so:
 // never a wrong mesh. The result depends only on the thread count (the cuts
@@ -22,7 +22,7 @@
 // per part) and read an abort flag; the calling thread reports the work-
 // weighted sum through MesherOptions::Front.Progress every 50 ms, so a VTK
 // filter's UpdateProgress runs on its own thread, and when that callback
-// returns false every part stops and the result is "meshing was aborted".
+// returns false every part stops and the result is Outcome::Aborted.
 #pragma once
 
 #include "Meshing/Mesher2D.h"

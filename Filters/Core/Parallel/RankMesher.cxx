@@ -114,7 +114,8 @@ RankMesh meshRankParts(const BoundaryInput& in, const MesherOptions& options, co
   std::vector<MeshResult> results;
   if (!parallel::meshParts(dec, mine, options, MeshShare, pool, relay, results))
   {
-    out.Mesh.Error = parallel::Aborted;
+    out.Mesh.Code = Outcome::Aborted;
+    out.Mesh.Error = abortedMessage();
     return out;
   }
   parallel::JoinedParts join =

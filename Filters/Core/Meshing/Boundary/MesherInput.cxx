@@ -106,9 +106,10 @@ std::string findCrossing(const std::vector<Vec2>& pts, const std::vector<Segment
 
 } // namespace
 
-MeshResult fail(const std::string& message)
+MeshResult fail(const std::string& message, Outcome code)
 {
   MeshResult r;
+  r.Code = code;
   r.Error = message;
   return r;
 }

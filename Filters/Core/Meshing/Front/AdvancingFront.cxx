@@ -78,6 +78,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     {
       std::ostringstream msg;
       msg << "the boundary holds the edge " << e[0] << "-" << e[1] << " twice";
+      result.Code = Outcome::BadInput;
       result.Error = msg.str();
       return result;
     }
@@ -133,6 +134,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       }
       msg << "; the size field may be too fine for the domain, or two boundaries may lie "
              "closer together than the sizes there";
+      result.Code = Outcome::TriangleLimit;
       result.Error = msg.str();
       return result;
     }
@@ -142,6 +144,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     {
       if (this->Queue.empty())
       {
+        result.Code = Outcome::Internal;
         result.Error = "internal error: active front faces are missing from the work queue";
         return result;
       }
@@ -188,6 +191,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
             << " attempts; " << this->ActiveCount
             << " front faces remain (is a gap between boundaries there narrower than the "
                "size?)";
+        result.Code = Outcome::FrontFailed;
         result.Error = msg.str();
         return result;
       }
@@ -199,7 +203,8 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       lastReport = this->Triangles.size();
       if (!this->Options.Progress(std::min(1.0, meshedArea / domainArea)))
       {
-        result.Error = "meshing was aborted";
+        result.Code = Outcome::Aborted;
+        result.Error = abortedMessage();
         return result;
       }
     }
@@ -207,6 +212,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
 
   if (this->InactiveHoles > 0)
   {
+    result.Code = Outcome::Internal;
     result.Error = "internal error: the front closed without reaching every hole";
     return result;
   }
@@ -229,6 +235,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
     msg.precision(17);
     msg << "internal error: the triangles cover an area of " << userArea(sum)
         << " but the domain has " << userArea(domainArea);
+    result.Code = Outcome::Internal;
     result.Error = msg.str();
     return result;
   }

@@ -2,6 +2,8 @@
 // an initial front of directed faces (the domain lies on the left of each face).
 #pragma once
 
+#include "Common/Result.h"
+
 #include "Meshing/Front/FrontTree.h"
 #include "Common/Geometry.h"
 #include "Meshing/Sizes/SizeField.h"
@@ -73,6 +75,7 @@ struct FrontOptions
 struct FrontResult
 {
   bool Ok = false;
+  Outcome Code = Outcome::Ok;
   std::string Error;
   std::vector<Vec2> Points;
   std::vector<double> Sizes;

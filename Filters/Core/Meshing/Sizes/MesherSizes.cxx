@@ -138,7 +138,7 @@ void addKeptEdgeFloors(const CheckedBoundary& boundary, const MesherOptions& opt
         << " long, has its mid-point at " << where(floorPoints[longest])
         << "): the mesh next to them is as coarse as those edges and grades down to the sizes "
            "asked away from them";
-    result.Warning = result.Warning.empty() ? msg.str() : result.Warning + "; " + msg.str();
+    result.Warnings.add(Notice::KeptEdgeFloor, msg.str());
     field.setFloor(std::move(floorPoints), std::move(floorSizes));
     for (std::size_t v = 0; v < result.Points.size(); ++v)
     {
