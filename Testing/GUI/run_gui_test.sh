@@ -47,12 +47,14 @@ trap cleanup EXIT
 # desktops, capture_paraview.sh and xvfb-run take. Xvfb's own search
 # (-displayfd alone) walks up from :0 and, run beside other X servers and
 # parallel tests, was seen to leave a display that stopped answering.
-# Xvfb writes the number to fd 3 once it accepts connections.
+# Xvfb writes the number to fd 3 once it accepts connections; -noreset keeps
+# it from resetting when its last client leaves (paraview --version, then
+# paraview, connect one after the other).
 start_xvfb() {
   local n=$(( 200 + $$ % 500 )) tries
   for tries in $(seq 20); do
     if [ ! -e "/tmp/.X${n}-lock" ] && [ ! -e "/tmp/.X11-unix/X${n}" ]; then
-      Xvfb ":$n" -displayfd 3 -screen 0 1400x1000x24 -nolisten tcp \
+      Xvfb ":$n" -displayfd 3 -screen 0 1400x1000x24 -nolisten tcp -noreset \
         3>"$work/display" >"$work/xvfb.log" 2>&1 &
       xvfb_pid=$!
       for _ in $(seq 100); do
@@ -75,8 +77,10 @@ display=":$(head -n 1 "$work/display")"
 
 mkdir -p "$work/config/ParaView" "$work/runtime"
 chmod 700 "$work/runtime"
+# HWLOC_COMPONENTS=-gl: MPI's start-up (hwloc's gl component) otherwise
+# opens displays :0 to :9, the user's among them.
 fresh=(env -u WAYLAND_DISPLAY -u XAUTHORITY -u PV_PLUGIN_PATH -u PV_PLUGIN_CONFIG_FILE
-  DISPLAY="$display" QT_QPA_PLATFORM=xcb PYTHONDONTWRITEBYTECODE=1
+  DISPLAY="$display" QT_QPA_PLATFORM=xcb PYTHONDONTWRITEBYTECODE=1 HWLOC_COMPONENTS=-gl
   HOME="$work" XDG_CONFIG_HOME="$work/config" XDG_RUNTIME_DIR="$work/runtime")
 
 # The settings file is named after the full version (ParaView5.11.0.ini).
