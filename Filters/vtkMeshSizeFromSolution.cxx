@@ -17,6 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -47,7 +48,8 @@ namespace
 // The arrays the project's own filters add: never a solution.
 bool IsBookkeeping(const char* name)
 {
-  static const char* const names[] = { "MeshSize", "Metric", "BoundaryMarker", "InputPointId",
+  static const char* const names[] = { "MeshSize", "Metric", "MetricEllipse", "Anisotropy",
+    "BoundaryMarker", "InputPointId",
     "vtkValidPointMask", "vtkGhostType", "GlobalIds", "vtkOriginalPointIds" };
   for (const char* own : names)
   {
@@ -185,11 +187,33 @@ int vtkMeshSizeFromSolution::Run(
   metric->SetName("Metric");
   metric->SetNumberOfComponents(3);
   metric->SetNumberOfTuples(static_cast<vtkIdType>(r.Sizes.size()));
+  // The metric as ParaView's Tensor Glyph draws it: an ellipse whose axes
+  // are the lengths 1/sqrt(eigenvalue) along the eigenvectors (M^(-1/2) as
+  // a 3x3 tensor with no z extent), and the ratio of those lengths.
+  vtkNew<vtkDoubleArray> ellipse;
+  ellipse->SetName("MetricEllipse");
+  ellipse->SetNumberOfComponents(9);
+  ellipse->SetNumberOfTuples(static_cast<vtkIdType>(r.Sizes.size()));
+  vtkNew<vtkDoubleArray> anisotropy;
+  anisotropy->SetName("Anisotropy");
+  anisotropy->SetNumberOfTuples(static_cast<vtkIdType>(r.Sizes.size()));
   for (std::size_t i = 0; i < r.Sizes.size(); ++i)
   {
-    sizes->SetValue(static_cast<vtkIdType>(i), r.Sizes[i]);
-    metric->SetTypedTuple(static_cast<vtkIdType>(i), r.Metric[i].data());
+    const auto id = static_cast<vtkIdType>(i);
+    sizes->SetValue(id, r.Sizes[i]);
+    metric->SetTypedTuple(id, r.Metric[i].data());
+    double m1, m2;
+    arm::Vec2 v;
+    arm::eigenSym2(r.Metric[i], m1, m2, v);
+    const double h1 = 1.0 / std::sqrt(m1), h2 = 1.0 / std::sqrt(m2);
+    const double xx = h1 * v.x * v.x + h2 * v.y * v.y, xy = (h1 - h2) * v.x * v.y,
+                 yy = h1 * v.y * v.y + h2 * v.x * v.x;
+    const double tensor[9] = { xx, xy, 0.0, xy, yy, 0.0, 0.0, 0.0, 0.0 };
+    ellipse->SetTypedTuple(id, tensor);
+    anisotropy->SetValue(id, std::max(h1, h2) / std::min(h1, h2));
   }
+  output->GetPointData()->AddArray(ellipse);
+  output->GetPointData()->AddArray(anisotropy);
   vtkNew<vtkDoubleArray> estimate;
   estimate->SetName("ErrorEstimate");
   estimate->SetNumberOfTuples(static_cast<vtkIdType>(r.CellError.size()));

@@ -20,7 +20,10 @@
  * the first point array other than this module's own MeshSize, Metric,
  * BoundaryMarker and InputPointId); every component of a vector array
  * counts, the size being the smallest over them. Output: the input with point
- * arrays "MeshSize" and "Metric" (the tensor (2/9) |H| / eps as xx, xy, yy)
+ * arrays "MeshSize", "Metric" (the tensor (2/9) |H| / eps as xx, xy, yy),
+ * "MetricEllipse" (M^(-1/2) as a 9-component tensor: the lengths the metric
+ * asks along its eigenvectors, which ParaView's Tensor Glyph draws as
+ * ellipses) and "Anisotropy" (the ratio of those lengths)
  * and the cell array "ErrorEstimate", and field data ErrorLevel,
  * PredictedNumberOfPoints and PredictedNumberOfCells (what a mesh of these
  * sizes will have: ParaView's Information panel shows them, so a Target

@@ -13,7 +13,10 @@
         (relative to the solution's range when Relative Error is on), or the
         one whose mesh has about Target Number Of Points points (or Target
         Number Of Cells cells). Output: the input with point arrays MeshSize
-        and Metric (the tensor (2/9)|H|/eps as xx, xy, yy), the cell array
+        and Metric (the tensor (2/9)|H|/eps as xx, xy, yy), MetricEllipse (the
+        lengths the metric asks, as a 9-component tensor that Tensor Glyph
+        draws as ellipses) and Anisotropy (the ratio of those lengths), the
+        cell array
         ErrorEstimate, and field data ErrorLevel, PredictedNumberOfPoints and
         PredictedNumberOfCells (the Information panel shows what a mesh of
         these sizes will have); feed it to Advancing Front Mesher (as size

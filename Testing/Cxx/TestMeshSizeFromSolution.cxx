@@ -125,3 +125,34 @@ TEST(MeshSizeFromSolution, FieldDataPredictsTheMesh)
                 ->GetTuple1(0),
     500.0, 2.0);
 }
+
+// u = x^2 + 25 y^2 (Hessian diag(2, 50)) at an absolute error 1e-4: the metric
+// asks lengths 1.5 sqrt(1e-4) = 0.015 along x and 0.003 along y, which
+// MetricEllipse holds as its axes (xx, yy) and Anisotropy as their ratio, 5.
+TEST(MeshSizeFromSolution, MetricEllipseAndAnisotropyForTensorGlyph)
+{
+  auto mesh = meshWith(Square, 0.05, [](double x, double y) { return x * x + 25.0 * y * y; });
+  vtkNew<vtkMeshSizeFromSolution> sizes;
+  sizes->SetInputData(mesh);
+  sizes->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  sizes->SetTargetError(1e-4);
+  sizes->SetRelativeError(false);
+  sizes->SetMaximumRefinement(100.0);
+  sizes->Update();
+  vtkPointSet* out = vtkPointSet::SafeDownCast(sizes->GetOutput());
+  vtkDataArray* ellipse = out->GetPointData()->GetArray("MetricEllipse");
+  vtkDataArray* ratio = out->GetPointData()->GetArray("Anisotropy");
+  ASSERT_NE(ellipse, nullptr);
+  ASSERT_NE(ratio, nullptr);
+  ASSERT_EQ(ellipse->GetNumberOfComponents(), 9);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double e[9];
+    ellipse->GetTuple(i, e);
+    EXPECT_NEAR(e[0], 0.015, 1e-6) << "point " << i;
+    EXPECT_NEAR(e[4], 0.003, 1e-6) << "point " << i;
+    EXPECT_NEAR(e[1], 0.0, 1e-6) << "point " << i;
+    EXPECT_EQ(e[8], 0.0);
+    EXPECT_NEAR(ratio->GetTuple1(i), 5.0, 1e-3) << "point " << i;
+  }
+}
