@@ -27,6 +27,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStaticPointLocator.h"
+#include "vtkMeshSizeFromSolution.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <chrono>
@@ -35,9 +36,34 @@
 vtkStandardNewMacro(vtkAdaptiveRemesher);
 
 vtkAdaptiveRemesher::vtkAdaptiveRemesher()
+  : Sizes(vtkSmartPointer<vtkMeshSizeFromSolution>::New())
 {
   this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
+
+// The size properties live in this->Sizes; a change is this filter's too.
+#define ARM_SIZE_PROPERTY(name, type)                                                             \
+  void vtkAdaptiveRemesher::Set##name(type value)                                                 \
+  {                                                                                               \
+    if (this->Sizes->Get##name() != value)                                                        \
+    {                                                                                             \
+      this->Sizes->Set##name(value);                                                              \
+      this->Modified();                                                                           \
+    }                                                                                             \
+  }                                                                                               \
+  type vtkAdaptiveRemesher::Get##name() { return this->Sizes->Get##name(); }
+ARM_SIZE_PROPERTY(TargetError, double)
+ARM_SIZE_PROPERTY(RelativeError, bool)
+ARM_SIZE_PROPERTY(TargetNumberOfPoints, vtkIdType)
+ARM_SIZE_PROPERTY(TargetNumberOfCells, vtkIdType)
+ARM_SIZE_PROPERTY(MinimumSize, double)
+ARM_SIZE_PROPERTY(MaximumSize, double)
+ARM_SIZE_PROPERTY(MaximumRefinement, double)
+ARM_SIZE_PROPERTY(MaximumCoarsening, double)
+ARM_SIZE_PROPERTY(Gradation, double)
+#undef ARM_SIZE_PROPERTY
 
 int vtkAdaptiveRemesher::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -47,29 +73,7 @@ int vtkAdaptiveRemesher::FillInputPortInformation(int port, vtkInformation* info
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
     return 1;
   }
-  return this->Superclass::FillInputPortInformation(port, info);
-}
-
-vtkUnstructuredGrid* vtkAdaptiveRemesher::GetOutput()
-{
-  return vtkUnstructuredGrid::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-int vtkAdaptiveRemesher::FillOutputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkUnstructuredGrid");
-  return 1;
-}
-
-int vtkAdaptiveRemesher::RequestDataObject(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  vtkInformation* info = outputVector->GetInformationObject(0);
-  if (!vtkUnstructuredGrid::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT())))
-  {
-    vtkNew<vtkUnstructuredGrid> grid;
-    info->Set(vtkDataObject::DATA_OBJECT(), grid);
-  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
   return 1;
 }
 
@@ -115,7 +119,8 @@ int vtkAdaptiveRemesher::Run(
     return 1;
   }
   std::string error;
-  const auto fields = this->ReadSolution(input, error);
+  const auto fields =
+    vtkMeshSizeFromSolution::ReadSolution(this->GetInputArrayInformation(0), input, error);
   if (fields.empty())
   {
     vtkErrorMacro("" << error);
@@ -153,7 +158,7 @@ int vtkAdaptiveRemesher::Run(
       return 1;
     }
   }
-  this->FillSizeOptions(options.Size);
+  this->Sizes->FillSizeOptions(options.Size);
   options.Patches = this->Mode == PATCHES;
   options.PatchFactor = this->PatchFactor;
   options.FeatureAngle = this->FeatureAngle;
@@ -369,7 +374,7 @@ int vtkAdaptiveRemesher::Run(
   outCD->AddArray(remeshed);
   outCD->AddArray(quality);
   outCD->AddArray(minAngle);
-  AddEstimate(output->GetFieldData(), r.SizeField);
+  vtkMeshSizeFromSolution::AddEstimate(output->GetFieldData(), r.SizeField);
   if (ranks)
   {
     arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);
@@ -387,4 +392,6 @@ void vtkAdaptiveRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "Sizes:\n";
+  this->Sizes->PrintSelf(os, indent.GetNextIndent());
 }

@@ -3,8 +3,9 @@
  * @brief   One adaptive step: from a mesh with its solution to a new mesh with the solution carried over.
  *
  * Joins the adaptive loop in one filter: the sizes that reach the error asked
- * (as vtkMeshSizeFromSolution, whose properties it has), a new mesh, and the
- * solution interpolated onto it.
+ * (by a vtkMeshSizeFromSolution it holds, whose properties it forwards), a
+ * new mesh, and the solution interpolated onto it. The solution is chosen
+ * with SetInputArrayToProcess(0, ...), as for vtkMeshSizeFromSolution.
  *
  * - Mode WholeDomain (default): the domain is meshed anew. Its boundary is
  *   the old mesh's boundary edges; vertices where it turns by more than
@@ -42,19 +43,42 @@
 #define vtkAdaptiveRemesher_h
 
 #include "AdaptiveRemeshingFiltersModule.h"
-#include "vtkMeshSizeFromSolution.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGridAlgorithm.h"
 
-class vtkUnstructuredGrid;
+class vtkMeshSizeFromSolution;
 
-class ADAPTIVEREMESHINGFILTERS_EXPORT vtkAdaptiveRemesher : public vtkMeshSizeFromSolution
+class ADAPTIVEREMESHINGFILTERS_EXPORT vtkAdaptiveRemesher : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkAdaptiveRemesher* New();
-  vtkTypeMacro(vtkAdaptiveRemesher, vtkMeshSizeFromSolution);
+  vtkTypeMacro(vtkAdaptiveRemesher, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The new mesh (hides vtkPointSetAlgorithm's vtkPointSet version).
-  vtkUnstructuredGrid* GetOutput();
+  ///@{
+  /// The sizes' properties, those of vtkMeshSizeFromSolution (which see):
+  /// the error or the count asked and the limits on the sizes.
+  void SetTargetError(double value);
+  double GetTargetError();
+  void SetRelativeError(bool value);
+  bool GetRelativeError();
+  void RelativeErrorOn() { this->SetRelativeError(true); }
+  void RelativeErrorOff() { this->SetRelativeError(false); }
+  void SetTargetNumberOfPoints(vtkIdType value);
+  vtkIdType GetTargetNumberOfPoints();
+  void SetTargetNumberOfCells(vtkIdType value);
+  vtkIdType GetTargetNumberOfCells();
+  void SetMinimumSize(double value);
+  double GetMinimumSize();
+  void SetMaximumSize(double value);
+  double GetMaximumSize();
+  void SetMaximumRefinement(double value);
+  double GetMaximumRefinement();
+  void SetMaximumCoarsening(double value);
+  double GetMaximumCoarsening();
+  void SetGradation(double value);
+  double GetGradation();
+  ///@}
 
   /// The optional boundary curves (input port 1), lines of a vtkPolyData.
   void SetCurvesConnection(vtkAlgorithmOutput* curves) { this->SetInputConnection(1, curves); }
@@ -114,13 +138,13 @@ protected:
   vtkAdaptiveRemesher();
   ~vtkAdaptiveRemesher() override = default;
 
-  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The work of RequestData, which turns running out of memory into an error.
   int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
+  /// Holds the size properties and reads the solution as that filter does.
+  vtkSmartPointer<vtkMeshSizeFromSolution> Sizes;
   int Mode = WHOLE_DOMAIN;
   double PatchFactor = 1.5;
   double FeatureAngle = 30.0;

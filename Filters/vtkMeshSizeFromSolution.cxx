@@ -99,19 +99,24 @@ void vtkMeshSizeFromSolution::AddEstimate(
 }
 
 std::vector<std::vector<double>> vtkMeshSizeFromSolution::ReadSolution(
-  vtkPointSet* input, std::string& error)
+  vtkInformation* info, vtkPointSet* input, std::string& error)
 {
-  int association = -1;
-  vtkInformation* info = this->GetInputArrayInformation(0);
   const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
     ? info->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
+  int association = info && info->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (association == vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS)
+  {
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  }
   vtkDataArray* u = nullptr;
   // "None" is the ParaView panel's entry for no choice (the XML's
   // none_string, which also keeps the panel's list from starting empty).
   if (name && *name && std::strcmp(name, "None") != 0)
   {
-    u = this->GetInputArrayToProcess(0, input, association);
+    u = input->GetPointData()->GetArray(name);
   }
   else
   {
@@ -160,7 +165,7 @@ int vtkMeshSizeFromSolution::Run(
     return 1;
   }
   std::string error;
-  const auto fields = this->ReadSolution(input, error);
+  const auto fields = ReadSolution(this->GetInputArrayInformation(0), input, error);
   if (fields.empty())
   {
     vtkErrorMacro("" << error);

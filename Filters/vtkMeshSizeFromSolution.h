@@ -114,7 +114,9 @@ protected:
   /// The solution's components as fields (empty and an error when missing).
   /// Without an array name: the active scalars, else the first point array
   /// that no filter of this module adds (DefaultSolution).
-  std::vector<std::vector<double>> ReadSolution(vtkPointSet* input, std::string& error);
+  /// `arrayInfo` is the filter's GetInputArrayInformation(0).
+  static std::vector<std::vector<double>> ReadSolution(
+    vtkInformation* arrayInfo, vtkPointSet* input, std::string& error);
   static vtkDataArray* DefaultSolution(vtkPointData* pointData);
   /// Field data for ParaView's Information panel: ErrorLevel (the absolute
   /// error the sizes reach, first component), PredictedNumberOfPoints and
@@ -132,6 +134,8 @@ protected:
   double Gradation = 1.25;
 
 private:
+  // Adaptive Remesh composes one for its size properties and their reading.
+  friend class vtkAdaptiveRemesher;
   vtkMeshSizeFromSolution(const vtkMeshSizeFromSolution&) = delete;
   void operator=(const vtkMeshSizeFromSolution&) = delete;
 };
