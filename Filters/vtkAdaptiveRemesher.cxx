@@ -1,12 +1,12 @@
 #include "vtkAdaptiveRemesher.h"
 
-#include "OutOfMemory.h"
+#include "Private/OutOfMemory.h"
 
-#include "MeshPieces.h"
+#include "Private/MeshPieces.h"
 
-#include "AbortRequested.h"
+#include "Private/ProgressAndAbort.h"
 #include "Adaptation/AdaptiveRemesh.h"
-#include "PlanarTriangles.h"
+#include "Private/PlanarTriangles.h"
 #include "Parallel/ThreadPool.h"
 #include "Location/SimplexLocator.h"
 

@@ -1,6 +1,6 @@
 #include "vtkAdvancingFrontMesher.h"
 
-#include "OutOfMemory.h"
+#include "Private/OutOfMemory.h"
 
 #include "Meshing/Boundary/BoundaryGraph.h"
 #include "Meshing/Mesher2D.h"
@@ -19,7 +19,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
-#include "AbortRequested.h"
+#include "Private/ProgressAndAbort.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -27,8 +27,8 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
-#include "MeshPieces.h"
-#include "RankPieces.h"
+#include "Private/MeshPieces.h"
+#include "Private/RankPieces.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkUnsignedCharArray.h"
 

@@ -1,9 +1,9 @@
 #include "vtkMeshSizeFromSolution.h"
 
-#include "OutOfMemory.h"
+#include "Private/OutOfMemory.h"
 
 #include "Adaptation/SizeFromSolution.h"
-#include "PlanarTriangles.h"
+#include "Private/PlanarTriangles.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"

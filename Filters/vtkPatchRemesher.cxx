@@ -1,11 +1,11 @@
 #include "vtkPatchRemesher.h"
 
-#include "OutOfMemory.h"
+#include "Private/OutOfMemory.h"
 
-#include "MeshPieces.h"
+#include "Private/MeshPieces.h"
 #include "Parallel/ThreadPool.h"
 
-#include "AbortRequested.h"
+#include "Private/ProgressAndAbort.h"
 #include "Adaptation/PatchRemesher.h"
 
 #include "vtkCellData.h"

@@ -1,8 +1,8 @@
 #include "vtkSegmentTreeProbeFilter.h"
 
-#include "OutOfMemory.h"
+#include "Private/OutOfMemory.h"
 
-#include "ProbeExchange.h"
+#include "Private/ProbeExchange.h"
 #include "vtkSegmentTreeCellLocator.h"
 
 #include "vtkCell.h"
@@ -18,7 +18,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
-#include "AbortRequested.h"
+#include "Private/ProgressAndAbort.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocalObject.h"

@@ -1,6 +1,6 @@
 #include "vtkTrianglePolyReader.h"
 
-#include "OutOfMemory.h"
+#include "Private/OutOfMemory.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
