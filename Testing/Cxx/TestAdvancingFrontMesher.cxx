@@ -1,3 +1,4 @@
+#include "AddressSpaceCap.h"
 #include "ErrorCatcher.h"
 #include "FilterMeshes.h"
 #include "MeshChecker.h"
@@ -25,11 +26,6 @@
 #include <limits>
 #include <string>
 #include <vector>
-
-#ifdef __linux__
-#include <sys/resource.h>
-#include <unistd.h>
-#endif
 
 using armtest::checkOutput;
 using armtest::MeshArrays;
@@ -419,23 +415,11 @@ TEST(AdvancingFrontMesher, RunningOutOfMemoryGivesAnErrorAndAnEmptyOutput)
   mesher->SetGradation(1.001);
   mesher->SetNumberOfThreads(1);
 
-  long pages = 0;
-  if (std::FILE* f = std::fopen("/proc/self/statm", "r"))
   {
-    if (std::fscanf(f, "%ld", &pages) != 1)
-    {
-      pages = 0;
-    }
-    std::fclose(f);
+    const armtest::AddressSpaceCap cap(300u << 20);
+    ASSERT_TRUE(cap.ok());
+    mesher->Update();
   }
-  ASSERT_GT(pages, 0);
-  rlimit before{};
-  ASSERT_EQ(getrlimit(RLIMIT_AS, &before), 0);
-  rlimit capped = before;
-  capped.rlim_cur = static_cast<rlim_t>(pages) * sysconf(_SC_PAGESIZE) + (300u << 20);
-  ASSERT_EQ(setrlimit(RLIMIT_AS, &capped), 0);
-  mesher->Update();
-  ASSERT_EQ(setrlimit(RLIMIT_AS, &before), 0);
 
   EXPECT_TRUE(errors->saw("memory ran out")) << errors->Messages;
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);

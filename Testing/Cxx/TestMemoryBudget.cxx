@@ -1,14 +1,11 @@
 // The memory check the mesher and the adaptive step run before meshing.
+#include "AddressSpaceCap.h"
 #include "Common/MemoryBudget.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-
-#ifdef __linux__
-#include <sys/resource.h>
-#endif
 
 TEST(MemoryBudget, RefusesWhatCannotFitAndSaysByHowMuchTheSizesMustGrow)
 {
@@ -37,23 +34,12 @@ TEST(MemoryBudget, AvailableMemoryHonoursTheAddressSpaceLimit)
 {
   const double unlimited = arm::availableMemoryBytes();
   EXPECT_GT(unlimited, 0.0);
-  rlimit before{};
-  ASSERT_EQ(getrlimit(RLIMIT_AS, &before), 0);
-  long pages = 0;
-  if (std::FILE* f = std::fopen("/proc/self/statm", "r"))
+  double limited = 0.0;
   {
-    if (std::fscanf(f, "%ld", &pages) != 1)
-    {
-      pages = 0;
-    }
-    std::fclose(f);
+    const armtest::AddressSpaceCap cap(200u << 20);
+    ASSERT_TRUE(cap.ok());
+    limited = arm::availableMemoryBytes();
   }
-  ASSERT_GT(pages, 0);
-  rlimit capped = before;
-  capped.rlim_cur = static_cast<rlim_t>(pages) * 4096 + (200u << 20);
-  ASSERT_EQ(setrlimit(RLIMIT_AS, &capped), 0);
-  const double limited = arm::availableMemoryBytes();
-  ASSERT_EQ(setrlimit(RLIMIT_AS, &before), 0);
   EXPECT_LE(limited, 201.0 * (1 << 20));
   EXPECT_GT(limited, 150.0 * (1 << 20));
 }
