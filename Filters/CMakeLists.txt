@@ -13,19 +13,25 @@ foreach (source IN LISTS ADAPTIVE_REMESHING_CORE_SOURCES)
   list(APPEND core_sources "${PROJECT_SOURCE_DIR}/${source}")
 endforeach ()
 
-# The glue the classes share (Private/): included as "Private/<name>.h",
-# never installed.
-set(private_headers
-  Private/MeshPieces.h
-  Private/OutOfMemory.h
-  Private/PlanarTriangles.h
-  Private/ProbeExchange.h
-  Private/ProgressAndAbort.h
-  Private/RankPieces.h)
+# The glue the classes share (Private/), .h/.cxx pairs compiled into the
+# module: included as "Private/<name>.h", never installed.
+set(private_glue
+  Private/MeshPieces
+  Private/OutOfMemory
+  Private/PlanarTriangles
+  Private/ProbeExchange
+  Private/ProgressAndAbort
+  Private/RankPieces)
+set(private_sources)
+set(private_headers)
+foreach (glue IN LISTS private_glue)
+  list(APPEND private_sources "${glue}.cxx")
+  list(APPEND private_headers "${glue}.h")
+endforeach ()
 
 vtk_module_add_module(AdaptiveRemeshing::Filters
   CLASSES ${classes}
-  SOURCES ${core_sources}
+  SOURCES ${private_sources} ${core_sources}
   PRIVATE_HEADERS ${private_headers})
 # Core's headers are included by their folder ("Meshing/Mesher2D.h").
 vtk_module_include(AdaptiveRemeshing::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")

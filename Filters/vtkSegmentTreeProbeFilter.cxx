@@ -350,12 +350,8 @@ int vtkSegmentTreeProbeFilter::Run(
           });
       });
     };
-    auto foundElsewhere = [&](vtkIdType i, const double* values) {
-      mask->SetValue(i, 1);
-      storeValues(sampled, i, values);
-    };
     const std::string failure =
-      probeOnOtherRanks(ranks, output, mask, boxes, tol, nValues, probeHere, foundElsewhere);
+      probeOnOtherRanks(ranks, output, mask, sampled, boxes, tol, nValues, probeHere);
     this->UpdateProgress(1.0);
     if (!failure.empty())
     {

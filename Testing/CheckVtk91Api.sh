@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Compiles the VTK classes, their tests and the example against VTK 9.1's
+# Compiles the VTK classes and their glue, tests and example against VTK 9.1's
 # headers (Debian 12's libvtk9-dev), so the version guards' 9.1 branches are
 # checked although the build itself uses ParaView 5.11's VTK 9.2. libvtk9-dev
 # cannot be installed beside python3-paraview, so its package is downloaded and
@@ -27,7 +27,7 @@ mkdir -p "$work/gen"
 grep -v "vtkABINamespace.h\|Include ABI Namespace" \
   "$module_build/AdaptiveRemeshingFiltersModule.h" > "$work/gen/AdaptiveRemeshingFiltersModule.h"
 status=0
-for f in "$src"/Filters/vtk*.cxx "$src"/Testing/Cxx/Test{AdvancingFrontMesher,TrianglePolyReader,SegmentTreeCellLocator,SegmentTreeProbeFilter}.cxx \
+for f in "$src"/Filters/vtk*.cxx "$src"/Filters/Private/*.cxx "$src"/Testing/Cxx/Test{AdvancingFrontMesher,TrianglePolyReader,SegmentTreeCellLocator,SegmentTreeProbeFilter}.cxx \
   "$src"/Testing/Cxx/SquareMeshes.cxx "$src"/Examples/Cxx/*.cxx; do
   if "$cxx" -std=c++17 -fsyntax-only -Wno-deprecated-declarations -I"$work/gen" -I"$headers" \
     -I"$src/Filters" -I"$src/Filters/Core" -I"$src/Testing/Cxx" -DARM_DATA_DIR='"."' "$f"; then

@@ -3,19 +3,21 @@
 // user's unsaved work. Private to the module's sources (not installed).
 #pragma once
 
-#include "vtkAlgorithm.h"
-#include "vtkDataObject.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
-
 #include <new>
 #include <stdexcept>
 
+class vtkAlgorithm;
+class vtkInformationVector;
+
 namespace arm_vtk
 {
+/// Empties every output of `algorithm` and reports an error that names it and
+/// says how to ask for less.
+void reportOutOfMemory(vtkAlgorithm* algorithm, vtkInformationVector* outputs);
+
 /// Runs body() (a RequestData) and returns what it returns; when it throws
-/// std::bad_alloc or std::length_error, empties every output and reports an
-/// error naming the filter.
+/// std::bad_alloc or std::length_error, reports that (reportOutOfMemory) and
+/// returns 1.
 template <typename Body>
 int withinMemory(vtkAlgorithm* algorithm, vtkInformationVector* outputs, Body&& body)
 {
@@ -29,17 +31,7 @@ int withinMemory(vtkAlgorithm* algorithm, vtkInformationVector* outputs, Body&& 
   catch (const std::length_error&)
   {
   }
-  for (int i = 0; i < outputs->GetNumberOfInformationObjects(); ++i)
-  {
-    if (vtkDataObject* output = outputs->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()))
-    {
-      output->Initialize();
-    }
-  }
-  vtkErrorWithObjectMacro(algorithm,
-    "The memory ran out while running " << algorithm->GetClassName()
-      << "; the output is empty. Ask for a coarser result (larger sizes, a larger Target Error or "
-         "a smaller target count).");
+  reportOutOfMemory(algorithm, outputs);
   return 1;
 }
 } // namespace arm_vtk

@@ -4,38 +4,26 @@
 // Private to vtkSegmentTreeProbeFilter.cxx (not installed).
 #pragma once
 
-#include "vtkCell.h"
-#include "vtkCellData.h"
-#include "vtkCharArray.h"
-#include "vtkDataArray.h"
-#include "vtkDataSet.h"
-#include "vtkDoubleArray.h"
-#include "vtkGenericCell.h"
-#include "vtkIdList.h"
-#include "vtkInformation.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
-#include "vtkSmartPointer.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkType.h"
 
 // With VTK::ParallelCore (an optional dependency of the module) the probe runs
 // distributed under MPI; without it, serially.
 #if defined(VTK_MODULE_ENABLE_VTK_ParallelCore) && VTK_MODULE_ENABLE_VTK_ParallelCore
 #define ARM_PROBE_PARALLEL 1
-#include "vtkCommunicator.h"
-#include "vtkMultiProcessController.h"
 #else
 #define ARM_PROBE_PARALLEL 0
 #endif
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <map>
-#include <set>
-#include <sstream>
+#include <functional>
 #include <string>
 #include <vector>
+
+class vtkCharArray;
+class vtkDataArray;
+class vtkDataSet;
+class vtkIdList;
+class vtkInformation;
+class vtkMultiProcessController;
 
 namespace arm_vtk
 {
@@ -48,55 +36,17 @@ namespace probe
 class RankGroup
 {
 public:
-  explicit RankGroup(vtkInformation* outInfo)
-  {
-#if ARM_PROBE_PARALLEL
-    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-    const auto piecesKey = vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES();
-    if (controller && controller->GetNumberOfProcesses() > 1 && outInfo &&
-      outInfo->Has(piecesKey) && outInfo->Get(piecesKey) == controller->GetNumberOfProcesses())
-    {
-      this->Controller = controller;
-    }
-#else
-    (void)outInfo;
-#endif
-  }
+  explicit RankGroup(vtkInformation* outInfo);
 
   bool Distributed() const { return this->Size() > 1; }
-#if ARM_PROBE_PARALLEL
-  int Size() const { return this->Controller ? this->Controller->GetNumberOfProcesses() : 1; }
-  int Rank() const { return this->Controller ? this->Controller->GetLocalProcessId() : 0; }
-#else
-  int Size() const { return 1; }
-  int Rank() const { return 0; }
-#endif
+  int Size() const;
+  int Rank() const;
 
   /// values[i] = the maximum of values[i] over the ranks.
-  bool MaxInPlace(int* values, int n) const
-  {
-#if ARM_PROBE_PARALLEL
-    if (this->Controller)
-    {
-      std::vector<int> sent(values, values + n);
-      return this->Controller->AllReduce(sent.data(), values, n, vtkCommunicator::MAX_OP) != 0;
-    }
-#endif
-    return values != nullptr || n == 0;
-  }
+  bool MaxInPlace(int* values, int n) const;
 
   /// Each rank's n values, in rank order.
-  bool AllGather(const double* send, double* receive, vtkIdType n) const
-  {
-#if ARM_PROBE_PARALLEL
-    if (this->Controller)
-    {
-      return this->Controller->AllGather(send, receive, n) != 0;
-    }
-#endif
-    std::copy(send, send + n, receive);
-    return true;
-  }
+  bool AllGather(const double* send, double* receive, vtkIdType n) const;
 
 #if ARM_PROBE_PARALLEL
   vtkMultiProcessController* Controller = nullptr; // null: serial
@@ -115,112 +65,15 @@ struct ArrayLayout
 
 // The arrays of a source piece that are sampled: point data, then cell data,
 // a name taken once.
-inline std::vector<ArrayLayout> localLayout(vtkDataSet* source, bool cellData)
-{
-  std::vector<ArrayLayout> layout;
-  std::set<std::string> names;
-  auto add = [&](vtkFieldData* from, bool fromCells) {
-    for (int a = 0; a < from->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* array = vtkDataArray::SafeDownCast(from->GetAbstractArray(a));
-      if (array && array->GetName() && names.insert(array->GetName()).second)
-      {
-        layout.push_back(
-          { fromCells, array->GetDataType(), array->GetNumberOfComponents(), array->GetName() });
-      }
-    }
-  };
-  add(source->GetPointData(), false);
-  if (cellData)
-  {
-    add(source->GetCellData(), true);
-  }
-  return layout;
-}
+std::vector<ArrayLayout> localLayout(vtkDataSet* source, bool cellData);
 
 #if ARM_PROBE_PARALLEL
-// A buffer's address for a collective call, never null (MPI wants a valid
-// address even for zero values).
-template <typename T>
-T* address(std::vector<T>& buffer)
-{
-  static T none{};
-  return buffer.empty() ? &none : buffer.data();
-}
-
 // The arrays every rank samples: those of the lowest rank whose source piece
 // has cells that the other pieces with cells have too (same kind, type and
 // components), in its order. A rank with an empty piece may lack them all.
 // The arrays of some pieces only are named in `dropped`.
-inline bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout>& layout,
-  std::vector<std::string>& dropped)
-{
-  // Each rank's list as text: "1" or "0" (has cells), then one entry per array.
-  std::string mine = hasCells ? "1" : "0";
-  for (const ArrayLayout& a : layout)
-  {
-    mine += (a.FromCells ? "C " : "P ") + std::to_string(a.Type) + " " +
-      std::to_string(a.Components) + " " + a.Name + '\0';
-  }
-  const int size = ranks.Size();
-  vtkIdType length = static_cast<vtkIdType>(mine.size());
-  std::vector<vtkIdType> lengths(size), offsets(size, 0);
-  if (!ranks.Controller->AllGather(&length, lengths.data(), 1))
-  {
-    return false;
-  }
-  for (int r = 1; r < size; ++r)
-  {
-    offsets[r] = offsets[r - 1] + lengths[r - 1];
-  }
-  std::vector<char> all(static_cast<size_t>(offsets[size - 1] + lengths[size - 1]));
-  if (!ranks.Controller->AllGatherV(
-        mine.data(), address(all), length, lengths.data(), offsets.data()))
-  {
-    return false;
-  }
-  // How many ranks with cells have each entry, and the entries in the order
-  // they first appear (rank order, so the lowest such rank's order).
-  std::map<std::string, int> count;
-  std::vector<std::string> order;
-  int withCells = 0;
-  for (int r = 0; r < size; ++r)
-  {
-    const std::string text(all.data() + offsets[r], static_cast<size_t>(lengths[r]));
-    if (text.empty() || text[0] != '1')
-    {
-      continue;
-    }
-    ++withCells;
-    for (size_t at = 1; at < text.size();)
-    {
-      const size_t end = text.find('\0', at);
-      const std::string entry = text.substr(at, end - at);
-      if (count[entry]++ == 0)
-      {
-        order.push_back(entry);
-      }
-      at = end + 1;
-    }
-  }
-  layout.clear();
-  for (const std::string& entry : order)
-  {
-    // "K type components name": the name may hold spaces.
-    const size_t a = entry.find(' '), b = entry.find(' ', a + 1), c = entry.find(' ', b + 1);
-    if (count[entry] == withCells)
-    {
-      layout.push_back({ entry[0] == 'C', std::stoi(entry.substr(a + 1, b - a - 1)),
-        std::stoi(entry.substr(b + 1, c - b - 1)), entry.substr(c + 1) });
-    }
-    else
-    {
-      dropped.push_back(entry.substr(c + 1));
-    }
-  }
-  return true;
-}
-
+bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout>& layout,
+  std::vector<std::string>& dropped);
 #endif
 
 // One array to fill: where its values come from (source points or cells).
@@ -239,240 +92,32 @@ struct Sampled
 
 // The values of every sampled array at a point found in cell c (c < 0: not
 // found) with the given interpolation weights over the cell's points.
-inline void sampleValues(const std::vector<Sampled>& sampled, vtkIdType c, const double* weights,
-  vtkIdList* ids, double nullValue, double* values)
-{
-  const vtkIdType nIds = c >= 0 ? ids->GetNumberOfIds() : 0;
-  const vtkIdType* pointIds = c >= 0 ? ids->GetPointer(0) : nullptr;
-  for (const Sampled& s : sampled)
-  {
-    const int nc = s.Components;
-    double* v = values + s.Offset;
-    for (int k = 0; k < nc; ++k)
-    {
-      if (c < 0)
-      {
-        v[k] = s.Floating ? nullValue : 0.0;
-      }
-      else if (s.FromCells)
-      {
-        v[k] = s.From->GetComponent(c, k);
-      }
-      else if (s.FromDouble)
-      {
-        // The common case, without virtual calls per value.
-        double sum = 0.0;
-        for (vtkIdType j = 0; j < nIds; ++j)
-        {
-          sum += weights[j] * s.FromDouble[static_cast<size_t>(pointIds[j]) * nc + k];
-        }
-        v[k] = sum;
-      }
-      else
-      {
-        double sum = 0.0;
-        for (vtkIdType j = 0; j < nIds; ++j)
-        {
-          sum += weights[j] * s.From->GetComponent(pointIds[j], k);
-        }
-        v[k] = s.Floating ? sum : std::round(sum);
-      }
-    }
-  }
-}
+void sampleValues(const std::vector<Sampled>& sampled, vtkIdType c, const double* weights,
+  vtkIdList* ids, double nullValue, double* values);
 
 // Writes a point's values (as sampleValues gives them) into the output arrays.
-inline void storeValues(const std::vector<Sampled>& sampled, vtkIdType i, const double* values)
-{
-  for (const Sampled& s : sampled)
-  {
-    const double* v = values + s.Offset;
-    if (s.ToDouble)
-    {
-      std::copy(v, v + s.Components, s.ToDouble + static_cast<size_t>(i) * s.Components);
-      continue;
-    }
-    for (int k = 0; k < s.Components; ++k)
-    {
-      s.To->SetComponent(i, k, v[k]);
-    }
-  }
-}
+void storeValues(const std::vector<Sampled>& sampled, vtkIdType i, const double* values);
 
 // The problem with the inputs of this rank, or an empty string.
-inline std::string localProblem(vtkDataSet* input, vtkDataSet* source)
-{
-  if (!input)
-  {
-    return "No input: connect the geometry to sample at to input 0.";
-  }
-  if (!source)
-  {
-    return "No source: connect the data set that carries the data to input 1 (Source).";
-  }
-  std::ostringstream problem;
-  auto nonFinite = [&problem](vtkDataSet* ds, const char* what) {
-    for (vtkIdType p = 0; p < ds->GetNumberOfPoints(); ++p)
-    {
-      double x[3];
-      ds->GetPoint(p, x);
-      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-      {
-        problem << what << " point " << p << " has a non-finite coordinate.";
-        return true;
-      }
-    }
-    return false;
-  };
-  if (nonFinite(source, "Source"))
-  {
-    return problem.str();
-  }
-  for (vtkIdType c = 0; c < source->GetNumberOfCells(); ++c)
-  {
-    const int type = source->GetCellType(c);
-    if (type == VTK_EMPTY_CELL || type == VTK_VERTEX || type == VTK_POLY_VERTEX ||
-      type == VTK_LINE || type == VTK_POLY_LINE)
-    {
-      problem << "Source cell " << c << " is of type " << type
-              << " (a vertex or line), in which points cannot be located; "
-                 "the source needs cells of dimension 2 or 3.";
-      return problem.str();
-    }
-  }
-  nonFinite(input, "Input");
-  return problem.str();
-}
+std::string localProblem(vtkDataSet* input, vtkDataSet* source);
 
 #if ARM_PROBE_PARALLEL
-inline bool inBox(const double* box, const double x[3], double tol)
-{
-  return box[0] <= box[1] && x[0] >= box[0] - tol && x[0] <= box[1] + tol &&
-    x[1] >= box[2] - tol && x[1] <= box[3] + tol && x[2] >= box[4] - tol && x[2] <= box[5] + tol;
-}
+// Locates n points (x, y, z each) in this rank's piece: per point, a found
+// flag (1 or 0) and the values of every sampled array.
+using ProbeHere = std::function<void(const double* xyz, vtkIdType n, double* answers)>;
 
-// The exchange of the points each rank did not find in its own piece. A
-// missed point goes to every other rank whose source box (widened by the
-// tolerance) holds it; each rank locates what it was sent in its piece and
-// answers with a found flag and the values per point. Of several answers the
-// one of the lowest rank wins, so the result depends on the ranks' pieces
-// only, never on timing. The transfers are collective (gather at one rank
-// after another, then scatter back), so no rank can wait on a message that
-// never comes. `probeHere(xyz, n, answers)` locates n points here;
-// `take(i, values)` stores the values found for point i. Returns an error,
-// or an empty string.
-template <typename ProbeHere, typename Take>
-inline std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCharArray* mask,
-  const std::vector<double>& boxes, double tol, int nValues, const ProbeHere& probeHere,
-  const Take& take)
-{
-  const int size = ranks.Size();
-  const int me = ranks.Rank();
-  std::vector<std::vector<vtkIdType>> sentIds(size);
-  std::vector<std::vector<double>> sentXyz(size);
-  for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
-  {
-    if (mask->GetValue(i) != 0)
-    {
-      continue;
-    }
-    double x[3];
-    output->GetPoint(i, x);
-    for (int r = 0; r < size; ++r)
-    {
-      if (r != me && inBox(&boxes[6 * static_cast<size_t>(r)], x, tol))
-      {
-        sentIds[r].push_back(i);
-        sentXyz[r].insert(sentXyz[r].end(), x, x + 3);
-      }
-    }
-  }
-  // counts[s * size + d]: how many points rank s sends to rank d.
-  std::vector<vtkIdType> mine(size), counts(static_cast<size_t>(size) * size);
-  for (int r = 0; r < size; ++r)
-  {
-    mine[r] = static_cast<vtkIdType>(sentIds[r].size());
-  }
-  if (!ranks.Controller->AllGather(mine.data(), counts.data(), size))
-  {
-    return "The ranks could not share how many points each sends.";
-  }
-  const vtkIdType stride = 1 + nValues;
-  std::vector<vtkIdType> column(size, 0); // points sent to each rank
-  for (int d = 0; d < size; ++d)
-  {
-    for (int s = 0; s < size; ++s)
-    {
-      column[d] += counts[static_cast<size_t>(s) * size + d];
-    }
-    // MPI counts are int: a message of more values cannot be sent.
-    if (column[d] * std::max<vtkIdType>(3, stride) > std::numeric_limits<int>::max())
-    {
-      return "Rank " + std::to_string(d) + " would receive " + std::to_string(column[d]) +
-        " points with " + std::to_string(nValues) +
-        " values each, more than one MPI message holds; use more ranks or fewer arrays.";
-    }
-  }
-  std::vector<vtkIdType> lengths(size), offsets(size);
-  auto layOut = [&](int root, vtkIdType perPoint) {
-    vtkIdType at = 0;
-    for (int s = 0; s < size; ++s)
-    {
-      lengths[s] = root == me ? perPoint * counts[static_cast<size_t>(s) * size + me] : 0;
-      offsets[s] = at;
-      at += lengths[s];
-    }
-  };
-
-  // Gather at each rank in turn the points sent to it, then answer them all.
-  std::vector<double> askedXyz(3 * static_cast<size_t>(column[me]));
-  for (int d = 0; d < size; ++d)
-  {
-    if (column[d] == 0)
-    {
-      continue;
-    }
-    layOut(d, 3);
-    if (!ranks.Controller->GatherV(address(sentXyz[d]), address(askedXyz), 3 * mine[d],
-          lengths.data(), offsets.data(), d))
-    {
-      return "The points to locate could not be sent to rank " + std::to_string(d) + ".";
-    }
-  }
-  std::vector<double> answers(static_cast<size_t>(stride) * column[me]);
-  if (column[me] > 0)
-  {
-    probeHere(askedXyz.data(), column[me], answers.data());
-  }
-  std::vector<std::vector<double>> replies(size);
-  for (int d = 0; d < size; ++d)
-  {
-    if (column[d] == 0)
-    {
-      continue;
-    }
-    layOut(d, stride);
-    replies[d].resize(static_cast<size_t>(stride) * mine[d]);
-    if (!ranks.Controller->ScatterV(address(answers), address(replies[d]), lengths.data(),
-          offsets.data(), stride * mine[d], d))
-    {
-      return "The answers of rank " + std::to_string(d) + " could not be sent back.";
-    }
-  }
-  // The first rank in rank order that found a point gives its values.
-  for (int d = 0; d < size; ++d)
-  {
-    for (size_t j = 0; j < sentIds[d].size(); ++j)
-    {
-      const double* reply = replies[d].data() + j * static_cast<size_t>(stride);
-      if (reply[0] != 0.0 && mask->GetValue(sentIds[d][j]) == 0)
-      {
-        take(sentIds[d][j], reply + 1);
-      }
-    }
-  }
-  return std::string();
-}
+// The exchange of the points each rank did not find in its own piece (mask
+// 0). A missed point goes to every other rank whose source box (widened by
+// the tolerance) holds it; each rank locates what it was sent in its piece
+// (probeHere) and answers with a found flag and the nValues values per point.
+// Of several answers the one of the lowest rank wins, so the result depends
+// on the ranks' pieces only, never on timing: a point found gets mask 1 and
+// its values stored (storeValues). The transfers are collective (gather at
+// one rank after another, then scatter back), so no rank can wait on a
+// message that never comes. Returns an error, or an empty string.
+std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCharArray* mask,
+  const std::vector<Sampled>& sampled, const std::vector<double>& boxes, double tol, int nValues,
+  const ProbeHere& probeHere);
 #endif
 } // namespace probe
 } // namespace arm_vtk

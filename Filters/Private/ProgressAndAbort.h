@@ -1,32 +1,20 @@
-// Whether an algorithm was asked to stop, across the VTK versions the module
-// builds against: vtkAlgorithm::CheckAbort (which also sees ParaView's abort
-// request) came after VTK 9.2.0; older VTK has only the AbortExecute flag.
+// Progress and abort between the Core and a VTK algorithm: the Core reports
+// the fraction done through a callback and stops when it answers false.
 // Private to the module's sources (not installed).
 #pragma once
 
-#include "vtkAlgorithm.h"
-#include "vtkVersionMacros.h"
-
 #include <functional>
+
+class vtkAlgorithm;
 
 namespace arm_vtk
 {
-inline bool abortRequested(vtkAlgorithm* algorithm)
-{
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 20220613)
-  return algorithm->CheckAbort();
-#else
-  return algorithm->GetAbortExecute() != 0;
-#endif
-}
+/// Whether `algorithm` was asked to stop (vtkAlgorithm::CheckAbort where the
+/// VTK built against has it, which also sees ParaView's abort request; the
+/// AbortExecute flag otherwise).
+bool abortRequested(vtkAlgorithm* algorithm);
 
 /// The Core's progress callback for an algorithm: reports the fraction done
 /// and says whether to go on.
-inline std::function<bool(double)> progressReporter(vtkAlgorithm* algorithm)
-{
-  return [algorithm](double fraction) {
-    algorithm->UpdateProgress(fraction);
-    return !abortRequested(algorithm);
-  };
-}
+std::function<bool(double)> progressReporter(vtkAlgorithm* algorithm);
 } // namespace arm_vtk

@@ -1,0 +1,329 @@
+#include "RankPieces.h"
+
+#include "Common/Geometry.h"
+#include "Parallel/RankMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#if ARM_MESHER_PARALLEL
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
+#endif
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace arm_vtk
+{
+int minOverRanks(void* controllerHandle, int value)
+{
+#if ARM_MESHER_PARALLEL
+  int least = value;
+  static_cast<vtkMultiProcessController*>(controllerHandle)
+    ->AllReduce(&value, &least, 1, vtkCommunicator::MIN_OP);
+  return least;
+#else
+  (void)controllerHandle;
+  return value;
+#endif
+}
+
+bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, double z0, int piece,
+  int ghostLevels, vtkUnstructuredGrid* output)
+{
+#if ARM_MESHER_PARALLEL
+  auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
+  const arm::MeshResult& mesh = rm.Mesh;
+  const std::size_t nParts = rm.PartNodes.size();
+  std::vector<long long> mine(2 * nParts), all(2 * nParts);
+  for (std::size_t k = 0; k < nParts; ++k)
+  {
+    mine[k] = rm.PartNodes[k];
+    mine[nParts + k] = rm.PartTriangles[k];
+  }
+  if (!controller->AllReduce(mine.data(), all.data(), static_cast<vtkIdType>(all.size()),
+        vtkCommunicator::SUM_OP))
+  {
+    return false;
+  }
+  const std::vector<std::int64_t> partNodes(all.begin(), all.begin() + nParts);
+  const std::vector<std::int64_t> partTriangles(all.begin() + nParts, all.end());
+  std::vector<std::int64_t> pointIds, cellIds;
+  arm::rankGlobalIds(rm, partNodes, partTriangles, pointIds, cellIds);
+
+  // The size at a shared point: the smallest over the ranks.
+  const std::size_t nNodes = mesh.Points.size();
+  std::vector<double> sizes = mesh.Sizes;
+  {
+    std::vector<double> local(static_cast<std::size_t>(rm.SharedPoints), HUGE_VAL);
+    std::vector<double> least(local.size(), HUGE_VAL);
+    for (std::size_t v = 0; v < nNodes; ++v)
+    {
+      if (rm.NodePart[v] < 0)
+      {
+        local[rm.NodeIndex[v]] = sizes[v];
+      }
+    }
+    if (!local.empty() &&
+      !controller->AllReduce(local.data(), least.data(), static_cast<vtkIdType>(local.size()),
+        vtkCommunicator::MIN_OP))
+    {
+      return false;
+    }
+    for (std::size_t v = 0; v < nNodes; ++v)
+    {
+      if (rm.NodePart[v] < 0)
+      {
+        sizes[v] = least[rm.NodeIndex[v]];
+      }
+    }
+  }
+
+  // Ghosts: every rank's triangles near its border, to all; of the others',
+  // those within ghostLevels rings of this rank's own cells are kept. Local
+  // numbering: this rank's nodes, then the others' points received.
+  struct ForeignPoint
+  {
+    long long Id;
+    double X, Y, Size;
+    int Marker;
+  };
+  std::vector<ForeignPoint> foreign;
+  std::vector<std::array<std::int32_t, 3>> ghostTriangles;
+  std::vector<long long> ghostIds;
+  // The exchange is collective: it runs when any rank asks for ghosts, with
+  // bands as wide as the widest asked.
+  int widest = ghostLevels;
+  if (!controller->AllReduce(&ghostLevels, &widest, 1, vtkCommunicator::MAX_OP))
+  {
+    return false;
+  }
+  if (widest > 0)
+  {
+    const std::vector<int> band = arm::triangleRings(nNodes, mesh.Triangles, rm.Border, widest);
+    // Per triangle sent: cell id and three point ids (ids); per point of
+    // theirs: x, y, size, marker (doubles), in the order of the ids.
+    std::vector<long long> ids;
+    std::vector<double> values;
+    for (std::size_t t = 0; t < band.size(); ++t)
+    {
+      if (band[t] == 0)
+      {
+        continue;
+      }
+      ids.push_back(cellIds[t]);
+      for (std::int32_t v : mesh.Triangles[t])
+      {
+        ids.push_back(pointIds[v]);
+        values.insert(values.end(), { mesh.Points[v].x, mesh.Points[v].y, sizes[v],
+                                      static_cast<double>(mesh.Markers[v]) });
+      }
+    }
+    const int ranks = controller->GetNumberOfProcesses();
+    const int me = controller->GetLocalProcessId();
+    std::vector<vtkIdType> counts(ranks), offsets(ranks);
+    const vtkIdType sent = static_cast<vtkIdType>(ids.size());
+    if (!controller->AllGather(&sent, counts.data(), 1))
+    {
+      return false;
+    }
+    vtkIdType total = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      offsets[r] = total;
+      total += counts[r];
+    }
+    std::vector<long long> allIds(static_cast<std::size_t>(total));
+    std::vector<vtkIdType> valueCounts(ranks), valueOffsets(ranks);
+    for (int r = 0; r < ranks; ++r)
+    {
+      valueCounts[r] = counts[r] / 4 * 12;
+      valueOffsets[r] = offsets[r] / 4 * 12;
+    }
+    std::vector<double> allValues(static_cast<std::size_t>(total / 4 * 12));
+    if (!controller->AllGatherV(ids.data(), allIds.data(), sent, counts.data(), offsets.data()) ||
+      !controller->AllGatherV(values.data(), allValues.data(), static_cast<vtkIdType>(values.size()),
+        valueCounts.data(), valueOffsets.data()))
+    {
+      return false;
+    }
+    // Only this rank's border nodes can be met by the others' triangles.
+    std::unordered_map<long long, std::int32_t> local;
+    for (std::size_t v = 0; v < nNodes; ++v)
+    {
+      if (rm.Border[v])
+      {
+        local.emplace(pointIds[v], static_cast<std::int32_t>(v));
+      }
+    }
+    std::vector<std::array<std::int32_t, 3>> tris = mesh.Triangles;
+    std::vector<long long> received;
+    for (int r = 0; r < ranks; ++r)
+    {
+      if (r == me)
+      {
+        continue;
+      }
+      for (vtkIdType at = offsets[r]; at < offsets[r] + counts[r]; at += 4)
+      {
+        std::array<std::int32_t, 3> tri{};
+        for (int k = 0; k < 3; ++k)
+        {
+          const double* x = &allValues[static_cast<std::size_t>(at / 4 * 12 + 4 * k)];
+          const auto it = local.emplace(allIds[at + 1 + k], static_cast<std::int32_t>(nNodes + foreign.size()));
+          if (it.second)
+          {
+            foreign.push_back({ allIds[at + 1 + k], x[0], x[1], x[2], static_cast<int>(x[3]) });
+          }
+          tri[k] = it.first->second;
+        }
+        tris.push_back(tri);
+        received.push_back(allIds[at]);
+      }
+    }
+    std::vector<char> seed(nNodes + foreign.size(), 0);
+    std::fill(seed.begin(), seed.begin() + static_cast<std::ptrdiff_t>(nNodes), 1);
+    const std::vector<int> ring = arm::triangleRings(seed.size(), tris, seed, std::max(0, ghostLevels));
+    for (std::size_t i = 0; i < received.size(); ++i)
+    {
+      if (ring[mesh.Triangles.size() + i] > 0)
+      {
+        ghostTriangles.push_back(tris[mesh.Triangles.size() + i]);
+        ghostIds.push_back(received[i]);
+      }
+    }
+  }
+
+  // Points: this rank's nodes (output ids 0 .. n-1), then the others' points
+  // that kept ghost triangles use.
+  std::vector<vtkIdType> foreignOut(foreign.size(), -1);
+  std::vector<std::size_t> foreignUsed;
+  for (const auto& tri : ghostTriangles)
+  {
+    for (std::int32_t v : tri)
+    {
+      if (v >= static_cast<std::int32_t>(nNodes) && foreignOut[v - nNodes] < 0)
+      {
+        foreignOut[v - nNodes] = static_cast<vtkIdType>(nNodes + foreignUsed.size());
+        foreignUsed.push_back(v - nNodes);
+      }
+    }
+  }
+  const auto nOut = static_cast<vtkIdType>(nNodes + foreignUsed.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nOut);
+  vtkNew<vtkIdTypeArray> gids;
+  gids->SetName("GlobalIds");
+  gids->SetNumberOfValues(nOut);
+  vtkNew<vtkDoubleArray> meshSize;
+  meshSize->SetName("MeshSize");
+  meshSize->SetNumberOfValues(nOut);
+  vtkNew<vtkIntArray> marker;
+  marker->SetName("BoundaryMarker");
+  marker->SetNumberOfValues(nOut);
+  vtkNew<vtkUnsignedCharArray> pointGhosts;
+  pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  pointGhosts->SetNumberOfValues(nOut);
+  for (std::size_t v = 0; v < nNodes; ++v)
+  {
+    const auto id = static_cast<vtkIdType>(v);
+    points->SetPoint(id, mesh.Points[v].x, mesh.Points[v].y, z0);
+    gids->SetValue(id, pointIds[v]);
+    meshSize->SetValue(id, sizes[v]);
+    marker->SetValue(id, mesh.Markers[v]);
+    pointGhosts->SetValue(id, rm.NodeOwner[v] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  for (std::size_t i = 0; i < foreignUsed.size(); ++i)
+  {
+    const ForeignPoint& p = foreign[foreignUsed[i]];
+    const auto id = static_cast<vtkIdType>(nNodes + i);
+    points->SetPoint(id, p.X, p.Y, z0);
+    gids->SetValue(id, p.Id);
+    meshSize->SetValue(id, p.Size);
+    marker->SetValue(id, p.Marker);
+    pointGhosts->SetValue(id, vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  auto outId = [&](std::int32_t v) {
+    return v < static_cast<std::int32_t>(nNodes) ? static_cast<vtkIdType>(v) : foreignOut[v - nNodes];
+  };
+
+  // Cells: this rank's triangles, then the ghosts.
+  const std::size_t nOwn = mesh.Triangles.size();
+  const auto nCells = static_cast<vtkIdType>(nOwn + ghostTriangles.size());
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(3 * nCells);
+  vtkNew<vtkIdTypeArray> offsetsOut;
+  offsetsOut->SetNumberOfValues(nCells + 1);
+  vtkNew<vtkIdTypeArray> cellGids;
+  cellGids->SetName("GlobalIds");
+  cellGids->SetNumberOfValues(nCells);
+  vtkNew<vtkDoubleArray> quality;
+  quality->SetName("Quality");
+  quality->SetNumberOfValues(nCells);
+  vtkNew<vtkDoubleArray> minAngle;
+  minAngle->SetName("MinAngle");
+  minAngle->SetNumberOfValues(nCells);
+  vtkNew<vtkUnsignedCharArray> cellGhosts;
+  cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  cellGhosts->SetNumberOfValues(nCells);
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    const bool own = c < static_cast<vtkIdType>(nOwn);
+    const auto& tri = own ? mesh.Triangles[c] : ghostTriangles[c - nOwn];
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      connectivity->SetValue(3 * c + k, outId(tri[k]));
+      points->GetPoint(outId(tri[k]), p[k]);
+    }
+    offsetsOut->SetValue(c, 3 * c);
+    cellGids->SetValue(c, own ? cellIds[c] : ghostIds[c - nOwn]);
+    const arm::Vec2 a{ p[0][0], p[0][1] }, b{ p[1][0], p[1][1] }, d{ p[2][0], p[2][1] };
+    quality->SetValue(c, arm::radiusRatio(a, b, d));
+    minAngle->SetValue(c, arm::minAngleDeg(a, b, d));
+    cellGhosts->SetValue(c, own ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+  }
+  offsetsOut->SetValue(nCells, 3 * nCells);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsetsOut, connectivity);
+  output->SetPoints(points);
+  output->SetCells(VTK_TRIANGLE, cells);
+  output->GetPointData()->AddArray(meshSize);
+  output->GetPointData()->AddArray(marker);
+  output->GetPointData()->SetGlobalIds(gids);
+  output->GetCellData()->AddArray(quality);
+  output->GetCellData()->AddArray(minAngle);
+  output->GetCellData()->SetGlobalIds(cellGids);
+  if (ghostLevels > 0)
+  {
+    output->GetPointData()->AddArray(pointGhosts);
+    output->GetCellData()->AddArray(cellGhosts);
+  }
+  return true;
+#else
+  (void)controllerHandle;
+  (void)rm;
+  (void)z0;
+  (void)piece;
+  (void)ghostLevels;
+  (void)output;
+  return false;
+#endif
+}
+
+} // namespace arm_vtk
