@@ -89,7 +89,8 @@ TEST(Mesher, RightAngledCornersGetTwoTriangles)
 // 10,000 triangles) have 0.99338 and 0.99773 (Gmsh 4.8, measured beside ours
 // in Testing/Benchmarks). Most of what ours lose is on the seams where the
 // lattices grown from two walls meet at 90 degrees; the last mean pass
-// (meanPass) visits those stars too (before: 0.99334 and 0.99769).
+// (meanPass) visits those stars too, which puts ours above Gmsh's there
+// (docs/design.md, Optimisation, step 4).
 TEST(Mesher, UniformSquaresReachGmshFrontalDelaunayMeanQuality)
 {
   const std::pair<double, double> cases[] = { { 1e3, 0.99338 }, { 1e4, 0.99773 } };
@@ -119,10 +120,10 @@ TEST(Mesher, SquareWithHoles)
 
 // Two holes 1.7e-9 apart, with sizes 3000 times the gap: the field near the
 // second hole's edge comes from the first hole's nodes, so its faces are many
-// times longer than the field there. The front found them by their mid-points
-// only, crossed one, left the square and ran to its bound of 5e5 triangles.
-// Now the mesh is valid (the sliver between the holes is thin by force, so no
-// quality is asked).
+// times longer than the field there. Range queries find such long faces
+// through their grid as well as by their mid-points (Front::LongRatio), so
+// the front crosses none of them and stays in the square: the mesh is valid
+// (the sliver between the holes is thin by force, so no quality is asked).
 TEST(Mesher, HolesAlmostTouchingGiveAValidMesh)
 {
   const double gap = 1.7e-9;
@@ -135,14 +136,13 @@ TEST(Mesher, HolesAlmostTouchingGiveAValidMesh)
   EXPECT_EQ(r.Validity, "");
 }
 
-// Kept boundary edges 1 long whose ends ask for sizes near 1e-4 (from the
-// fuzzer). The triangles on a kept edge are as long as the edge, so the field
-// next to it may not go below the edge's length, and at gradation 1.158 it
-// cannot come down to 1e-4 within the square: two triangles, and a warning
-// that says why the sizes asked were not met. Before that floor, the first
-// rows were far longer than the field: the front left the square and ran
-// toward its bound of 1.4e9 triangles, and once long faces were added to the
-// ranges, it stopped with an error at a face near the corner of size 1e-4.
+// Kept boundary edges 1 long whose ends ask for sizes near 1e-4. The
+// triangles on a kept edge are as long as the edge, so the field next to it
+// may not go below the edge's length, and at gradation 1.158 it cannot come
+// down to 1e-4 within the square: two triangles, and a warning
+// that says why the sizes asked were not met. With the field below the
+// edges' length the first rows would be far longer than the field and the
+// front could not close (docs/design.md, Input checks and the boundary).
 TEST(Mesher, KeptEdgesFarLongerThanTheirSizesGiveAValidMeshAndAWarning)
 {
   Shape s = square();
@@ -161,9 +161,8 @@ TEST(Mesher, KeptEdgesFarLongerThanTheirSizesGiveAValidMeshAndAWarning)
 
 // A circle of 100 kept vertices (edges 0.063) meshed at 0.02: the mesh grades
 // from the edges' length at the circle down to the size asked inside, with good
-// angles. Before the floor the triangles on the kept edges were as long as the
-// edges but their apexes followed the field: a minimum angle of 24.5 degrees
-// at 0.02, 13.3 at 0.01 (and at 0.001 the front could not close).
+// angles: the floor under the field makes the apexes on the kept edges follow
+// the edges' length, where the field alone would give them thin triangles.
 TEST(Mesher, KeptCircleGradesDownToTheSizeAsked)
 {
   Shape s;
@@ -265,8 +264,8 @@ TEST(Mesher, CombWithThinSlots)
 
 // The same comb with one target size for everything, larger than the slots
 // are wide: the slots' 0.04 bottoms set the size next to them (a vertex's size
-// is at most its shortest input edge), so the teeth still mesh well. Before
-// that rule the smallest angle was 22.6 degrees at both sizes.
+// is at most its shortest input edge), so the teeth mesh well: at the size
+// asked, the slots' corners would get triangles below the angle bar.
 TEST(Mesher, CombWithSlotsNarrowerThanTheTargetSize)
 {
   std::vector<arm::Vec2> comb{ { 0, 0 }, { 1, 0 }, { 1, 0.5 } };
@@ -314,8 +313,7 @@ TEST(Mesher, ContractionGradedBySizesAndControlPoints)
 // mean quality 0.979, mean |ln(length / size)| 0.066); with it the rows widen
 // (0.986 and 0.046; the first row keeps the wall's spacing, as the test below
 // asks). The front alone, with its wider clearances, gains less (0.961 ->
-// 0.967). The better the post-pass, the less quality there is to gain: before
-// the relaxed valence flips it left 0.972 and 0.982.
+// 0.967). The better the post-pass, the less quality there is to gain.
 TEST(Mesher, RowsWidenWhereTheSizesGrow)
 {
   Shape s;
@@ -405,8 +403,8 @@ TEST(Mesher, RowsUnderTheCapSpreadToIt)
 // Interior nodes of valence 4 or 8 and more carry the worst triangles once
 // every angle is above the bar. On the contraction at a fifth of its sizes the
 // front leaves 58 of them among 4,673 interior nodes; the post-pass's relaxed
-// valence flips leave none of 4,989, where without them it left 22 (flips judged
-// before relaxing, or none; 1 of 4,793 when the first row was spread).
+// valence flips leave none of 4,989, where flips judged before relaxing, or
+// none, leave 22 (and spreading the first row, 1 of 4,793).
 TEST(Mesher, PostPassRemovesValenceFourAndEightNodes)
 {
   const Shape s = fineContraction();

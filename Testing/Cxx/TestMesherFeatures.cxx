@@ -31,8 +31,9 @@ Shape channel(double w)
 } // namespace
 
 // The walls of a channel 20 times narrower than the size are split to the
-// channel's width. Before gaps were measured, the channel held one row of
-// triangles 0.1 long and 0.005 high: a minimum angle of 4.2 degrees.
+// channel's width, as the gap pass sizes them; split at the size asked, the
+// channel would hold one row of triangles 20 times longer than high
+// (docs/design.md, Narrow gaps).
 TEST(Mesher, NarrowChannelIsMeshedAcrossItsWidth)
 {
   expectGoodMesh(channel(0.005), withSize(0.1));
@@ -41,9 +42,9 @@ TEST(Mesher, NarrowChannelIsMeshedAcrossItsWidth)
 // Wedges of 10, 5 and 2 degrees, 1 long, at size 0.05: the corner's sides
 // face each other across the domain, so from a guard next to the corner on
 // the sides are sized to the width between them, and one triangle fills the
-// corner. Before, the sides kept the size asked until the width was far below
-// it (24.8 degrees next to the 10 degree corner, 15.4 next to the 5 degree
-// one) and the 2 degree wedge failed the angle bar by 24 degrees.
+// corner; sides that keep the size asked until the width is far below it
+// get triangles far below the bar next to the corner (docs/design.md, Sharp
+// corners and constraint corners).
 TEST(Mesher, SharpWedgesMeetTheAngleBars)
 {
   for (const double degrees : { 10.0, 5.0, 2.0 })
@@ -61,8 +62,8 @@ TEST(Mesher, SharpWedgesMeetTheAngleBars)
                   "mean quality %.4f\n",
         degrees, passes, r.Triangles, r.Quality.MinAngle, r.AngleShortfall, r.Quality.MeanQuality);
       // The front alone misses them at 5 degrees (see the README's limits).
-      // At 2 degrees its mean quality was 0.82 while the wedge's sides were
-      // staggered only outside their guards; staggered whole, 0.96.
+      // At 2 degrees it meets them because the wedge's sides are staggered
+      // inside their guards too (docs/design.md, Narrow gaps).
       if (passes > 0 || degrees != 5.0)
       {
         EXPECT_LE(r.AngleShortfall, 0.0) << degrees << " degrees";
@@ -74,8 +75,8 @@ TEST(Mesher, SharpWedgesMeetTheAngleBars)
 
 // The same for a hole's corner: a notch of 5 degrees cut into a square hole,
 // so the domain reaches into the hole as a sharp wedge. A hole joins the front
-// only when the front reaches it, and its corner is filled then (before, the
-// front cut this corner in two triangles of half its angle, 2.5 degrees).
+// only when the front reaches it, and its corner is filled then; unfilled,
+// the front would cut the corner into two triangles of half its angle.
 TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
 {
   const double t = 0.3 * std::tan(0.5 * 5.0 * M_PI / 180.0);
@@ -99,20 +100,17 @@ TEST(Mesher, SharpCornerOfAHoleMeetsTheAngleBar)
 
 // Constraints have the domain on both sides, and their corners are guarded
 // too: a bend of a crack, a crack meeting a wall and one meeting a hole's
-// corner, each at 10, 8, 5, 3 and 2 degrees. Unguarded, the sides kept the
-// size asked until they were far closer together than that (25.7 degrees next
-// to the 8 degree bend, 26.7 next to the 8 degree wall corner, 30.0 next to
-// the 8 degree hole corner when that corner was not filled with its hole).
-// Guarded, the far side's faces along the guards are 1 / angle times longer
-// than the nodes after them are apart: without the corners' fans
-// (Meshing/CornerFans.cxx) the post-pass left 28.8 degrees next to a 5 degree
-// bend, 24.8 at 3 and 18.0 at 2, and the front alone 6.8-8.7 degrees next to
-// the 8 and 10 degree bends. With the post-pass every triangle clears its bar
-// by 3 degrees, or by 45% of the corner's angle below 6.7 degrees (the
+// corner, each at 10, 8, 5, 3 and 2 degrees. Unguarded, the sides would keep
+// the size asked until they are far closer together than that. Guarded, the
+// far side's faces along the guards are 1 / angle times longer than the nodes
+// after them are apart, a jump the corners' fans (Meshing/Front/CornerFans.cxx)
+// take, so the triangles beyond them meet the bar (docs/design.md, Sharp
+// corners and constraint corners). With the post-pass every triangle clears
+// its bar by 3 degrees, or by 45% of the corner's angle below 6.7 degrees (the
 // triangles at the corner, whose bar is half its angle, have about the
-// corner's angle; the fans' thin triangles there too): its smallest
-// angles leave out the corners' own (see MeshOptimizer.h); counting them, the
-// 8 and 10 degree wall corners kept 30.5.
+// corner's angle; the fans' thin triangles there too): the post-pass's
+// smallest angles leave out the corners' own (see MeshOptimizer.h), so the
+// triangles around a corner still move.
 TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
 {
   for (const double degrees : { 10.0, 8.0, 5.0, 3.0, 2.0 })
@@ -154,10 +152,10 @@ TEST(Mesher, SharpCornersOfConstraintsMeetTheAngleBars)
 }
 
 // A bend whose corner lies nearer to a wall than twice its guard: its guard
-// is shortened to half that distance (it was left unguarded, and the sides
-// kept the size asked until they nearly touched: triangles of 19.5, 20.2 and
-// 18.9 degrees next to a 4 degree bend 0.08, 0.06 and 0.03 from the wall at
-// size 0.05). Found by fuzzing.
+// is shortened to half that distance, so the corner is still guarded (an
+// unguarded bend's sides keep the size asked until they nearly touch, and get
+// triangles near 20 degrees; docs/design.md, Sharp corners and constraint
+// corners).
 TEST(Mesher, SharpBendsNextToAWallMeetTheAngleBar)
 {
   const double t = 4.0 * M_PI / 180.0;
@@ -174,11 +172,11 @@ TEST(Mesher, SharpBendsNextToAWallMeetTheAngleBar)
 }
 
 // A V-shaped constraint whose short leg's free end lies about half a size
-// from the long leg: with its bend of 13 or 15 degrees unguarded, the two legs
-// never faced each other in the gap pass, the wedge between them kept the size
-// asked, and the triangles at the free end (where the bar is 30 degrees, the
-// domain lying all around it) had 27.0 and 29.9 degrees. Both-sided corners
-// are now guarded up to 20 degrees. Found by fuzzing.
+// from the long leg, with a bend of 13 or 15 degrees. Both-sided corners are
+// guarded up to 20 degrees, so the two legs face each other in the gap pass
+// and the wedge between them is sized to its width; unguarded, it would keep
+// the size asked and the triangles at the free end (where the bar is 30
+// degrees, the domain lying all around it) would miss the bar.
 TEST(Mesher, BentConstraintsFreeEndNearItsOtherLegMeetsTheAngleBar)
 {
   for (const double degrees : { 13.0, 15.0 })
@@ -196,12 +194,13 @@ TEST(Mesher, BentConstraintsFreeEndNearItsOtherLegMeetsTheAngleBar)
 }
 
 // A constraint that doubles back on itself at a 1.3 degree bend, meshed by
-// the front alone (found by fuzzing). The front once took, at its third
-// failure of a face, a triangle whose side ran along the constraint over one
+// the front alone. A triangle whose side runs along the constraint over one
 // of its split nodes (outside only by the rounding of where the split put
-// it), which left three nodes of one straight constraint edge as a cavity
-// that only a triangle flat to rounding could fill; it filled it, and the
-// constraint edge was covered twice.
+// it) would leave three nodes of one straight constraint edge as a cavity
+// that only a triangle flat to rounding can fill, covering the edge twice.
+// Such flat triangles are refused, and after two failures of a face a point
+// within that rounding of a new triangle counts as inside it
+// (docs/design.md, Advancing front), so neither can happen.
 TEST(Mesher, NodesOfOneStraightEdgeNeverMakeATriangle)
 {
   Shape s;
@@ -217,10 +216,10 @@ TEST(Mesher, NodesOfOneStraightEdgeNeverMakeATriangle)
   }
 }
 
-// Two random constraints (found by fuzzing the front alone) whose bends leave
-// a gap where the size falls to 0.001 next to faces 0.03-0.05 long: the last
-// cavities there, a triangle and a quadrilateral, lay beyond the reach of the
-// front's candidates and the front stopped. They are closed as a last resort.
+// Two random constraints, meshed by the front alone, whose bends leave a gap
+// where the size falls to 0.001 next to faces 0.03-0.05 long: the last
+// cavities there, a triangle and a quadrilateral, lie beyond the reach of the
+// front's candidates. They are closed as a last resort (Front::closeCavity).
 TEST(Mesher, CavitiesOfFacesFarLongerThanTheSizeClose)
 {
   Shape first;
@@ -242,13 +241,12 @@ TEST(Mesher, CavitiesOfFacesFarLongerThanTheSizeClose)
   }
 }
 
-// A strip whose walls are a gap apart along their whole length: both walls
-// are split alike, so before their nodes faced each other in pairs and the
-// strip filled with right triangles (mean quality 0.828, under the bar); one
-// wall is now split half a step shifted, and the triangles are nearly
-// equilateral. Its end edges are one and a half steps long: with half steps
-// the front alone made 26.6-degree triangles at the strip's ends (now 45).
-// Tilted, so that no axis helps.
+// A strip whose walls are a gap apart along their whole length: split alike,
+// their nodes would face each other in pairs and the strip would fill with
+// right triangles, under the bar; one wall is split half a step shifted, so
+// the triangles are nearly equilateral. Its end edges are one and a half
+// steps long, which gives the front alone 45-degree triangles at the strip's
+// ends (docs/design.md, Narrow gaps). Tilted, so that no axis helps.
 TEST(Mesher, StripAGapWideGetsStaggeredWalls)
 {
   const double c = std::cos(0.3);
@@ -304,11 +302,11 @@ TEST(Mesher, NotchOutsideTheDomainIsNoGap)
   EXPECT_GT(shortest, 0.05);
 }
 
-// A constraint 1.1e-8 above a wall (and two 2e-8 apart, from the fuzzer): the
-// last triangle under the first has the constraint as a side while its upper
-// side is still open, so both directions of that edge are in the front. The
-// front took a new side whose direction was already there for a duplicate
-// face and could not close; the triangle closes the reverse face instead.
+// A constraint 1.1e-8 above a wall (and two 2e-8 apart): the last triangle
+// under the first has the constraint as a side while its upper side is
+// still open, so both directions of that edge are in the front. A new side
+// whose direction is already there would make a duplicate face the front
+// cannot close, so the triangle closes the reverse face instead.
 TEST(Mesher, ConstraintAlmostOnAWallGivesAValidMesh)
 {
   Shape s = square();

@@ -87,9 +87,10 @@ TEST(MesherRandom, RandomPolygonsWithHolesAreValid)
   EXPECT_EQ(failures, 0);
 }
 
-// Seeds that once broke the front, from longer runs of the test above with other
-// bases: 779590 is a star with a spike 0.003 wide, through whose wall a
-// triangle to a far candidate leaked before candidates were kept within the range.
+// Seeds kept from longer runs of the test above with other bases, each a case
+// the front must handle: 779590 is a star with a spike 0.003 wide, whose wall
+// a triangle to a candidate far outside the range could cross unseen; the
+// candidates stay within the range (Front::tryFace), so none does.
 TEST(MesherRandom, SeedsThatOnceFailedAreValid)
 {
   for (const unsigned seed : { 779590u })
@@ -100,12 +101,12 @@ TEST(MesherRandom, SeedsThatOnceFailedAreValid)
 
 namespace
 {
-// Near-degenerate input, as a fuzzer found it: walls, holes and constraints
+// Near-degenerate input, the kind a fuzzer makes: walls, holes and constraints
 // 1e-2 to 1e-12 apart, near-collinear vertices, thin slots, and boundaries kept
 // whole whose end sizes are far smaller than their edges. Each case must end
 // with a valid mesh or with the front's error naming a face; never with an
-// invalid mesh, nor by running to the triangle bound (a front that left the
-// domain or crossed a face did that, for tens of seconds).
+// invalid mesh, nor by running to the triangle bound (where a front that
+// leaves the domain or crosses a face would spend tens of seconds).
 armtest::Shape degenerateShape(std::mt19937& rng, arm::MesherOptions& o)
 {
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -164,9 +165,10 @@ armtest::Shape degenerateShape(std::mt19937& rng, arm::MesherOptions& o)
 }
 } // namespace
 
-// With the post-pass and with the front alone. The front alone once put a
-// point 6e-13 from a constraint 1.2e-12 above a wall (seed 91), where the two
-// were staggered across that unresolvable gap.
+// With the post-pass and with the front alone. Seed 91 has a constraint
+// 1.2e-12 above a wall, a gap too narrow to resolve: walls across such a gap
+// are not staggered (docs/design.md, Narrow gaps); staggered, they would make
+// the front alone put a point within half the gap of the constraint.
 TEST(MesherRandom, NearDegenerateInputMeshesOrStopsAtAFace)
 {
   for (const int passes : { 2, 0 })

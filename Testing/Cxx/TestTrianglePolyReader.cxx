@@ -75,8 +75,9 @@ TEST(TrianglePolyReader, MalformedFilesNameTheLine)
     { "4 2 0 0\n1 0 0\n2 1 0\n", 3 },                      // ends early
     { "3 2 0 0\n1 0 0\n2 1 0\n3 1 1\n3 0\n1 1 2\n2 2 9\n", 7 }, // missing vertex
     { "3 2 0 0\n0 0 0\n2 1 0\n", 3 },                      // numbering jumps
-    // Numbers no int holds, where the file gives a count, a flag or a marker
-    // (once converted unchecked, which is undefined behaviour).
+    // Numbers no int holds, where the file gives a count, a flag or a marker:
+    // each is checked before it is converted (unchecked, the conversion is
+    // undefined behaviour).
     { "3 2 1e30 0\n0 0 0\n1 1 0\n2 0 1\n", 1 },           // attribute count
     { "3 2 0 1e30\n0 0 0\n1 1 0\n2 0 1\n", 1 },           // marker flag
     { "3 2 0 0\n1e30 0 0\n1 1 0\n2 0 1\n", 2 },           // first vertex number

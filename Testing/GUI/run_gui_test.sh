@@ -46,7 +46,7 @@ trap cleanup EXIT
 # from a number spread by the process id, far from the :0, :90 and :99 that
 # desktops, capture_paraview.sh and xvfb-run take. Xvfb's own search
 # (-displayfd alone) walks up from :0 and, run beside other X servers and
-# parallel tests, was seen to leave a display that stopped answering.
+# parallel tests, can leave a display that stops answering.
 # Xvfb writes the number to fd 3 once it accepts connections; -noreset keeps
 # it from resetting when its last client leaves (paraview --version, then
 # paraview, connect one after the other).

@@ -145,7 +145,9 @@ double radiusRatio(Vec2 a, Vec2 b, Vec2 c)
 double minAngleDeg(Vec2 a, Vec2 b, Vec2 c)
 {
   // The smallest angle lies opposite the shortest side (law of sines): one
-  // arctangent instead of three, which were a visible share of a run.
+  // arctangent instead of three: the front judges every candidate triangle,
+  // and the filters every output triangle, by this angle (the cost of three:
+  // docs/design.md, Exact geometry).
   const double la = dist2(b, c);
   const double lb = dist2(c, a);
   const double lc = dist2(a, b);

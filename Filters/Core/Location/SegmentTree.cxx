@@ -139,7 +139,8 @@ void SegmentTree<Dim>::build(const double* boxes, std::int32_t count, double pad
   {
     this->orderByLowEnd(items, 1);
   }
-  // Measured on graded meshes: 1.55-1.64 nodes and 10.3-10.4 list entries per cell.
+  // Room for what a tree needs (docs/design.md, Segment tree), so the build
+  // does not reallocate.
   this->Nodes.reserve(2 * static_cast<std::size_t>(count) + 16);
   this->ItemList.reserve(12 * static_cast<std::size_t>(count) + 16);
   this->Work = std::move(items);

@@ -34,11 +34,12 @@ class SegmentTree
 {
 public:
   /// Ranks per leaf, and list length below which a node scans instead of
-  /// holding a subtree of the next axis, from the benchmark. In 3D a query
-  /// passes three levels, so smaller leaves pay off there: 4 and 8 answer
-  /// tetrahedra faster than 8 and 16, for somewhat more memory a cell. In 2D,
-  /// 4/8, 8/8 and 16/16 are no faster than 8/16 beyond the machine's noise,
-  /// and 4/8 and 8/8 cost far more memory on graded meshes (docs/design.md).
+  /// holding a subtree of the next axis. In 3D a query passes three levels,
+  /// so smaller leaves pay off there: 4 and 8 answer tetrahedra faster than 8
+  /// and 16, for somewhat more memory a cell. In 2D smaller leaves and lists
+  /// answer no faster and cost far more memory on graded meshes, and larger
+  /// ones answer no faster either (the measurements: docs/design.md, Segment
+  /// tree).
   static constexpr int LeafRanks = Dim == 3 ? 4 : 8;
   static constexpr int ScanCutoff = Dim == 3 ? 8 : 16;
 

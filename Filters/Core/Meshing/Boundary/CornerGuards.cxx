@@ -25,7 +25,8 @@ namespace
 {
 // A corner with another segment closer than twice its guard gets a shorter
 // guard, half that distance, when that is at least this share of it; below,
-// it is left unguarded (shorter guards left faces the front could not close).
+// it is left unguarded, since shorter guards leave faces the front cannot
+// close (docs/design.md, Sharp corners and constraint corners).
 constexpr double MinGuardShare = 0.25;
 } // namespace
 
@@ -62,9 +63,9 @@ std::vector<SharpCornerAt> guardSharpCorners(const std::vector<Vec2>& pts,
     return r.Vertex < s.Vertex || (r.Vertex == s.Vertex && r.Angle < s.Angle);
   });
   // The segments' boxes: a guard stays whole, so it must stay clear of every
-  // other part of the boundary (a constraint zigzagging back next to its own
-  // corner left a whole guard 0.003 from a vertex, and the front could not
-  // close there).
+  // other part of the boundary (a whole guard next to another vertex, as
+  // where a constraint zigzags back next to its own corner, leaves faces the
+  // front cannot close).
   std::vector<double> boxes(4 * segs.size());
   for (std::size_t k = 0; k < segs.size(); ++k)
   {

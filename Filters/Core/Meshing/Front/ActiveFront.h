@@ -49,9 +49,10 @@ struct Face
 // twice its area is below 1e-13 of its longest side squared (the sine of its
 // smallest angle is below about 1e-13). Three nodes that split one straight
 // input edge are such a triangle, positive only by the rounding of where the
-// split put them; the front took one, at its last fallback level, next to a
-// 1.3 degree bend of a constraint. Boundaries 1e-12 apart on a unit domain
-// still give triangles 200 times above the bound.
+// split put them. The front's last fallback level can reach one (next to a
+// sharp constraint bend), which would cover that edge twice: it is refused.
+// Boundaries 1e-12 apart on a unit domain still give triangles 200 times
+// above the bound.
 constexpr double RoundingSine = 1e-13;
 inline bool flat(Vec2 a, Vec2 b, Vec2 c)
 {
@@ -171,15 +172,15 @@ private:
   // A range query finds a face by its mid-point, which is enough for faces
   // about as long as the size field asks near them, the range reaching a half
   // size beyond the new triangle. A face much longer than that (a hole's edge
-  // next to a finer boundary, whose nodes set the field there; before kept
-  // input edges put a floor under the field, also a kept edge where the sizes
-  // are far smaller) can cross the new triangle with its mid-point far outside the range:
-  // such "long" faces are also filed by the cells of a square grid that their
-  // boxes meet, and added to every range whose box meets theirs. Without
-  // this, the front left a unit square through a kept edge of length 1 whose
-  // end sizes were 1e-4 and 5e-3, and never closed. (With a ratio of 1.5 the
-  // Data shapes' meshes changed, so the front makes faces that long; with 2
-  // they are the same.)
+  // next to a finer boundary, whose nodes set the field there) can cross the
+  // new triangle with its mid-point far outside the range, and a triangle
+  // over it would take the front out of the domain. So such "long" faces are
+  // also filed by the cells of a square grid that their boxes meet, and added
+  // to every range whose box meets theirs: every face that can cross a new
+  // triangle is in its range. A face longer than LongRatio times the field at
+  // its mid-point is long; the ratio lies above the faces the front makes
+  // itself, so the grid leaves the Data shapes' meshes as they are
+  // (docs/design.md, Advancing front).
   static constexpr double LongRatio = 2.0;
   // A face no longer than this times the field at its larger end is not long
   // (see addFace).

@@ -14,8 +14,8 @@ namespace front
 // A sharp input corner: the triangle of its apex and the first nodes on its
 // two sides, when it is valid (the faces are there, it crosses no face and
 // holds no front point). The front itself would take such a triangle only
-// after failing the faces several times, and meanwhile it put points into
-// the corner (a 10 degree corner came out as two triangles of 5 degrees).
+// after failing the faces several times, and meanwhile put points into the
+// corner, cutting it into triangles of half its angle.
 bool Front::fillCorner(std::int32_t apex, std::int32_t next, std::int32_t previous)
 {
   const auto it = this->Edges.find(edgeKey(apex, next));

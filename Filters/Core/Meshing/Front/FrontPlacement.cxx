@@ -70,8 +70,8 @@ bool Front::tryFace(std::int32_t f)
   // the ideal point than the range's half-width over RangeFactor: a third of
   // the half-width stays between the triangle and the range's edge. A triangle
   // to a point at the edge could cross a face whose mid-point lies just outside
-  // the range, which the checks below do not see (found by a random polygon
-  // with a spike 0.003 wide: the front leaked out through its wall).
+  // the range, which the checks below do not see, and take the front out of
+  // the domain through the wall of a spike thinner than the range.
   const double candidateReach = halfWidth / RangeFactor;
   this->Candidates.clear();
   double nearest = HUGE_VAL;

@@ -114,9 +114,9 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle, bool a
   // sub-chains i..j; a triangle is usable when counter-clockwise and empty.
   // The last resort also takes triangles flat to rounding: they fill the whole
   // loop, so no cavity is left behind them, and a loop that is flat itself has
-  // no other filling (a channel 1.2e-6 wide at size 0.005 left the triangle of
-  // its mouth's two corners and the next node on the wall they lie on, twice
-  // its area 3e-15 of its longest side squared).
+  // no other filling (at the mouth of a channel far narrower than the size,
+  // the mouth's two corners and the next node on their wall make such a
+  // triangle).
   auto usable = [&](int i, int k, int j) {
     if (orient(p[i], p[k], p[j]) <= 0 || (!anySize && flat(p[i], p[k], p[j])))
     {
@@ -324,11 +324,10 @@ bool Front::closeSmallLoop(std::int32_t f, double h, double minimumAngle, bool a
 // The last resort for a face that failed twice: the closed loop of at most
 // MaxLoop front faces through it, whatever their lengths, triangulated as in
 // closeSmallLoop when nothing of the front lies inside. The front's own
-// candidates reach only as far as the local size, so a cavity of faces far
-// longer than that (left where the sizes shrink fast, next to a gap) stayed
-// open (found by fuzzing: a triangle 0.0016 wide and 0.05 long, and a
-// quadrilateral of faces 0.03-0.05 long where the size was 0.001, both next
-// to constraints).
+// candidates reach only as far as the local size, so they cannot close a
+// cavity of faces far longer than that (left where the sizes shrink fast,
+// next to a gap or a constraint: a sliver of faces 30-50 sizes long); this
+// closes it, so such a cavity does not stop the run.
 bool Front::closeCavity(std::int32_t f)
 {
   constexpr int MaxLoop = 8;

@@ -122,8 +122,9 @@ std::int64_t Optimizer::relaxedFlipPass(std::vector<char>& touched)
   // triangle is below the floor, could otherwise trade a triangle above the
   // bar for one below it and keep the count below the floor.
   const double barSine = std::sin(30.0 * M_PI / 180.0);
-  // A flip whose new triangles start below 20 degrees was kept after the
-  // relaxation about once in 450 tries (contraction and perforated plate).
+  // A flip whose new triangles start below 20 degrees is not tried: the
+  // relaxation almost never lifts them enough to keep it (docs/design.md,
+  // Optimisation, step 3).
   const double startSine = std::sin(20.0 * M_PI / 180.0);
   const int sweeps = 2;
   const bool everywhere = touched.empty();
