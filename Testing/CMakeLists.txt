@@ -25,6 +25,7 @@ add_executable(CoreTests
   Cxx/TestMesherFrame.cxx
   Cxx/TestMemoryBudget.cxx
   Cxx/TestSizeFromSolution.cxx
+  Cxx/TestMeditFormat.cxx
   Cxx/TestAdaptiveRemesh.cxx)
 target_link_libraries(CoreTests PRIVATE AdaptiveRemeshingCore MeshChecker GTest::gtest_main)
 gtest_discover_tests(CoreTests DISCOVERY_MODE PRE_TEST)
