@@ -5,6 +5,7 @@ set(classes
   vtkPatchRemesher
   vtkSegmentTreeCellLocator
   vtkSegmentTreeProbeFilter
+  vtkMeditReader vtkMeditWriter
   vtkTrianglePolyReader)
 
 # The Core is compiled into the module: it is plain C++ with no VTK include.

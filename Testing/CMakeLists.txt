@@ -49,6 +49,7 @@ add_test(NAME CoreInvariants.RandomPolygons COMMAND CoreInvariantTests)
 add_executable(FilterTests
   Cxx/TestAdvancingFrontMesher.cxx
   Cxx/TestTrianglePolyReader.cxx
+  Cxx/TestMeditReader.cxx
   Cxx/TestSegmentTreeCellLocator.cxx
   Cxx/TestSegmentTreeProbeFilter.cxx
   Cxx/TestPatchRemesherFilter.cxx

@@ -1,0 +1,340 @@
+#include "vtkMeditWriter.h"
+
+#include "Formats/MeditFormat.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+vtkStandardNewMacro(vtkMeditWriter);
+
+vtkMeditWriter::vtkMeditWriter() = default;
+
+vtkMeditWriter::~vtkMeditWriter()
+{
+  this->SetFileName(nullptr);
+  this->SetSolutionFileName(nullptr);
+}
+
+int vtkMeditWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+namespace
+{
+namespace medit = arm::medit;
+
+// The arrays the .mesh itself holds, and VTK's ghost marks.
+bool heldByTheMesh(const char* name, bool pointData)
+{
+  const std::string n = name ? name : "";
+  return n == "Reference" || n == "vtkGhostType" ||
+    (pointData && (n == "BoundaryMarker" || n == "Corner" || n == "Required"));
+}
+
+// The first component of each listed tuple as whole numbers that an int
+// holds; false (and the entry) at the first that is not.
+bool wholeNumbers(vtkDataArray* a, const std::vector<vtkIdType>& ids,
+  std::vector<std::int32_t>& out, vtkIdType& bad)
+{
+  out.resize(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    const double v = a->GetComponent(ids[i], 0);
+    if (!(v == std::floor(v) && std::fabs(v) <= 2147483647.0))
+    {
+      bad = ids[i];
+      return false;
+    }
+    out[i] = static_cast<std::int32_t>(v);
+  }
+  return true;
+}
+
+// The array's tuples at the listed ids as a field; false when a value is not
+// finite, or when every one is NaN (`allNaN`: the array has no values there).
+bool fieldFrom(vtkDataArray* a, const std::vector<vtkIdType>& ids, int dimension,
+  medit::Field& field, bool& allNaN)
+{
+  field.Name = a->GetName() ? a->GetName() : "";
+  field.Components = a->GetNumberOfComponents();
+  field.Values.resize(ids.size() * static_cast<std::size_t>(field.Components));
+  allNaN = !ids.empty();
+  bool finite = true;
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    for (int c = 0; c < field.Components; ++c)
+    {
+      const double v = a->GetComponent(ids[i], c);
+      field.Values[i * field.Components + c] = v;
+      allNaN = allNaN && std::isnan(v);
+      finite = finite && std::isfinite(v);
+    }
+  }
+  return medit::fieldTypeOf(field.Components, dimension, field.Type) && finite;
+}
+} // namespace
+
+void vtkMeditWriter::WriteData()
+{
+  try
+  {
+    if (!this->WriteMesh(vtkPointSet::SafeDownCast(this->GetInput())))
+    {
+      this->SetErrorCode(vtkErrorCode::UserError);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("The memory ran out while writing " << this->FileName << ".");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+  }
+  catch (const std::length_error&)
+  {
+    vtkErrorMacro("The memory ran out while writing " << this->FileName << ".");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+  }
+}
+
+bool vtkMeditWriter::WriteMesh(vtkPointSet* input)
+{
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No file name was set.");
+    return false;
+  }
+  if (!input)
+  {
+    vtkErrorMacro("The input is not a vtkPointSet.");
+    return false;
+  }
+  const std::string name = this->FileName;
+  const std::string beside = medit::solutionPathBeside(name);
+  if (beside.size() >= 5 && beside.compare(beside.size() - 5, 5, ".solb") == 0)
+  {
+    vtkErrorMacro("Binary .meshb files are not written yet: use a .mesh name (" << name << ").");
+    return false;
+  }
+  medit::Mesh mesh;
+  const vtkIdType n = input->GetNumberOfPoints();
+  mesh.Points.resize(3 * static_cast<std::size_t>(n));
+  bool flat = true;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    input->GetPoint(i, &mesh.Points[3 * i]);
+    flat = flat && mesh.Points[3 * i + 2] == 0.0;
+  }
+  mesh.Dimension = flat ? 2 : 3;
+
+  // Triangles and edges, with the cell each came from.
+  std::vector<vtkIdType> triangleCells, edgeCells;
+  vtkNew<vtkIdList> ids;
+  bool skippedVertices = false;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int type = input->GetCellType(c);
+    input->GetCellPoints(c, ids);
+    if (type == VTK_TRIANGLE)
+    {
+      mesh.Triangles.push_back({ static_cast<std::int32_t>(ids->GetId(0)),
+        static_cast<std::int32_t>(ids->GetId(1)), static_cast<std::int32_t>(ids->GetId(2)) });
+      triangleCells.push_back(c);
+    }
+    else if (type == VTK_LINE || type == VTK_POLY_LINE)
+    {
+      for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
+      {
+        mesh.Edges.push_back(
+          { static_cast<std::int32_t>(ids->GetId(k)), static_cast<std::int32_t>(ids->GetId(k + 1)) });
+        edgeCells.push_back(c);
+      }
+    }
+    else if (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL)
+    {
+      skippedVertices = true;
+    }
+    else
+    {
+      vtkErrorMacro("Cell " << c << " is of VTK type " << type
+                            << ": the Medit writer writes triangles and lines only; nothing was "
+                               "written to "
+                            << name << ".");
+      return false;
+    }
+  }
+  if (skippedVertices)
+  {
+    vtkWarningMacro("Vertex cells are not written to " << name << ".");
+  }
+
+  vtkPointData* pd = input->GetPointData();
+  vtkCellData* cd = input->GetCellData();
+  std::vector<vtkIdType> allPoints(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    allPoints[i] = i;
+  }
+  vtkIdType bad = -1;
+  auto refsOf = [&](vtkDataArray* a, const std::vector<vtkIdType>& at, const char* what,
+                  std::vector<std::int32_t>& out) {
+    if (!a)
+    {
+      out.assign(at.size(), 0);
+      return true;
+    }
+    if (wholeNumbers(a, at, out, bad))
+    {
+      return true;
+    }
+    vtkErrorMacro("The " << what << " array " << a->GetName() << " holds "
+                         << a->GetComponent(bad, 0) << " at " << bad
+                         << ": Medit references are whole numbers of 32 bits.");
+    return false;
+  };
+  vtkDataArray* markerArray = pd->GetArray("BoundaryMarker");
+  std::vector<std::int32_t> markers;
+  if (markerArray && !refsOf(markerArray, allPoints, "point", markers))
+  {
+    return false;
+  }
+  if (vtkDataArray* refs = pd->GetArray("Reference"))
+  {
+    if (!refsOf(refs, allPoints, "point", mesh.PointRefs))
+    {
+      return false;
+    }
+  }
+  else
+  {
+    mesh.PointRefs.assign(static_cast<std::size_t>(n), 0);
+    for (std::size_t i = 0; i < markers.size(); ++i)
+    {
+      mesh.PointRefs[i] = std::max(markers[i], 0);
+    }
+  }
+  vtkDataArray* cellRefs = cd->GetArray("Reference");
+  if (!refsOf(cellRefs, triangleCells, "cell", mesh.TriangleRefs) ||
+    !refsOf(cellRefs, edgeCells, "cell", mesh.EdgeRefs))
+  {
+    return false;
+  }
+  if (mesh.Edges.empty())
+  {
+    medit::boundaryEdges(mesh.Triangles, markers, mesh.Edges, mesh.EdgeRefs);
+  }
+  auto listed = [&](const char* arrayName, std::vector<std::int32_t>& out) {
+    vtkDataArray* a = pd->GetArray(arrayName);
+    for (vtkIdType i = 0; a && i < n; ++i)
+    {
+      if (a->GetComponent(i, 0) != 0.0)
+      {
+        out.push_back(static_cast<std::int32_t>(i));
+      }
+    }
+    return a != nullptr;
+  };
+  mesh.HasCorners = listed("Corner", mesh.Corners);
+  mesh.HasRequiredVertices = listed("Required", mesh.RequiredVertices);
+
+  std::string error;
+  const std::string text = medit::writeMesh(mesh, error);
+  if (!error.empty() || !medit::writeFile(name, text, error))
+  {
+    vtkErrorMacro("Cannot write " << name << ": " << error << ".");
+    return false;
+  }
+  if (!this->WriteSolution)
+  {
+    return true;
+  }
+
+  medit::Solution sol;
+  sol.Dimension = mesh.Dimension;
+  sol.NumberOfVertices = static_cast<std::size_t>(n);
+  sol.NumberOfTriangles = mesh.Triangles.size();
+  sol.NumberOfEdges = edgeCells.size();
+  auto take = [&](vtkDataArray* a, const std::vector<vtkIdType>& at, const char* where,
+                std::vector<medit::Field>& fields) {
+    medit::Field f;
+    bool allNaN = false;
+    if (fieldFrom(a, at, mesh.Dimension, f, allNaN))
+    {
+      fields.push_back(std::move(f));
+    }
+    else if (!allNaN)
+    {
+      vtkWarningMacro("The " << where << " array " << f.Name << " (" << f.Components
+                             << " components) is not written: a Dimension " << mesh.Dimension
+                             << " .sol holds 1, " << mesh.Dimension << ", "
+                             << mesh.Dimension * (mesh.Dimension + 1) / 2 << " or "
+                             << mesh.Dimension * mesh.Dimension
+                             << " components, all finite.");
+    }
+  };
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = pd->GetArray(i);
+    if (a && !heldByTheMesh(a->GetName(), true))
+    {
+      take(a, allPoints, "point", sol.AtVertices);
+    }
+  }
+  std::stable_partition(sol.AtVertices.begin(), sol.AtVertices.end(),
+    [](const medit::Field& f) { return f.Name == "Metric"; });
+  for (int i = 0; i < cd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = cd->GetArray(i);
+    if (a && !heldByTheMesh(a->GetName(), false))
+    {
+      if (!triangleCells.empty())
+      {
+        take(a, triangleCells, "cell", sol.AtTriangles);
+      }
+      if (!edgeCells.empty())
+      {
+        take(a, edgeCells, "cell", sol.AtEdges);
+      }
+    }
+  }
+  const std::string solPath = this->SolutionFileName && *this->SolutionFileName
+    ? std::string(this->SolutionFileName)
+    : beside;
+  if (sol.AtVertices.empty() && sol.AtTriangles.empty() && sol.AtEdges.empty() &&
+    !std::ifstream(solPath).good())
+  {
+    return true;
+  }
+  const std::string solText = medit::writeSolution(sol, error);
+  if (!error.empty() || !medit::writeFile(solPath, solText, error))
+  {
+    vtkErrorMacro("Cannot write " << solPath << ": " << error << ".");
+    return false;
+  }
+  return true;
+}
+
+void vtkMeditWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "SolutionFileName: "
+     << (this->SolutionFileName ? this->SolutionFileName : "(beside the mesh)") << "\n";
+  os << indent << "WriteSolution: " << this->WriteSolution << "\n";
+}
