@@ -170,6 +170,6 @@ if (BASH_EXECUTABLE AND (CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPI
 endif ()
 
 # The tests that run scripts, in files of their own, one per part of the project.
-foreach (part Docs Images Defaults Adaptation Convergence GUI Parallel MPI)
+foreach (part Docs Images Defaults Adaptation Convergence GUI Parallel MPI Formats)
   include("${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake")
 endforeach ()

@@ -1,0 +1,16 @@
+# Medit .mesh/.sol interop (the Core's and the VTK classes' own tests are in
+# CoreTests and FilterTests): meshio reads what vtkMeditWriter writes and the
+# reader reads what meshio writes (Python/TestMeditMeshio.py); FreeFEM solves
+# on a written .mesh and its savemesh and savesol output reads back
+# (Python/TestMeditFreeFem.py, skipped when FreeFem++ or its medit plugin is
+# missing).
+if (ADAPTIVE_REMESHING_PARAVIEW)
+  foreach (test Meshio FreeFem)
+    add_test(NAME pvpython.Medit${test}
+      COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestMedit${test}.py"
+        "$<TARGET_FILE:AdaptiveRemeshing>" "${CMAKE_CURRENT_BINARY_DIR}/medit-${test}")
+    set_tests_properties(pvpython.Medit${test} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endforeach ()
+endif ()
+
