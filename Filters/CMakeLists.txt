@@ -22,6 +22,7 @@ set(private_glue
   Private/PlanarTriangles
   Private/ProbeExchange
   Private/ProgressAndAbort
+  Private/RankGroup
   Private/RankPieces)
 set(private_sources)
 set(private_headers)

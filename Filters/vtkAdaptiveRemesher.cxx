@@ -3,6 +3,7 @@
 #include "Private/OutOfMemory.h"
 
 #include "Private/MeshPieces.h"
+#include "Private/RankGroup.h"
 
 #include "Private/ProgressAndAbort.h"
 #include "Adaptation/AdaptiveRemesh.h"
@@ -96,10 +97,10 @@ int vtkAdaptiveRemesher::Run(
   // (and curves), makes the same new mesh and keeps its piece (MeshPieces.h).
   const arm_vtk::PieceRequest request =
     arm_vtk::pieceRequest(outputVector->GetInformationObject(0));
-  void* ranks = arm_vtk::distributedController(request.Pieces);
+  const arm_vtk::RankGroup ranks(request.Pieces);
   vtkNew<vtkUnstructuredGrid> wholeInput, wholeOutput;
   vtkNew<vtkPolyData> wholeCurves;
-  if (ranks)
+  if (ranks.Distributed())
   {
     if (!arm_vtk::gatherCellsOnAll(ranks, input, wholeInput) ||
       (this->GetNumberOfInputConnections(1) > 0 && !arm_vtk::gatherOnAll(ranks, curves, wholeCurves)))
@@ -165,7 +166,7 @@ int vtkAdaptiveRemesher::Run(
   options.OptimizePasses = this->OptimizationPasses;
   options.Threads = this->NumberOfThreads;
   options.MinTriangles = this->NumberOfThreads == 0 ? 20000.0 : 0.0;
-  if (ranks)
+  if (ranks.Distributed())
   {
     // The same parts, hence the same mesh, on every rank.
     options.Threads = arm_vtk::fromRankZero(
@@ -375,7 +376,7 @@ int vtkAdaptiveRemesher::Run(
   outCD->AddArray(quality);
   outCD->AddArray(minAngle);
   vtkMeshSizeFromSolution::AddEstimate(output->GetFieldData(), r.SizeField);
-  if (ranks)
+  if (ranks.Distributed())
   {
     arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);
   }

@@ -28,6 +28,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 #include "Private/MeshPieces.h"
+#include "Private/RankGroup.h"
 #include "Private/RankPieces.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkUnsignedCharArray.h"
@@ -231,10 +232,10 @@ int vtkAdvancingFrontMesher::Run(
   const int pieces = request.Pieces;
   const int piece = request.Piece;
   const int ghostLevels = request.GhostLevels;
-  void* ranks = arm_vtk::distributedController(pieces);
+  const arm_vtk::RankGroup ranks(pieces);
   vtkNew<vtkPolyData> wholeInput, wholeControls;
   int threads = this->NumberOfThreads;
-  if (ranks)
+  if (ranks.Distributed())
   {
     vtkNew<vtkPolyData> localControls;
     if (controls)
@@ -386,7 +387,7 @@ int vtkAdvancingFrontMesher::Run(
   // would take back much of what the threads save; and small
   // meshes (the test shapes, users' first tries) stay the one-thread meshes.
   parallel.MinTriangles = this->NumberOfThreads == 0 ? 20000.0 : 0.0;
-  if (ranks)
+  if (ranks.Distributed())
   {
     // Each rank meshes its own parts where the domain can be divided among
     // the ranks (RankPieces.h); if any rank cannot, every rank meshes the
@@ -435,7 +436,7 @@ int vtkAdvancingFrontMesher::Run(
 
   // Under MPI, the whole mesh first and then this rank's piece of it.
   vtkNew<vtkUnstructuredGrid> whole;
-  vtkUnstructuredGrid* target = ranks ? whole.GetPointer() : output;
+  vtkUnstructuredGrid* target = ranks.Distributed() ? whole.GetPointer() : output;
   // The VTK arrays are filled in ranges on the mesher's threads (the
   // per-triangle quality and angle are a visible share of a one-thread run).
   const auto nPts = static_cast<vtkIdType>(mesh.Points.size());
@@ -523,7 +524,7 @@ int vtkAdvancingFrontMesher::Run(
   target->GetPointData()->AddArray(marker);
   target->GetCellData()->AddArray(quality);
   target->GetCellData()->AddArray(minAngle);
-  if (ranks)
+  if (ranks.Distributed())
   {
     arm_vtk::keepPiece(whole, piece, pieces, ghostLevels, output);
   }

@@ -3,6 +3,7 @@
 #include "Private/OutOfMemory.h"
 
 #include "Private/MeshPieces.h"
+#include "Private/RankGroup.h"
 #include "Parallel/ThreadPool.h"
 
 #include "Private/ProgressAndAbort.h"
@@ -65,9 +66,9 @@ int vtkPatchRemesher::Run(
   // it the same way and keeps its piece (MeshPieces.h).
   const arm_vtk::PieceRequest request =
     arm_vtk::pieceRequest(outputVector->GetInformationObject(0));
-  void* ranks = arm_vtk::distributedController(request.Pieces);
+  const arm_vtk::RankGroup ranks(request.Pieces);
   vtkNew<vtkUnstructuredGrid> wholeInput, wholeOutput;
-  if (ranks)
+  if (ranks.Distributed())
   {
     if (!arm_vtk::gatherCellsOnAll(ranks, input, wholeInput))
     {
@@ -162,7 +163,7 @@ int vtkPatchRemesher::Run(
   options.OptimizePasses = this->OptimizationPasses;
   options.Front.Progress = arm_vtk::progressReporter(this);
   in.Threads = this->NumberOfThreads;
-  if (ranks)
+  if (ranks.Distributed())
   {
     // One thread or several mesh the patches together or apart: the same
     // choice on every rank, rank 0's.
@@ -218,7 +219,7 @@ int vtkPatchRemesher::Run(
     remeshed->SetValue(static_cast<vtkIdType>(t), t >= r.KeptTriangles ? 1 : 0);
   }
   outCD->AddArray(remeshed);
-  if (ranks)
+  if (ranks.Distributed())
   {
     arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);
   }

@@ -3,6 +3,7 @@
 #include "Private/OutOfMemory.h"
 
 #include "Private/ProbeExchange.h"
+#include "Private/RankGroup.h"
 #include "vtkSegmentTreeCellLocator.h"
 
 #include "vtkCell.h"
@@ -104,7 +105,7 @@ int vtkSegmentTreeProbeFilter::RequestUpdateExtent(
     // Serially the whole source is needed wherever the input's points are.
     // Distributed, each rank takes its own piece of the source and sends the
     // points it cannot find to the ranks whose pieces may hold them.
-    const bool distributed = RankGroup(outInfo).Distributed();
+    const bool distributed = arm_vtk::RankGroup(outInfo).Distributed();
     const auto pieceKey = vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER();
     const auto piecesKey = vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES();
     sourceInfo->Set(pieceKey, distributed ? outInfo->Get(pieceKey) : 0);
@@ -147,7 +148,7 @@ int vtkSegmentTreeProbeFilter::Run(
   vtkDataSet* source = vtkDataSet::GetData(inputVector[1], 0);
   vtkDataSet* output = vtkDataSet::GetData(outputVector, 0);
   output->Initialize();
-  const RankGroup ranks(outputVector->GetInformationObject(0));
+  const arm_vtk::RankGroup ranks(outputVector->GetInformationObject(0));
   const std::string where =
     ranks.Distributed() ? "Rank " + std::to_string(ranks.Rank()) + ": " : std::string();
 
@@ -226,7 +227,6 @@ int vtkSegmentTreeProbeFilter::Run(
   // Output arrays: source point data, then source cell data, then the mask.
   // Distributed, all ranks make the same arrays, whatever their piece holds.
   std::vector<ArrayLayout> layout = localLayout(source, this->SampleSourceCellData);
-#if ARM_PROBE_PARALLEL
   if (ranks.Distributed())
   {
     std::vector<std::string> dropped;
@@ -242,7 +242,6 @@ int vtkSegmentTreeProbeFilter::Run(
                                           "and components; it is not sampled.");
     }
   }
-#endif
   vtkPointData* outPD = output->GetPointData();
   std::vector<Sampled> sampled;
   std::set<std::string> names;
@@ -332,7 +331,6 @@ int vtkSegmentTreeProbeFilter::Run(
     output->Initialize();
     return 1;
   }
-#if ARM_PROBE_PARALLEL
   if (ranks.Distributed())
   {
     // The points missed here are located on the ranks whose pieces may hold
@@ -360,7 +358,6 @@ int vtkSegmentTreeProbeFilter::Run(
       return 1;
     }
   }
-#endif
 
   // The input's own arrays, where no sampled array took the name.
   if (this->PassPointArrays)

@@ -18,10 +18,6 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#if ARM_MESHER_PARALLEL
-#include "vtkMultiProcessController.h"
-#endif
-
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -32,14 +28,13 @@
 
 namespace arm_vtk
 {
-#if ARM_MESHER_PARALLEL
 namespace
 {
 /// Every rank's `local` on rank 0, as copies (the caller's data is left
 /// alone): in rank order, the pieces with points (with cells, if
 /// `needCells`); none on the other ranks. A rank without data sends an
 /// instance of `empty`'s type. False if communication failed.
-bool gatherOnRankZero(vtkMultiProcessController* controller, vtkDataSet* local,
+bool gatherOnRankZero(const RankGroup& ranks, vtkDataSet* local,
   vtkDataSet* empty, bool needCells, std::vector<vtkSmartPointer<vtkDataSet>>& pieces)
 {
   vtkSmartPointer<vtkDataSet> mine;
@@ -49,7 +44,7 @@ bool gatherOnRankZero(vtkMultiProcessController* controller, vtkDataSet* local,
     mine->ShallowCopy(local);
   }
   std::vector<vtkSmartPointer<vtkDataObject>> gathered;
-  if (!controller->Gather(mine, gathered, 0))
+  if (!ranks.Gather(mine, gathered, 0))
   {
     return false;
   }
@@ -68,21 +63,21 @@ bool gatherOnRankZero(vtkMultiProcessController* controller, vtkDataSet* local,
 /// there by `merge(pieces, merged)`, and broadcast into `whole` on every
 /// rank. False if communication failed.
 template <class Data, class Merge>
-bool mergeOnAll(vtkMultiProcessController* controller, vtkDataSet* local, bool needCells,
+bool mergeOnAll(const RankGroup& ranks, vtkDataSet* local, bool needCells,
   const Merge& merge, vtkDataSet* whole)
 {
   vtkNew<Data> empty;
   std::vector<vtkSmartPointer<vtkDataSet>> pieces;
-  if (!gatherOnRankZero(controller, local, empty, needCells, pieces))
+  if (!gatherOnRankZero(ranks, local, empty, needCells, pieces))
   {
     return false;
   }
   vtkNew<Data> merged;
-  if (controller->GetLocalProcessId() == 0)
+  if (ranks.Rank() == 0)
   {
     merge(pieces, merged.GetPointer());
   }
-  if (!controller->Broadcast(merged, 0))
+  if (!ranks.Broadcast(merged, 0))
   {
     return false;
   }
@@ -90,27 +85,10 @@ bool mergeOnAll(vtkMultiProcessController* controller, vtkDataSet* local, bool n
   return true;
 }
 } // namespace
-#endif
 
-void* distributedController(int pieces)
+bool gatherOnAll(const RankGroup& ranks, vtkPolyData* local, vtkPolyData* whole)
 {
-#if ARM_MESHER_PARALLEL
-  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
-  if (c && c->GetNumberOfProcesses() > 1 && pieces == c->GetNumberOfProcesses())
-  {
-    return c;
-  }
-#else
-  (void)pieces;
-#endif
-  return nullptr;
-}
-
-bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData* whole)
-{
-#if ARM_MESHER_PARALLEL
-  auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
-  return mergeOnAll<vtkPolyData>(controller, local, false,
+  return mergeOnAll<vtkPolyData>(ranks, local, false,
     [](const std::vector<vtkSmartPointer<vtkDataSet>>& pieces, vtkPolyData* merged) {
       std::vector<vtkPolyData*> full;
       for (const auto& p : pieces)
@@ -205,18 +183,11 @@ bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData* whole)
       }
     },
     whole);
-#else
-  (void)controllerHandle;
-  whole->ShallowCopy(local);
-  return true;
-#endif
 }
 
-bool gatherCellsOnAll(void* controllerHandle, vtkDataSet* local, vtkUnstructuredGrid* whole)
+bool gatherCellsOnAll(const RankGroup& ranks, vtkDataSet* local, vtkUnstructuredGrid* whole)
 {
-#if ARM_MESHER_PARALLEL
-  auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
-  return mergeOnAll<vtkUnstructuredGrid>(controller, local, true,
+  return mergeOnAll<vtkUnstructuredGrid>(ranks, local, true,
     [](const std::vector<vtkSmartPointer<vtkDataSet>>& pieces, vtkUnstructuredGrid* merged) {
       for (vtkDataSet* ds : pieces)
       {
@@ -287,12 +258,6 @@ bool gatherCellsOnAll(void* controllerHandle, vtkDataSet* local, vtkUnstructured
       merged->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
     },
     whole);
-#else
-  (void)controllerHandle;
-  whole->Initialize();
-  (void)local;
-  return false;
-#endif
 }
 
 PieceRequest pieceRequest(vtkInformation* outInfo)
@@ -307,13 +272,9 @@ PieceRequest pieceRequest(vtkInformation* outInfo)
   return r;
 }
 
-int fromRankZero(void* controllerHandle, int value)
+int fromRankZero(const RankGroup& ranks, int value)
 {
-#if ARM_MESHER_PARALLEL
-  static_cast<vtkMultiProcessController*>(controllerHandle)->Broadcast(&value, 1, 0);
-#else
-  (void)controllerHandle;
-#endif
+  ranks.Broadcast(&value, 1, 0);
   return value;
 }
 

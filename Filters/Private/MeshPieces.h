@@ -9,11 +9,7 @@
 // Private to the module's sources (not installed).
 #pragma once
 
-#if defined(VTK_MODULE_ENABLE_VTK_ParallelCore) && VTK_MODULE_ENABLE_VTK_ParallelCore
-#define ARM_MESHER_PARALLEL 1
-#else
-#define ARM_MESHER_PARALLEL 0
-#endif
+#include "RankGroup.h"
 
 class vtkDataSet;
 class vtkInformation;
@@ -22,22 +18,18 @@ class vtkUnstructuredGrid;
 
 namespace arm_vtk
 {
-/// The ranks of a distributed run: null unless the global controller has
-/// several processes and the pipeline asks for one piece per process.
-void* distributedController(int pieces);
-
 /// The union of every rank's `local` polydata (points, lines, polygons and
 /// the point arrays all non-empty pieces have), on every rank. Points at the
 /// same place in different pieces become one, and so do cells on the same
 /// points in the same order. False if communication failed.
-bool gatherOnAll(void* controllerHandle, vtkPolyData* local, vtkPolyData* whole);
+bool gatherOnAll(const RankGroup& ranks, vtkPolyData* local, vtkPolyData* whole);
 
 /// The union of every rank's `local` cells, on every rank: ghost cells
 /// (vtkGhostType) are left out, points at the same place in different pieces
 /// become one and so do cells on the same points, and the point and cell
 /// arrays all non-empty pieces have are kept, except the pieces' own
 /// GlobalIds and vtkGhostType. False if communication failed.
-bool gatherCellsOnAll(void* controllerHandle, vtkDataSet* local, vtkUnstructuredGrid* whole);
+bool gatherCellsOnAll(const RankGroup& ranks, vtkDataSet* local, vtkUnstructuredGrid* whole);
 
 struct PieceRequest
 {
@@ -50,7 +42,7 @@ struct PieceRequest
 PieceRequest pieceRequest(vtkInformation* outInfo);
 
 /// The same int on every rank: rank 0's.
-int fromRankZero(void* controllerHandle, int value);
+int fromRankZero(const RankGroup& ranks, int value);
 
 /// The triangles of `whole` in piece `piece` of `pieces` (arm::trianglePieces),
 /// with `ghostLevels` rings of the other pieces' triangles around them marked

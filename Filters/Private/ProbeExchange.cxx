@@ -7,14 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkIdList.h"
-#include "vtkInformation.h"
 #include "vtkPointData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
-
-#if ARM_PROBE_PARALLEL
-#include "vtkCommunicator.h"
-#include "vtkMultiProcessController.h"
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +20,6 @@ namespace arm_vtk
 {
 namespace probe
 {
-#if ARM_PROBE_PARALLEL
 namespace
 {
 // A buffer's address for a collective call, never null (MPI wants a valid
@@ -45,68 +37,6 @@ bool inBox(const double* box, const double x[3], double tol)
     x[1] >= box[2] - tol && x[1] <= box[3] + tol && x[2] >= box[4] - tol && x[2] <= box[5] + tol;
 }
 } // namespace
-#endif
-
-RankGroup::RankGroup(vtkInformation* outInfo)
-{
-#if ARM_PROBE_PARALLEL
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const auto piecesKey = vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES();
-  if (controller && controller->GetNumberOfProcesses() > 1 && outInfo &&
-    outInfo->Has(piecesKey) && outInfo->Get(piecesKey) == controller->GetNumberOfProcesses())
-  {
-    this->Controller = controller;
-  }
-#else
-  (void)outInfo;
-#endif
-}
-
-#if ARM_PROBE_PARALLEL
-int RankGroup::Size() const
-{
-  return this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
-}
-
-int RankGroup::Rank() const
-{
-  return this->Controller ? this->Controller->GetLocalProcessId() : 0;
-}
-#else
-int RankGroup::Size() const
-{
-  return 1;
-}
-
-int RankGroup::Rank() const
-{
-  return 0;
-}
-#endif
-
-bool RankGroup::MaxInPlace(int* values, int n) const
-{
-#if ARM_PROBE_PARALLEL
-  if (this->Controller)
-  {
-    std::vector<int> sent(values, values + n);
-    return this->Controller->AllReduce(sent.data(), values, n, vtkCommunicator::MAX_OP) != 0;
-  }
-#endif
-  return values != nullptr || n == 0;
-}
-
-bool RankGroup::AllGather(const double* send, double* receive, vtkIdType n) const
-{
-#if ARM_PROBE_PARALLEL
-  if (this->Controller)
-  {
-    return this->Controller->AllGather(send, receive, n) != 0;
-  }
-#endif
-  std::copy(send, send + n, receive);
-  return true;
-}
 
 std::vector<ArrayLayout> localLayout(vtkDataSet* source, bool cellData)
 {
@@ -131,7 +61,6 @@ std::vector<ArrayLayout> localLayout(vtkDataSet* source, bool cellData)
   return layout;
 }
 
-#if ARM_PROBE_PARALLEL
 bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout>& layout,
   std::vector<std::string>& dropped)
 {
@@ -145,7 +74,7 @@ bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout
   const int size = ranks.Size();
   vtkIdType length = static_cast<vtkIdType>(mine.size());
   std::vector<vtkIdType> lengths(size), offsets(size, 0);
-  if (!ranks.Controller->AllGather(&length, lengths.data(), 1))
+  if (!ranks.AllGather(&length, lengths.data(), 1))
   {
     return false;
   }
@@ -154,8 +83,7 @@ bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout
     offsets[r] = offsets[r - 1] + lengths[r - 1];
   }
   std::vector<char> all(static_cast<size_t>(offsets[size - 1] + lengths[size - 1]));
-  if (!ranks.Controller->AllGatherV(
-        mine.data(), address(all), length, lengths.data(), offsets.data()))
+  if (!ranks.AllGatherV(mine.data(), address(all), length, lengths.data(), offsets.data()))
   {
     return false;
   }
@@ -200,7 +128,6 @@ bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout
   }
   return true;
 }
-#endif
 
 void sampleValues(const std::vector<Sampled>& sampled, vtkIdType c, const double* weights,
   vtkIdList* ids, double nullValue, double* values)
@@ -305,7 +232,6 @@ std::string localProblem(vtkDataSet* input, vtkDataSet* source)
   return problem.str();
 }
 
-#if ARM_PROBE_PARALLEL
 std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCharArray* mask,
   const std::vector<Sampled>& sampled, const std::vector<double>& boxes, double tol, int nValues,
   const ProbeHere& probeHere)
@@ -337,7 +263,7 @@ std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCha
   {
     mine[r] = static_cast<vtkIdType>(sentIds[r].size());
   }
-  if (!ranks.Controller->AllGather(mine.data(), counts.data(), size))
+  if (!ranks.AllGather(mine.data(), counts.data(), size))
   {
     return "The ranks could not share how many points each sends.";
   }
@@ -377,8 +303,8 @@ std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCha
       continue;
     }
     layOut(d, 3);
-    if (!ranks.Controller->GatherV(address(sentXyz[d]), address(askedXyz), 3 * mine[d],
-          lengths.data(), offsets.data(), d))
+    if (!ranks.GatherV(address(sentXyz[d]), address(askedXyz), 3 * mine[d], lengths.data(),
+          offsets.data(), d))
     {
       return "The points to locate could not be sent to rank " + std::to_string(d) + ".";
     }
@@ -397,8 +323,8 @@ std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCha
     }
     layOut(d, stride);
     replies[d].resize(static_cast<size_t>(stride) * mine[d]);
-    if (!ranks.Controller->ScatterV(address(answers), address(replies[d]), lengths.data(),
-          offsets.data(), stride * mine[d], d))
+    if (!ranks.ScatterV(address(answers), address(replies[d]), lengths.data(), offsets.data(),
+          stride * mine[d], d))
     {
       return "The answers of rank " + std::to_string(d) + " could not be sent back.";
     }
@@ -418,6 +344,5 @@ std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCha
   }
   return std::string();
 }
-#endif
 } // namespace probe
 } // namespace arm_vtk

@@ -1,18 +1,12 @@
-// Segment Tree Probe's exchange between MPI ranks: which ranks one run spans,
-// the point and cell arrays every rank samples, and the points a rank cannot
-// find sent to the ranks whose Source box holds them (see docs/parallel.md).
+// Segment Tree Probe's exchange between MPI ranks (a RankGroup): the point
+// and cell arrays every rank samples, and the points a rank cannot find sent
+// to the ranks whose Source box holds them (see docs/parallel.md).
 // Private to vtkSegmentTreeProbeFilter.cxx (not installed).
 #pragma once
 
-#include "vtkType.h"
+#include "RankGroup.h"
 
-// With VTK::ParallelCore (an optional dependency of the module) the probe runs
-// distributed under MPI; without it, serially.
-#if defined(VTK_MODULE_ENABLE_VTK_ParallelCore) && VTK_MODULE_ENABLE_VTK_ParallelCore
-#define ARM_PROBE_PARALLEL 1
-#else
-#define ARM_PROBE_PARALLEL 0
-#endif
+#include "vtkType.h"
 
 #include <functional>
 #include <string>
@@ -22,37 +16,11 @@ class vtkCharArray;
 class vtkDataArray;
 class vtkDataSet;
 class vtkIdList;
-class vtkInformation;
-class vtkMultiProcessController;
 
 namespace arm_vtk
 {
 namespace probe
 {
-// The ranks one run of the probe spans: one (serial) unless the global
-// controller has several processes and the pipeline asks for one piece per
-// process, as pvbatch --symmetric and pvserver do. Every collective call is
-// made by every rank in the same order; with one rank they are plain copies.
-class RankGroup
-{
-public:
-  explicit RankGroup(vtkInformation* outInfo);
-
-  bool Distributed() const { return this->Size() > 1; }
-  int Size() const;
-  int Rank() const;
-
-  /// values[i] = the maximum of values[i] over the ranks.
-  bool MaxInPlace(int* values, int n) const;
-
-  /// Each rank's n values, in rank order.
-  bool AllGather(const double* send, double* receive, vtkIdType n) const;
-
-#if ARM_PROBE_PARALLEL
-  vtkMultiProcessController* Controller = nullptr; // null: serial
-#endif
-};
-
 // One sampled array as every rank names it: its kind (point or cell data of
 // the source), data type, components and name.
 struct ArrayLayout
@@ -67,14 +35,12 @@ struct ArrayLayout
 // a name taken once.
 std::vector<ArrayLayout> localLayout(vtkDataSet* source, bool cellData);
 
-#if ARM_PROBE_PARALLEL
 // The arrays every rank samples: those of the lowest rank whose source piece
 // has cells that the other pieces with cells have too (same kind, type and
 // components), in its order. A rank with an empty piece may lack them all.
 // The arrays of some pieces only are named in `dropped`.
 bool agreedLayout(const RankGroup& ranks, bool hasCells, std::vector<ArrayLayout>& layout,
   std::vector<std::string>& dropped);
-#endif
 
 // One array to fill: where its values come from (source points or cells).
 // From is null on a rank whose source piece is empty (it finds nothing).
@@ -101,7 +67,6 @@ void storeValues(const std::vector<Sampled>& sampled, vtkIdType i, const double*
 // The problem with the inputs of this rank, or an empty string.
 std::string localProblem(vtkDataSet* input, vtkDataSet* source);
 
-#if ARM_PROBE_PARALLEL
 // Locates n points (x, y, z each) in this rank's piece: per point, a found
 // flag (1 or 0) and the values of every sampled array.
 using ProbeHere = std::function<void(const double* xyz, vtkIdType n, double* answers)>;
@@ -118,6 +83,5 @@ using ProbeHere = std::function<void(const double* xyz, vtkIdType n, double* ans
 std::string probeOnOtherRanks(const RankGroup& ranks, vtkDataSet* output, vtkCharArray* mask,
   const std::vector<Sampled>& sampled, const std::vector<double>& boxes, double tol, int nValues,
   const ProbeHere& probeHere);
-#endif
 } // namespace probe
 } // namespace arm_vtk

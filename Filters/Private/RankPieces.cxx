@@ -15,11 +15,6 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#if ARM_MESHER_PARALLEL
-#include "vtkCommunicator.h"
-#include "vtkMultiProcessController.h"
-#endif
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -29,24 +24,16 @@
 
 namespace arm_vtk
 {
-int minOverRanks(void* controllerHandle, int value)
+int minOverRanks(const RankGroup& ranks, int value)
 {
-#if ARM_MESHER_PARALLEL
   int least = value;
-  static_cast<vtkMultiProcessController*>(controllerHandle)
-    ->AllReduce(&value, &least, 1, vtkCommunicator::MIN_OP);
+  ranks.AllReduce(&value, &least, 1, RankGroup::Reduction::Min);
   return least;
-#else
-  (void)controllerHandle;
-  return value;
-#endif
 }
 
-bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, double z0, int piece,
+bool outputRankPiece(const RankGroup& ranks, const arm::RankMesh& rm, double z0, int piece,
   int ghostLevels, vtkUnstructuredGrid* output)
 {
-#if ARM_MESHER_PARALLEL
-  auto* controller = static_cast<vtkMultiProcessController*>(controllerHandle);
   const arm::MeshResult& mesh = rm.Mesh;
   const std::size_t nParts = rm.PartNodes.size();
   std::vector<long long> mine(2 * nParts), all(2 * nParts);
@@ -55,8 +42,8 @@ bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, double z0,
     mine[k] = rm.PartNodes[k];
     mine[nParts + k] = rm.PartTriangles[k];
   }
-  if (!controller->AllReduce(mine.data(), all.data(), static_cast<vtkIdType>(all.size()),
-        vtkCommunicator::SUM_OP))
+  if (!ranks.AllReduce(mine.data(), all.data(), static_cast<vtkIdType>(all.size()),
+        RankGroup::Reduction::Sum))
   {
     return false;
   }
@@ -79,8 +66,8 @@ bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, double z0,
       }
     }
     if (!local.empty() &&
-      !controller->AllReduce(local.data(), least.data(), static_cast<vtkIdType>(local.size()),
-        vtkCommunicator::MIN_OP))
+      !ranks.AllReduce(local.data(), least.data(), static_cast<vtkIdType>(local.size()),
+        RankGroup::Reduction::Min))
     {
       return false;
     }
@@ -108,7 +95,7 @@ bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, double z0,
   // The exchange is collective: it runs when any rank asks for ghosts, with
   // bands as wide as the widest asked.
   int widest = ghostLevels;
-  if (!controller->AllReduce(&ghostLevels, &widest, 1, vtkCommunicator::MAX_OP))
+  if (!ranks.AllReduce(&ghostLevels, &widest, 1, RankGroup::Reduction::Max))
   {
     return false;
   }
@@ -133,30 +120,30 @@ bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, double z0,
                                       static_cast<double>(mesh.Markers[v]) });
       }
     }
-    const int ranks = controller->GetNumberOfProcesses();
-    const int me = controller->GetLocalProcessId();
-    std::vector<vtkIdType> counts(ranks), offsets(ranks);
+    const int size = ranks.Size();
+    const int me = ranks.Rank();
+    std::vector<vtkIdType> counts(size), offsets(size);
     const vtkIdType sent = static_cast<vtkIdType>(ids.size());
-    if (!controller->AllGather(&sent, counts.data(), 1))
+    if (!ranks.AllGather(&sent, counts.data(), 1))
     {
       return false;
     }
     vtkIdType total = 0;
-    for (int r = 0; r < ranks; ++r)
+    for (int r = 0; r < size; ++r)
     {
       offsets[r] = total;
       total += counts[r];
     }
     std::vector<long long> allIds(static_cast<std::size_t>(total));
-    std::vector<vtkIdType> valueCounts(ranks), valueOffsets(ranks);
-    for (int r = 0; r < ranks; ++r)
+    std::vector<vtkIdType> valueCounts(size), valueOffsets(size);
+    for (int r = 0; r < size; ++r)
     {
       valueCounts[r] = counts[r] / 4 * 12;
       valueOffsets[r] = offsets[r] / 4 * 12;
     }
     std::vector<double> allValues(static_cast<std::size_t>(total / 4 * 12));
-    if (!controller->AllGatherV(ids.data(), allIds.data(), sent, counts.data(), offsets.data()) ||
-      !controller->AllGatherV(values.data(), allValues.data(), static_cast<vtkIdType>(values.size()),
+    if (!ranks.AllGatherV(ids.data(), allIds.data(), sent, counts.data(), offsets.data()) ||
+      !ranks.AllGatherV(values.data(), allValues.data(), static_cast<vtkIdType>(values.size()),
         valueCounts.data(), valueOffsets.data()))
     {
       return false;
@@ -172,7 +159,7 @@ bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, double z0,
     }
     std::vector<std::array<std::int32_t, 3>> tris = mesh.Triangles;
     std::vector<long long> received;
-    for (int r = 0; r < ranks; ++r)
+    for (int r = 0; r < size; ++r)
     {
       if (r == me)
       {
@@ -315,15 +302,6 @@ bool outputRankPiece(void* controllerHandle, const arm::RankMesh& rm, double z0,
     output->GetCellData()->AddArray(cellGhosts);
   }
   return true;
-#else
-  (void)controllerHandle;
-  (void)rm;
-  (void)z0;
-  (void)piece;
-  (void)ghostLevels;
-  (void)output;
-  return false;
-#endif
 }
 
 } // namespace arm_vtk
