@@ -27,14 +27,17 @@
  * vertex where the boundary meets itself) gets a warning.
  *
  * The solution is read from SolutionFileName, or when that is empty from the
- * .sol beside the .mesh (same name, extension .sol) if there is one. A bad
+ * .sol beside the .mesh (same name, extension .sol; .solb beside a .meshb)
+ * if there is one. A bad
  * .sol that was asked for is an error; a bad one found beside is a warning
  * and the mesh is read without it.
  *
  * Dimension 3 files are read when their z is constant (the points keep it).
  * Quadrilaterals, volume elements, ridges, normals and the like are skipped
  * with a warning. A malformed file gives an error naming the line and what
- * was expected, and an empty output. Binary .meshb files are not read yet.
+ * was expected (a byte offset in a binary .meshb/.solb), and an empty
+ * output. Binary files are read in libMeshb's versions 1 to 4, either byte
+ * order.
  */
 #ifndef vtkMeditReader_h
 #define vtkMeditReader_h

@@ -126,12 +126,9 @@ bool vtkMeditWriter::WriteMesh(vtkPointSet* input)
     return false;
   }
   const std::string name = this->FileName;
+  // A .meshb name gets a binary .meshb and .solb (solutionPathBeside's .solb).
   const std::string beside = medit::solutionPathBeside(name);
-  if (beside.size() >= 5 && beside.compare(beside.size() - 5, 5, ".solb") == 0)
-  {
-    vtkErrorMacro("Binary .meshb files are not written yet: use a .mesh name (" << name << ").");
-    return false;
-  }
+  const bool binary = beside.size() >= 5 && beside.compare(beside.size() - 5, 5, ".solb") == 0;
   medit::Mesh mesh;
   const vtkIdType n = input->GetNumberOfPoints();
   mesh.Points.resize(3 * static_cast<std::size_t>(n));
@@ -254,7 +251,8 @@ bool vtkMeditWriter::WriteMesh(vtkPointSet* input)
   mesh.HasRequiredVertices = listed("Required", mesh.RequiredVertices);
 
   std::string error;
-  const std::string text = medit::writeMesh(mesh, error);
+  const std::string text =
+    binary ? medit::writeBinaryMesh(mesh, error) : medit::writeMesh(mesh, error);
   if (!error.empty() || !medit::writeFile(name, text, error))
   {
     vtkErrorMacro("Cannot write " << name << ": " << error << ".");
@@ -321,7 +319,8 @@ bool vtkMeditWriter::WriteMesh(vtkPointSet* input)
   {
     return true;
   }
-  const std::string solText = medit::writeSolution(sol, error);
+  const std::string solText =
+    binary ? medit::writeBinarySolution(sol, error) : medit::writeSolution(sol, error);
   if (!error.empty() || !medit::writeFile(solPath, solText, error))
   {
     vtkErrorMacro("Cannot write " << solPath << ": " << error << ".");

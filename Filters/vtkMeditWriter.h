@@ -31,9 +31,11 @@
  * the new mesh.
  *
  * Reals are written in the shortest form that reads back to the same double,
- * so a round trip through vtkMeditReader is exact. Cells other than
+ * so a round trip through vtkMeditReader is exact. A FileName ending in
+ * .meshb gets a binary .meshb and .solb (doubles, exact too; a .solb holds
+ * no field names, so they come back as their kinds' names). Cells other than
  * triangles, lines, poly-lines and vertices (which are skipped) are an
- * error; nothing is written then. ASCII only (a .meshb name is refused).
+ * error; nothing is written then.
  */
 #ifndef vtkMeditWriter_h
 #define vtkMeditWriter_h

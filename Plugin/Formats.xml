@@ -15,13 +15,14 @@
         gives the point arrays of SolAtVertices (Solution for a scalar,
         Vector, Metric for a symmetric tensor in MMG's order xx, xy, yy) and
         the cell arrays of SolAtTriangles; names written by the Medit writer
-        are kept. 2D files, and 3D ones whose z is constant. A malformed file
-        gives an error naming the line.
+        are kept. 2D files, and 3D ones whose z is constant; ASCII .mesh and
+        binary .meshb. A malformed file gives an error naming the line (the
+        byte offset in a binary file).
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName"
                             number_of_elements="1" animateable="0" panel_visibility="never">
         <FileListDomain name="files"/>
-        <Documentation>The .mesh file to read.</Documentation>
+        <Documentation>The .mesh or .meshb file to read.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="SolutionFileName" label="Solution File Name"
                             command="SetSolutionFileName" number_of_elements="1"
@@ -29,9 +30,9 @@
         <FileListDomain name="files"/>
         <Documentation>
           The .sol file of the mesh's fields. Empty (the default) reads the .sol
-          beside the .mesh when there is one (x.mesh, x.sol); a bad one found
-          there gives a warning and the mesh alone, a bad one named here an
-          error.
+          beside the .mesh when there is one (x.mesh, x.sol; x.meshb, x.solb);
+          a bad one found there gives a warning and the mesh alone, a bad one
+          named here an error.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="EdgesAsLines" label="Edges As Lines"
@@ -45,7 +46,7 @@
         </Documentation>
       </IntVectorProperty>
       <Hints>
-        <ReaderFactory extensions="mesh" file_description="Medit Mesh Files"/>
+        <ReaderFactory extensions="mesh meshb" file_description="Medit Mesh Files"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
@@ -62,7 +63,8 @@
         beside the file (SolAtVertices: 1 component a scalar, 2 a vector, 3 a
         symmetric tensor xx, xy, yy with Metric first for MMG, 4 a tensor),
         the cell arrays to SolAtTriangles, each with its name. Reals are
-        written exactly. ASCII .mesh only.
+        written exactly. A .meshb name writes binary .meshb and .solb (the
+        .solb without field names).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type" composite_data_supported="0">
@@ -70,7 +72,7 @@
         </DataTypeDomain>
       </InputProperty>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
-        <Documentation>The .mesh file to write.</Documentation>
+        <Documentation>The .mesh (or binary .meshb) file to write.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="WriteSolution" label="Write Solution"
                          command="SetWriteSolution" number_of_elements="1" default_values="1">
@@ -83,7 +85,7 @@
       <Hints>
         <Property name="Input" show="0"/>
         <Property name="FileName" show="0"/>
-        <WriterFactory extensions="mesh" file_description="Medit Mesh Files"/>
+        <WriterFactory extensions="mesh meshb" file_description="Medit Mesh Files"/>
       </Hints>
     </WriterProxy>
   </ProxyGroup>

@@ -14,3 +14,11 @@ if (ADAPTIVE_REMESHING_PARAVIEW)
   endforeach ()
 endif ()
 
+# The Medit parser under libFuzzer (clang; Fuzz/run_libfuzzer_medit.sh builds
+# and runs it). Core only: the bytes go to the parser without a file.
+if (ADAPTIVE_REMESHING_LIBFUZZER)
+  add_executable(fuzz_medit Fuzz/FuzzMedit.cxx)
+  target_link_libraries(fuzz_medit PRIVATE AdaptiveRemeshingCore)
+  target_compile_options(fuzz_medit PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_medit PRIVATE -fsanitize=fuzzer)
+endif ()

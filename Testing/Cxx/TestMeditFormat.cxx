@@ -274,12 +274,11 @@ TEST(MeditFormat, BadFilesNameTheLineAndWhatWasExpected)
     { triangle.substr(0, triangle.find("Triangles")) + "Triangles\n1\n0 2 3 7\n",
       "a vertex of triangle 1 0 is outside [1," },
     { header + "Edges\n1\n1 5 1\nVertices\n2\n0 0 0\n1 1 1\nEnd\n",
-      "a Edges section before the vertices refers to vertex 5, but the file has 2 vertices" },
+      "a Edges section refers to vertex 5, but the file has 2 vertices" },
     { header + "Corners\n1\n3\nVertices\n1\n0 0 0\nEnd\n", "refers to vertex 3" },
     { header + "Vertices\n1\n0 0 0\nVertices\n1\n0 0 0\n", "line 6: a second Vertices section" },
     { header + "Vertices\n1\n0 0 0\nTetrahedrons\n0\n", "line 6: unknown keyword 'Tetrahedrons'" },
     { header + "Identifier\n\"never closed\nEnd\n", "the string of Identifier" },
-    { std::string("\x01\x00\x00\x00\x02\x00\x00\x00", 8), "binary Medit file (.meshb)" },
   };
   for (const auto& c : cases)
   {
@@ -360,4 +359,125 @@ TEST(MeditFormat, WriterRefusesWhatItCannotWrite)
   EXPECT_EQ(medit::solutionPathBeside("a/b.mesh"), "a/b.sol");
   EXPECT_EQ(medit::solutionPathBeside("b.MESHB"), "b.solb");
   EXPECT_EQ(medit::solutionPathBeside("b.txt"), "b.txt.sol");
+}
+
+TEST(MeditFormat, BinaryRoundTripIsExact)
+{
+  const medit::Mesh m = square();
+  std::string error;
+  const std::string bytes = medit::writeBinaryMesh(m, error);
+  ASSERT_EQ(error, "");
+  ASSERT_TRUE(medit::isBinary(bytes));
+  medit::Mesh back;
+  const medit::ReadStatus s = medit::readMesh(bytes, back);
+  ASSERT_TRUE(s.ok()) << s.Message;
+  EXPECT_TRUE(s.Warnings.empty()) << s.Warnings.text();
+  EXPECT_TRUE(sameBits(back.Points, m.Points));
+  EXPECT_EQ(back.PointRefs, m.PointRefs);
+  EXPECT_EQ(back.Triangles, m.Triangles);
+  EXPECT_EQ(back.TriangleRefs, m.TriangleRefs);
+  EXPECT_EQ(back.Edges, m.Edges);
+  EXPECT_EQ(back.EdgeRefs, m.EdgeRefs);
+  EXPECT_EQ(back.Corners, m.Corners);
+  EXPECT_TRUE(back.HasRequiredVertices);
+
+  medit::Solution sol;
+  sol.NumberOfVertices = 2;
+  sol.AtVertices = { { "", medit::FieldType::SymmetricTensor, 3, { 1, 0.1, 2, 3, -0.0, 1e-310 } },
+    { "", medit::FieldType::Scalar, 1, { 1.0 / 3.0, 7 } } };
+  const std::string solBytes = medit::writeBinarySolution(sol, error);
+  ASSERT_EQ(error, "");
+  medit::Solution solBack;
+  ASSERT_TRUE(medit::readSolution(solBytes, solBack).ok());
+  ASSERT_EQ(solBack.AtVertices.size(), 2u);
+  EXPECT_EQ(solBack.AtVertices[0].Type, medit::FieldType::SymmetricTensor);
+  EXPECT_TRUE(sameBits(solBack.AtVertices[0].Values, sol.AtVertices[0].Values));
+  EXPECT_TRUE(sameBits(solBack.AtVertices[1].Values, sol.AtVertices[1].Values));
+
+  // Every cut of the binary file reads or fails with a byte offset.
+  for (std::size_t n = 4; n < bytes.size(); ++n)
+  {
+    medit::Mesh cut;
+    const medit::ReadStatus r = medit::readMesh(bytes.substr(0, n), cut);
+    EXPECT_TRUE(r.ok() || r.Message.compare(0, 5, "byte ") == 0) << r.Message;
+  }
+}
+
+namespace
+{
+// Big-endian words, for a file written on such a machine.
+void be(std::string& out, const void* value, std::size_t size)
+{
+  const auto* b = static_cast<const char*>(value);
+  for (std::size_t i = size; i-- > 0;)
+  {
+    out.push_back(b[i]);
+  }
+}
+} // namespace
+
+TEST(MeditFormat, BinaryBigEndianAndBadFiles)
+{
+  // Version 1 (floats), big-endian: Dimension 2, one vertex, End.
+  std::string f;
+  for (std::int32_t w : { 1, 1, 3, 0, 2, 4, 0, 1 })
+  {
+    be(f, &w, 4);
+  }
+  for (float x : { 0.5f, -2.0f })
+  {
+    be(f, &x, 4);
+  }
+  const std::int32_t tail[] = { 9, 54, 0 };
+  for (std::int32_t w : tail)
+  {
+    be(f, &w, 4);
+  }
+  medit::Mesh m;
+  medit::ReadStatus s = medit::readMesh(f, m);
+  ASSERT_TRUE(s.ok()) << s.Message;
+  EXPECT_EQ(m.Points, (std::vector<double>{ 0.5, -2.0, 0.0 }));
+  EXPECT_EQ(m.PointRefs, (std::vector<std::int32_t>{ 9 }));
+
+  std::string error;
+  const std::string good = medit::writeBinaryMesh(square(), error);
+  auto patched = [&](std::size_t at, std::int32_t v) {
+    std::string b = good;
+    std::memcpy(&b[at], &v, 4);
+    return b;
+  };
+  // Layout: code, version, Dimension (kw, pos, 2), Vertices (kw at 20, pos, count at 28).
+  const struct
+  {
+    std::string Bytes;
+    const char* Expected;
+  } cases[] = {
+    { patched(4, 7), "byte 4: version 7 is not one of libMeshb's 1 to 4" },
+    { patched(16, 5), "byte 16: the dimension 5 is not 2 or 3" },
+    { patched(28, 2000000000), "byte 28: 2000000000 vertices declared, but the" },
+    { patched(28, -3), "byte 28: the number of vertices -3 is outside" },
+    { patched(20, 999), "byte 20: 999 is not a Medit keyword code" },
+    { patched(20, 7), "a Triangles section refers to vertex 1, but the file has 0 vertices" },
+  };
+  for (const auto& c : cases)
+  {
+    s = medit::readMesh(c.Bytes, m);
+    EXPECT_NE(s.Message.find(c.Expected), std::string::npos) << s.Message;
+    EXPECT_EQ(m.numberOfPoints(), 0u);
+  }
+  // A section skipped by a next position that points back.
+  std::string back = patched(20, 7);
+  const std::int32_t behind = 8;
+  std::memcpy(&back[24], &behind, 4);
+  s = medit::readMesh(back, m);
+  EXPECT_NE(s.Message.find("byte 24: the next position 8 of Quadrilaterals is outside the rest"),
+    std::string::npos)
+    << s.Message;
+  // A NaN coordinate (the high word of vertex 1's y).
+  std::string nan = good;
+  const double q = std::numeric_limits<double>::quiet_NaN();
+  std::memcpy(&nan[32 + 8], &q, 8);
+  s = medit::readMesh(nan, m);
+  EXPECT_NE(s.Message.find("byte 40: a coordinate of vertex 1 is not finite"), std::string::npos)
+    << s.Message;
 }

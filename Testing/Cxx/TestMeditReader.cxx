@@ -236,6 +236,23 @@ TEST(MeditReader, WriteAndReadIsExact)
   back->GetPointData()->RemoveArray("Reference");
   back->GetCellData()->RemoveArray("Reference");
   expectSameGrid(g, back);
+
+  // Binary: the same, but a .solb names no fields, so they come back by kind.
+  const std::string binary = ::testing::TempDir() + "medit_exact.meshb";
+  writer->SetFileName(binary.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  vtkNew<vtkMeditReader> binaryReader;
+  vtkUnstructuredGrid* b = read(binaryReader, binary);
+  b->GetPointData()->RemoveArray("Reference");
+  b->GetCellData()->RemoveArray("Reference");
+  for (auto rename : { std::make_pair("Solution", "u"), std::make_pair("Vector", "velocity") })
+  {
+    ASSERT_NE(b->GetPointData()->GetArray(rename.first), nullptr) << rename.first;
+    b->GetPointData()->GetArray(rename.first)->SetName(rename.second);
+  }
+  ASSERT_NE(b->GetCellData()->GetArray("Solution"), nullptr);
+  b->GetCellData()->GetArray("Solution")->SetName("Quality");
+  expectSameGrid(g, b);
 }
 
 TEST(MeditReader, ReadAndWriteGivesTheFileBack)

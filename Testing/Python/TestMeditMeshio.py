@@ -2,8 +2,9 @@
 
 - OpenDataFile("x.mesh") picks the Medit reader, SaveData("y.mesh") the Medit writer;
 - meshio reads what the writer writes: the same points (bit for bit), triangles,
-  edges and references;
-- the reader reads what meshio writes, references and edges included, and the
+  edges and references, in .mesh and in binary .meshb;
+- the reader reads what meshio writes (.mesh, and .meshb of version 4),
+  references and edges included, and the
   module's Adaptive Remesh runs on it with the .sol's solution;
 - meshio's medit format keeps only the references of points and cells (the
   first integer array of each), no other point data and no .sol: a field it is
@@ -103,6 +104,20 @@ assert list(blocks["triangle"][1]) == [1, 1, 1, 1, 2, 2, 2, 2]
 # The boundary edges, each from the vertex its tag is kept on.
 edges = {tuple(e): r for e, r in zip(blocks["line"][0].tolist(), blocks["line"][1])}
 assert edges == {(i, (i + 1) % 8): 1 + i // 2 for i in ring}, edges
+
+# The binary .meshb both ways: meshio reads ours (version 2) and we read
+# meshio's (version 4, 64-bit integers), points bit for bit.
+SaveData(path("written.meshb"), proxy=reader)
+assert os.path.exists(path("written.solb")), "no .solb beside the written .meshb"
+mb = meshio.read(path("written.meshb"))
+assert np.array_equal(mb.points, points(grid)[:, :2]) and list(mb.point_data["medit:ref"]) == tags
+meshio.write(path("from_meshio.meshb"), m)
+gb = servermanager.Fetch(OpenDataFile(path("from_meshio.meshb")))
+assert np.array_equal(points(gb), points(grid)), "coordinates of meshio's .meshb differ"
+assert list(point_array(gb, "BoundaryMarker")[:, 0]) == [1, 1, 2, 2, 3, 3, 4, 4, -1]
+assert list(cell_array(gb, "Reference")) == [1, 1, 1, 1, 2, 2, 2, 2]
+gs = servermanager.Fetch(OpenDataFile(path("written.meshb")))
+assert np.allclose(point_array(gs, "Solution")[:, 0], [x + 2 * y for x, y in xy]), "the .solb"
 
 # meshio writes a mesh with references and a float point field; the reader
 # reads its points, tags and edges; the float field is what meshio drops.

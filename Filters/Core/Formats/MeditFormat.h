@@ -1,7 +1,8 @@
 // Medit's mesh and solution files (.mesh and .sol, the Gamma Mesh Format of
 // libMeshb, as FreeFEM's savemesh/readmesh/savesol and MMG use them) on plain
 // arrays: parsing and writing without VTK, so they can be tested and fuzzed
-// alone. ASCII files only; a binary .meshb/.solb is recognised and refused.
+// alone. ASCII and binary (.meshb/.solb, libMeshb's versions 1-4, either byte
+// order on read).
 //
 // A parser never trusts a count: a section that declares more entries than
 // the bytes left could hold is refused before anything is allocated, so a
@@ -95,10 +96,15 @@ struct ReadStatus
   bool ok() const { return this->Code == Outcome::Ok; }
 };
 
-/// Parses a whole .mesh file. On error `mesh` is left empty.
+/// Parses a whole .mesh or .meshb file (binary when isBinary). On error
+/// `mesh` is left empty; a binary file's messages name the byte offset.
 ReadStatus readMesh(std::string_view bytes, Mesh& mesh);
-/// Parses a whole .sol file. On error `solution` is left empty.
+/// Parses a whole .sol or .solb file. On error `solution` is left empty. A
+/// binary file names no fields (their kinds' names apply).
 ReadStatus readSolution(std::string_view bytes, Solution& solution);
+/// The binary parsers readMesh and readSolution hand a binary file to.
+ReadStatus readBinaryMesh(std::string_view bytes, Mesh& mesh);
+ReadStatus readBinarySolution(std::string_view bytes, Solution& solution);
 /// Whether the bytes start like a Medit file (ASCII keywords or the binary
 /// magic number), for readers' CanReadFile.
 bool looksLikeMedit(std::string_view head);
@@ -123,9 +129,22 @@ bool writeFile(const std::string& path, std::string_view bytes, std::string& err
 /// read give every coordinate and value back bit for bit. An error (empty
 /// text, message set) when an index is out of range or a value not finite.
 std::string writeMesh(const Mesh& mesh, std::string& error);
+/// The mesh as a binary .meshb (version 2: doubles, 32-bit integers and
+/// positions; version 3, 64-bit positions, past 2 GB). Same checks.
+std::string writeBinaryMesh(const Mesh& mesh, std::string& error);
+/// The solution as a binary .solb (no field names: the format has no place
+/// that every reader skips).
+std::string writeBinarySolution(const Solution& solution, std::string& error);
 /// The solution as an ASCII .sol file, each field's name in a comment line
 /// that Medit readers skip. The same guarantees as writeMesh.
 std::string writeSolution(const Solution& solution, std::string& error);
+
+/// What is wrong with the mesh's indices (every one below the vertex count),
+/// or empty.
+std::string indexProblem(const Mesh& mesh);
+/// Why a Dimension 3 mesh is not planar (z constant to 1e-9 of its extent),
+/// or empty.
+std::string planarProblem(const Mesh& mesh);
 
 /// The point marker this module uses (BoundaryMarker, -1 where none): each
 /// edge's reference goes to the vertex the edge starts from when it is

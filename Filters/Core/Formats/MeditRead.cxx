@@ -492,82 +492,6 @@ bool readVertices(Parser& p, Mesh& mesh)
   return true;
 }
 
-// A 3D file is kept only when its z is constant (to 1e-9 of its extent), the
-// test the module's planar filters apply.
-bool checkPlanar(Parser& p, const Mesh& mesh)
-{
-  const std::size_t n = mesh.numberOfPoints();
-  if (mesh.Dimension != 3 || n == 0)
-  {
-    return true;
-  }
-  double lo[3] = { mesh.Points[0], mesh.Points[1], mesh.Points[2] };
-  double hi[3] = { lo[0], lo[1], lo[2] };
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], mesh.Points[3 * i + k]);
-      hi[k] = std::max(hi[k], mesh.Points[3 * i + k]);
-    }
-  }
-  const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-  if (hi[2] - lo[2] <= 1e-9 * extent)
-  {
-    return true;
-  }
-  for (std::size_t i = 1; i < n; ++i)
-  {
-    if (std::fabs(mesh.Points[3 * i + 2] - mesh.Points[2]) > 1e-9 * extent)
-    {
-      return p.fail("Dimension 3 mesh is not planar: vertex " + std::to_string(i + 1) +
-        " has z = " + std::to_string(mesh.Points[3 * i + 2]) + " where vertex 1 has z = " +
-        std::to_string(mesh.Points[2]) + " (the reader takes 2D meshes, or 3D ones of constant z)");
-    }
-  }
-  return true;
-}
-
-// Indices read before the Vertices section could not be checked then.
-bool checkIndices(Parser& p, const Mesh& mesh)
-{
-  const auto n = static_cast<std::int32_t>(mesh.numberOfPoints());
-  auto check = [&](std::int32_t id, const char* what) {
-    return id < n ||
-      p.fail(std::string("a ") + what + " section before the vertices refers to vertex " +
-        std::to_string(id + 1) + ", but the file has " + std::to_string(n) + " vertices");
-  };
-  for (const auto& t : mesh.Triangles)
-  {
-    if (!check(t[0], "Triangles") || !check(t[1], "Triangles") || !check(t[2], "Triangles"))
-    {
-      return false;
-    }
-  }
-  for (const auto& e : mesh.Edges)
-  {
-    if (!check(e[0], "Edges") || !check(e[1], "Edges"))
-    {
-      return false;
-    }
-  }
-  for (const std::int32_t v : mesh.Corners)
-  {
-    if (!check(v, "Corners"))
-    {
-      return false;
-    }
-  }
-  for (const std::int32_t v : mesh.RequiredVertices)
-  {
-    if (!check(v, "RequiredVertices"))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 // One SolAt... section: its count, its field types, then the values.
 bool readSolSection(Parser& p, const char* keyword, int dimension, std::size_t& count,
   std::vector<Field>& fields)
@@ -627,6 +551,87 @@ bool readSolSection(Parser& p, const char* keyword, int dimension, std::size_t& 
 
 } // namespace
 
+// A 3D file is kept only when its z is constant (to 1e-9 of its extent), the
+// test the module's planar filters apply.
+std::string planarProblem(const Mesh& mesh)
+{
+  const std::size_t n = mesh.numberOfPoints();
+  if (mesh.Dimension != 3 || n == 0)
+  {
+    return {};
+  }
+  double lo[3] = { mesh.Points[0], mesh.Points[1], mesh.Points[2] };
+  double hi[3] = { lo[0], lo[1], lo[2] };
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], mesh.Points[3 * i + k]);
+      hi[k] = std::max(hi[k], mesh.Points[3 * i + k]);
+    }
+  }
+  const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  if (hi[2] - lo[2] <= 1e-9 * extent)
+  {
+    return {};
+  }
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    if (std::fabs(mesh.Points[3 * i + 2] - mesh.Points[2]) > 1e-9 * extent)
+    {
+      return std::string("Dimension 3 mesh is not planar: vertex " + std::to_string(i + 1) +
+        " has z = " + std::to_string(mesh.Points[3 * i + 2]) + " where vertex 1 has z = " +
+        std::to_string(mesh.Points[2]) + " (the reader takes 2D meshes, or 3D ones of constant z)");
+    }
+  }
+  return {};
+}
+
+// Every index against the vertex count (the ASCII parser checks those
+// after the vertices as it reads them, with their line).
+std::string indexProblem(const Mesh& mesh)
+{
+  const auto n = static_cast<std::int32_t>(mesh.numberOfPoints());
+  std::string problem;
+  auto check = [&](std::int32_t id, const char* what) {
+    if (id < 0 || id >= n)
+    {
+      problem = std::string("a ") + what + " section refers to vertex " + std::to_string(id + 1) +
+        ", but the file has " + std::to_string(n) + " vertices";
+    }
+    return problem.empty();
+  };
+  for (const auto& t : mesh.Triangles)
+  {
+    if (!check(t[0], "Triangles") || !check(t[1], "Triangles") || !check(t[2], "Triangles"))
+    {
+      return problem;
+    }
+  }
+  for (const auto& e : mesh.Edges)
+  {
+    if (!check(e[0], "Edges") || !check(e[1], "Edges"))
+    {
+      return problem;
+    }
+  }
+  for (const std::int32_t v : mesh.Corners)
+  {
+    if (!check(v, "Corners"))
+    {
+      return problem;
+    }
+  }
+  for (const std::int32_t v : mesh.RequiredVertices)
+  {
+    if (!check(v, "RequiredVertices"))
+    {
+      return problem;
+    }
+  }
+  return {};
+}
+
 int componentsOf(FieldType type, int dimension)
 {
   switch (type)
@@ -682,13 +687,11 @@ bool looksLikeMedit(std::string_view head)
 ReadStatus readMesh(std::string_view bytes, Mesh& mesh)
 {
   mesh = Mesh();
-  Parser p(bytes);
   if (isBinary(bytes))
   {
-    p.fail("the file is a binary Medit file (.meshb), which this reader does not read yet: "
-           "convert it to ASCII (e.g. meshio convert in.meshb out.mesh)");
-    return p.Status;
+    return readBinaryMesh(bytes, mesh);
   }
+  Parser p(bytes);
   bool ended = false;
   bool ok = p.header(mesh.Dimension);
   while (ok)
@@ -716,7 +719,9 @@ ReadStatus readMesh(std::string_view bytes, Mesh& mesh)
     }
     else if (sameWord(k, "Vertices"))
     {
-      ok = readVertices(p, mesh) && checkPlanar(p, mesh);
+      ok = readVertices(p, mesh);
+      const std::string bent = ok ? planarProblem(mesh) : std::string();
+      ok = ok && (bent.empty() || p.fail(bent));
     }
     else if (sameWord(k, "Triangles"))
     {
@@ -767,7 +772,8 @@ ReadStatus readMesh(std::string_view bytes, Mesh& mesh)
       }
     }
   }
-  ok = ok && checkIndices(p, mesh);
+  const std::string badIndex = ok ? indexProblem(mesh) : std::string();
+  ok = ok && (badIndex.empty() || p.fail(badIndex));
   if (ok && !ended)
   {
     p.Status.Warnings.add(Notice::Other, "the file has no End keyword: it may be truncated");
@@ -782,12 +788,11 @@ ReadStatus readMesh(std::string_view bytes, Mesh& mesh)
 ReadStatus readSolution(std::string_view bytes, Solution& solution)
 {
   solution = Solution();
-  Parser p(bytes);
   if (isBinary(bytes))
   {
-    p.fail("the file is a binary Medit solution (.solb), which this reader does not read yet");
-    return p.Status;
+    return readBinarySolution(bytes, solution);
   }
+  Parser p(bytes);
   bool ended = false;
   bool ok = p.header(solution.Dimension);
   while (ok)
