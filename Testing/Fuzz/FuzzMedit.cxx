@@ -2,7 +2,8 @@
 // .sol. A file that parses must write and parse again to the same content
 // (the round trip the VTK classes rely on), and the boundary-marker rule and
 // its inverse must run on it; a file that does not parse must say why, at a
-// line. Nothing may crash, hang, trip a sanitizer or allocate beyond the
+// line or byte. Binary files go through the same round trip in binary.
+// Nothing may crash, hang, trip a sanitizer or allocate beyond the
 // input's size (libFuzzer's -rss_limit_mb and -malloc_limit_mb catch that).
 #include "Formats/MeditFormat.h"
 
@@ -15,6 +16,12 @@
 namespace
 {
 namespace medit = arm::medit;
+
+// A refusal names where: a line of an ASCII file, a byte of a binary one.
+bool saysWhere(const std::string& message)
+{
+  return message.compare(0, 5, "line ") == 0 || message.compare(0, 5, "byte ") == 0;
+}
 
 void require(bool condition)
 {
@@ -35,7 +42,7 @@ void meshRoundTrip(std::string_view bytes)
   const medit::ReadStatus s = medit::readMesh(bytes, m);
   if (!s.ok())
   {
-    require(s.Message.compare(0, 5, "line ") == 0 && m.numberOfPoints() == 0);
+    require(saysWhere(s.Message) && m.numberOfPoints() == 0);
     return;
   }
   std::size_t unkept = 0;
@@ -46,7 +53,8 @@ void meshRoundTrip(std::string_view bytes)
   medit::boundaryEdges(m.Triangles, markers, edges, refs);
   require(edges.size() == refs.size() && edges.size() <= 3 * m.Triangles.size());
   std::string error;
-  const std::string text = medit::writeMesh(m, error);
+  const std::string text =
+    medit::isBinary(bytes) ? medit::writeBinaryMesh(m, error) : medit::writeMesh(m, error);
   require(error.empty());
   medit::Mesh back;
   require(medit::readMesh(text, back).ok());
@@ -63,7 +71,7 @@ void solutionRoundTrip(std::string_view bytes)
   const medit::ReadStatus s = medit::readSolution(bytes, sol);
   if (!s.ok())
   {
-    require(s.Message.compare(0, 5, "line ") == 0 && sol.AtVertices.empty());
+    require(saysWhere(s.Message) && sol.AtVertices.empty());
     return;
   }
   for (auto* fields : { &sol.AtVertices, &sol.AtEdges, &sol.AtTriangles })
@@ -71,7 +79,8 @@ void solutionRoundTrip(std::string_view bytes)
     medit::nameFields(*fields);
   }
   std::string error;
-  const std::string text = medit::writeSolution(sol, error);
+  const std::string text = medit::isBinary(bytes) ? medit::writeBinarySolution(sol, error)
+                                                  : medit::writeSolution(sol, error);
   if (!error.empty())
   {
     // A name read from a comment ends at its line, so none holds a line break.
@@ -79,6 +88,11 @@ void solutionRoundTrip(std::string_view bytes)
   }
   medit::Solution back;
   require(medit::readSolution(text, back).ok());
+  // A binary file names no fields: both sides get their kinds' names.
+  for (auto* fields : { &back.AtVertices, &back.AtEdges, &back.AtTriangles })
+  {
+    medit::nameFields(*fields);
+  }
   require(back.AtVertices.size() == sol.AtVertices.size() &&
     back.AtEdges.size() == sol.AtEdges.size() && back.AtTriangles.size() == sol.AtTriangles.size());
   for (std::size_t f = 0; f < sol.AtVertices.size(); ++f)

@@ -7,7 +7,8 @@
 # Crashing, slow or memory-hungry inputs go to <build>/fuzz-artifacts, the
 # grown corpus to <build>/fuzz-corpus/medit; the seeds are
 # Testing/Fuzz/corpus/medit (FreeFEM's savemesh and savesol, meshio's and the
-# writer's output, a planar 3D file with every section kept or skipped).
+# writer's output in ASCII and binary, meshio's version 4 .meshb, a planar
+# 3D file with every section kept or skipped).
 set -euo pipefail
 src="$(cd "$(dirname "$0")/../.." && pwd)"
 seconds="${1:-60}"
@@ -17,10 +18,11 @@ if ! command -v clang++ > /dev/null; then
   exit 77
 fi
 vtk_dir="${VTK_DIR:-$(ls -d /usr/lib/*/cmake/paraview-5.11/vtk 2> /dev/null | head -n 1)}"
+mkdir -p "$build"
 cmake -S "$src" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DADAPTIVE_REMESHING_SANITIZE=ON \
   -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link -DADAPTIVE_REMESHING_LIBFUZZER=ON \
-  -DADAPTIVE_REMESHING_PARAVIEW=OFF "-DVTK_DIR=$vtk_dir" > "$build.configure.log"
+  -DADAPTIVE_REMESHING_PARAVIEW=OFF "-DVTK_DIR=$vtk_dir" > "$build/configure.log"
 cmake --build "$build" --target fuzz_medit -j2
 artifacts="$build/fuzz-artifacts"
 corpus="$build/fuzz-corpus/medit"

@@ -551,117 +551,6 @@ bool readSolSection(Parser& p, const char* keyword, int dimension, std::size_t& 
 
 } // namespace
 
-// A 3D file is kept only when its z is constant (to 1e-9 of its extent), the
-// test the module's planar filters apply.
-std::string planarProblem(const Mesh& mesh)
-{
-  const std::size_t n = mesh.numberOfPoints();
-  if (mesh.Dimension != 3 || n == 0)
-  {
-    return {};
-  }
-  double lo[3] = { mesh.Points[0], mesh.Points[1], mesh.Points[2] };
-  double hi[3] = { lo[0], lo[1], lo[2] };
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], mesh.Points[3 * i + k]);
-      hi[k] = std::max(hi[k], mesh.Points[3 * i + k]);
-    }
-  }
-  const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-  if (hi[2] - lo[2] <= 1e-9 * extent)
-  {
-    return {};
-  }
-  for (std::size_t i = 1; i < n; ++i)
-  {
-    if (std::fabs(mesh.Points[3 * i + 2] - mesh.Points[2]) > 1e-9 * extent)
-    {
-      return std::string("Dimension 3 mesh is not planar: vertex " + std::to_string(i + 1) +
-        " has z = " + std::to_string(mesh.Points[3 * i + 2]) + " where vertex 1 has z = " +
-        std::to_string(mesh.Points[2]) + " (the reader takes 2D meshes, or 3D ones of constant z)");
-    }
-  }
-  return {};
-}
-
-// Every index against the vertex count (the ASCII parser checks those
-// after the vertices as it reads them, with their line).
-std::string indexProblem(const Mesh& mesh)
-{
-  const auto n = static_cast<std::int32_t>(mesh.numberOfPoints());
-  std::string problem;
-  auto check = [&](std::int32_t id, const char* what) {
-    if (id < 0 || id >= n)
-    {
-      problem = std::string("a ") + what + " section refers to vertex " + std::to_string(id + 1) +
-        ", but the file has " + std::to_string(n) + " vertices";
-    }
-    return problem.empty();
-  };
-  for (const auto& t : mesh.Triangles)
-  {
-    if (!check(t[0], "Triangles") || !check(t[1], "Triangles") || !check(t[2], "Triangles"))
-    {
-      return problem;
-    }
-  }
-  for (const auto& e : mesh.Edges)
-  {
-    if (!check(e[0], "Edges") || !check(e[1], "Edges"))
-    {
-      return problem;
-    }
-  }
-  for (const std::int32_t v : mesh.Corners)
-  {
-    if (!check(v, "Corners"))
-    {
-      return problem;
-    }
-  }
-  for (const std::int32_t v : mesh.RequiredVertices)
-  {
-    if (!check(v, "RequiredVertices"))
-    {
-      return problem;
-    }
-  }
-  return {};
-}
-
-int componentsOf(FieldType type, int dimension)
-{
-  switch (type)
-  {
-    case FieldType::Scalar:
-      return 1;
-    case FieldType::Vector:
-      return dimension;
-    case FieldType::SymmetricTensor:
-      return dimension * (dimension + 1) / 2;
-    case FieldType::Tensor:
-      return dimension * dimension;
-  }
-  return 1;
-}
-
-bool fieldTypeOf(int components, int dimension, FieldType& type)
-{
-  for (FieldType t : { FieldType::Scalar, FieldType::Vector, FieldType::SymmetricTensor,
-         FieldType::Tensor })
-  {
-    if (componentsOf(t, dimension) == components)
-    {
-      type = t;
-      return true;
-    }
-  }
-  return false;
-}
-
 bool isBinary(std::string_view bytes)
 {
   if (bytes.size() < 4)
@@ -684,16 +573,16 @@ bool looksLikeMedit(std::string_view head)
   return sameWord(first, "MeshVersionFormatted") || sameWord(first, "Dimension");
 }
 
-ReadStatus readMesh(std::string_view bytes, Mesh& mesh)
+namespace
 {
-  mesh = Mesh();
-  if (isBinary(bytes))
-  {
-    return readBinaryMesh(bytes, mesh);
-  }
-  Parser p(bytes);
+// The keyword loop of both files: the header, then each keyword once until
+// End or the end of the text; `section` reads one keyword's section and
+// returns whether it went well. Returns whether the whole file did.
+template <typename Section>
+bool keywordLoop(Parser& p, int& dimension, Section&& section)
+{
   bool ended = false;
-  bool ok = p.header(mesh.Dimension);
+  bool ok = p.header(dimension);
   while (ok)
   {
     const std::string_view k = p.In.next();
@@ -709,75 +598,84 @@ ReadStatus readMesh(std::string_view bytes, Mesh& mesh)
     const bool numeric = (k[0] >= '0' && k[0] <= '9') || k[0] == '-' || k[0] == '+' || k[0] == '.';
     if (numeric)
     {
-      ok = p.fail("expected a keyword, found " + shown(k) +
+      return p.fail("expected a keyword, found " + shown(k) +
         " (more numbers than the section's count says?)");
-      break;
     }
-    if (!p.once(k))
-    {
-      ok = false;
-    }
-    else if (sameWord(k, "Vertices"))
-    {
-      ok = readVertices(p, mesh);
-      const std::string bent = ok ? planarProblem(mesh) : std::string();
-      ok = ok && (bent.empty() || p.fail(bent));
-    }
-    else if (sameWord(k, "Triangles"))
-    {
-      ok = readCells(p, { "triangle", "triangles" }, mesh.Triangles, mesh.TriangleRefs);
-    }
-    else if (sameWord(k, "Edges"))
-    {
-      ok = readCells(p, { "edge", "edges" }, mesh.Edges, mesh.EdgeRefs);
-    }
-    else if (sameWord(k, "Corners"))
-    {
-      mesh.HasCorners = true;
-      ok = readVertexList(p, { "corner", "corners" }, mesh.Corners);
-    }
-    else if (sameWord(k, "RequiredVertices"))
-    {
-      mesh.HasRequiredVertices = true;
-      ok = readVertexList(p, { "required vertex", "required vertices" }, mesh.RequiredVertices);
-    }
-    else if (sameWord(k, "Identifier") || sameWord(k, "Geometry"))
-    {
-      ok = p.In.skipString() || p.fail("the file ends where the string of " + std::string(k) +
-          " was expected");
-    }
-    else
-    {
-      const Dropped* drop = nullptr;
-      for (const Dropped& d : dropped)
-      {
-        drop = sameWord(k, d.Keyword) ? &d : drop;
-      }
-      if (!drop)
-      {
-        ok = p.fail("unknown keyword " + shown(k) +
-          " (the reader knows Vertices, Edges, Triangles, Corners, RequiredVertices and the "
-          "sections it skips)");
-        break;
-      }
-      p.SkipNumbers = static_cast<std::size_t>(drop->Numbers + drop->DimensionNumbers * mesh.Dimension);
-      const std::string many = std::string("entries of ") + drop->Keyword;
-      const std::size_t line = p.In.line();
-      ok = p.skipNumbers({ many.c_str(), many.c_str() });
-      if (ok && drop->Warn)
-      {
-        p.Status.Warnings.add(Notice::Other,
-          "the file's " + std::string(drop->Keyword) + " section is not kept (line " +
-            std::to_string(line) + ")");
-      }
-    }
+    ok = p.once(k) && section(k);
   }
-  const std::string badIndex = ok ? indexProblem(mesh) : std::string();
-  ok = ok && (badIndex.empty() || p.fail(badIndex));
   if (ok && !ended)
   {
     p.Status.Warnings.add(Notice::Other, "the file has no End keyword: it may be truncated");
   }
+  return ok;
+}
+} // namespace
+
+ReadStatus readMesh(std::string_view bytes, Mesh& mesh)
+{
+  mesh = Mesh();
+  if (isBinary(bytes))
+  {
+    return readBinaryMesh(bytes, mesh);
+  }
+  Parser p(bytes);
+  bool ok = keywordLoop(p, mesh.Dimension, [&](std::string_view k) {
+    if (sameWord(k, "Vertices"))
+    {
+      const std::string bent = readVertices(p, mesh) ? planarProblem(mesh) : std::string();
+      return p.Status.ok() && (bent.empty() || p.fail(bent));
+    }
+    if (sameWord(k, "Triangles"))
+    {
+      return readCells(p, { "triangle", "triangles" }, mesh.Triangles, mesh.TriangleRefs);
+    }
+    if (sameWord(k, "Edges"))
+    {
+      return readCells(p, { "edge", "edges" }, mesh.Edges, mesh.EdgeRefs);
+    }
+    if (sameWord(k, "Corners"))
+    {
+      mesh.HasCorners = true;
+      return readVertexList(p, { "corner", "corners" }, mesh.Corners);
+    }
+    if (sameWord(k, "RequiredVertices"))
+    {
+      mesh.HasRequiredVertices = true;
+      return readVertexList(p, { "required vertex", "required vertices" }, mesh.RequiredVertices);
+    }
+    if (sameWord(k, "Identifier") || sameWord(k, "Geometry"))
+    {
+      return p.In.skipString() ||
+        p.fail("the file ends where the string of " + std::string(k) + " was expected");
+    }
+    const Dropped* drop = nullptr;
+    for (const Dropped& d : dropped)
+    {
+      drop = sameWord(k, d.Keyword) ? &d : drop;
+    }
+    if (!drop)
+    {
+      return p.fail("unknown keyword " + shown(k) +
+        " (the reader knows Vertices, Edges, Triangles, Corners, RequiredVertices and the "
+        "sections it skips)");
+    }
+    p.SkipNumbers = static_cast<std::size_t>(drop->Numbers + drop->DimensionNumbers * mesh.Dimension);
+    const std::string many = std::string("entries of ") + drop->Keyword;
+    const std::size_t line = p.In.line();
+    if (!p.skipNumbers({ many.c_str(), many.c_str() }))
+    {
+      return false;
+    }
+    if (drop->Warn)
+    {
+      p.Status.Warnings.add(Notice::Other,
+        "the file's " + std::string(drop->Keyword) + " section is not kept (line " +
+          std::to_string(line) + ")");
+    }
+    return true;
+  });
+  const std::string badIndex = ok ? indexProblem(mesh) : std::string();
+  ok = ok && (badIndex.empty() || p.fail(badIndex));
   if (!ok)
   {
     mesh = Mesh();
@@ -793,76 +691,50 @@ ReadStatus readSolution(std::string_view bytes, Solution& solution)
     return readBinarySolution(bytes, solution);
   }
   Parser p(bytes);
-  bool ended = false;
-  bool ok = p.header(solution.Dimension);
-  while (ok)
+  const struct
   {
-    const std::string_view k = p.In.next();
-    if (k.empty())
+    const char* Keyword;
+    std::vector<Field>* Fields;
+    std::size_t* Count;
+  } kept[] = { { "SolAtVertices", &solution.AtVertices, &solution.NumberOfVertices },
+    { "SolAtEdges", &solution.AtEdges, &solution.NumberOfEdges },
+    { "SolAtTriangles", &solution.AtTriangles, &solution.NumberOfTriangles } };
+  const bool ok = keywordLoop(p, solution.Dimension, [&](std::string_view k) {
+    for (const auto& s : kept)
     {
-      break;
-    }
-    if (sameWord(k, "End"))
-    {
-      ended = true;
-      break;
-    }
-    if (!p.once(k))
-    {
-      ok = false;
-    }
-    else if (sameWord(k, "SolAtVertices"))
-    {
-      ok = readSolSection(p, "SolAtVertices", solution.Dimension, solution.NumberOfVertices,
-        solution.AtVertices);
-    }
-    else if (sameWord(k, "SolAtEdges"))
-    {
-      ok = readSolSection(
-        p, "SolAtEdges", solution.Dimension, solution.NumberOfEdges, solution.AtEdges);
-    }
-    else if (sameWord(k, "SolAtTriangles"))
-    {
-      ok = readSolSection(p, "SolAtTriangles", solution.Dimension, solution.NumberOfTriangles,
-        solution.AtTriangles);
-    }
-    else if (k.substr(0, 5) == "SolAt")
-    {
-      std::vector<Field> ignored;
-      std::size_t n = 0;
-      const std::string keyword(k);
-      ok = readSolSection(p, keyword.c_str(), solution.Dimension, n, ignored);
-      if (ok)
+      if (sameWord(k, s.Keyword))
       {
-        p.Status.Warnings.add(Notice::Other, "the file's " + keyword + " section is not kept");
+        return readSolSection(p, s.Keyword, solution.Dimension, *s.Count, *s.Fields);
       }
     }
-    else
+    if (k.substr(0, 5) != "SolAt")
     {
-      ok = p.fail("unknown keyword " + shown(k) +
+      return p.fail("unknown keyword " + shown(k) +
         " (expected SolAtVertices, SolAtEdges, SolAtTriangles or End)");
     }
-  }
-  if (ok && !ended)
-  {
-    p.Status.Warnings.add(Notice::Other, "the file has no End keyword: it may be truncated");
-  }
+    std::vector<Field> ignored;
+    std::size_t n = 0;
+    const std::string keyword(k);
+    if (!readSolSection(p, keyword.c_str(), solution.Dimension, n, ignored))
+    {
+      return false;
+    }
+    p.Status.Warnings.add(Notice::Other, "the file's " + keyword + " section is not kept");
+    return true;
+  });
   if (!ok)
   {
     solution = Solution();
     return p.Status;
   }
-  for (auto* section : { &solution.AtVertices, &solution.AtEdges, &solution.AtTriangles })
+  for (const auto& s : kept)
   {
-    const char* keyword = section == &solution.AtVertices ? "SolAtVertices"
-      : section == &solution.AtEdges                     ? "SolAtEdges"
-                                                         : "SolAtTriangles";
-    for (std::size_t f = 0; f < section->size(); ++f)
+    for (std::size_t f = 0; f < s.Fields->size(); ++f)
     {
-      const auto name = p.In.names().find({ keyword, static_cast<int>(f + 1) });
+      const auto name = p.In.names().find({ s.Keyword, static_cast<int>(f + 1) });
       if (name != p.In.names().end())
       {
-        (*section)[f].Name = name->second;
+        (*s.Fields)[f].Name = name->second;
       }
     }
   }

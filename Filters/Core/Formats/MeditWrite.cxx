@@ -338,56 +338,6 @@ void boundaryEdges(const std::vector<std::array<std::int32_t, 3>>& triangles,
   }
 }
 
-void nameFields(std::vector<Field>& fields)
-{
-  static const char* const kinds[] = { "Solution", "Vector", "Metric", "Tensor" };
-  std::vector<std::string> taken;
-  for (Field& f : fields)
-  {
-    std::string name = f.Name;
-    if (name.empty())
-    {
-      name = kinds[std::clamp(static_cast<int>(f.Type), 1, 4) - 1];
-    }
-    const std::string base = name;
-    for (int k = 2; std::find(taken.begin(), taken.end(), name) != taken.end(); ++k)
-    {
-      name = base + std::to_string(k);
-    }
-    f.Name = name;
-    taken.push_back(name);
-  }
-}
-
-std::string solutionPathBeside(const std::string& meshPath)
-{
-  auto endsWith = [&](const char* tail) {
-    const std::size_t n = std::char_traits<char>::length(tail);
-    if (meshPath.size() < n)
-    {
-      return false;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const char c = meshPath[meshPath.size() - n + i];
-      if ((c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c) != tail[i])
-      {
-        return false;
-      }
-    }
-    return true;
-  };
-  if (endsWith(".mesh"))
-  {
-    return meshPath.substr(0, meshPath.size() - 5) + ".sol";
-  }
-  if (endsWith(".meshb"))
-  {
-    return meshPath.substr(0, meshPath.size() - 6) + ".solb";
-  }
-  return meshPath + ".sol";
-}
-
 bool readFile(const std::string& path, std::string& bytes, std::string& error)
 {
   std::ifstream in(path, std::ios::binary);
