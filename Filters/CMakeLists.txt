@@ -23,7 +23,8 @@ set(private_glue
   Private/ProbeExchange
   Private/ProgressAndAbort
   Private/RankGroup
-  Private/RankPieces)
+  Private/RankPieces
+  Private/TriangleOutput)
 set(private_sources)
 set(private_headers)
 foreach (glue IN LISTS private_glue)

@@ -1,6 +1,7 @@
 #include "vtkAdaptiveRemesher.h"
 
 #include "Private/OutOfMemory.h"
+#include "Private/TriangleOutput.h"
 
 #include "Private/MeshPieces.h"
 #include "Private/RankGroup.h"
@@ -193,34 +194,6 @@ int vtkAdaptiveRemesher::Run(
   const auto transferStart = std::chrono::steady_clock::now();
 
   const auto n = static_cast<vtkIdType>(r.Points.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    points->SetPoint(i, r.Points[i].x, r.Points[i].y, old.Z);
-  }
-  output->SetPoints(points);
-  {
-    vtkNew<vtkIdTypeArray> offsets, connectivity;
-    offsets->SetNumberOfValues(static_cast<vtkIdType>(r.Triangles.size()) + 1);
-    connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(r.Triangles.size()));
-    for (std::size_t t = 0; t <= r.Triangles.size(); ++t)
-    {
-      offsets->SetValue(static_cast<vtkIdType>(t), 3 * static_cast<vtkIdType>(t));
-    }
-    for (std::size_t t = 0; t < r.Triangles.size(); ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        connectivity->SetValue(3 * static_cast<vtkIdType>(t) + k, r.Triangles[t][k]);
-      }
-    }
-    vtkNew<vtkCellArray> cells;
-    cells->SetData(offsets, connectivity);
-    output->SetCells(VTK_TRIANGLE, cells);
-  }
-
   // Point data: on an old point, copied; on an old boundary edge, along it;
   // inside, in the old triangle found (a walk from the last one found, since
   // the mesher makes its points in front order, else the segment tree); the
@@ -298,21 +271,6 @@ int vtkAdaptiveRemesher::Run(
     const double x[3] = { xy[0], xy[1], old.Z };
     outPD->CopyData(inPD, nearestPoint(x), i);
   }
-  vtkNew<vtkDoubleArray> sizes;
-  sizes->SetName("MeshSize");
-  sizes->SetNumberOfTuples(n);
-  vtkNew<vtkIntArray> boundary;
-  boundary->SetName("BoundaryMarker");
-  boundary->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    sizes->SetValue(i, r.Sizes[i]);
-    boundary->SetValue(i, r.Markers[i]);
-  }
-  outPD->RemoveArray("MeshSize");
-  outPD->RemoveArray("BoundaryMarker");
-  outPD->AddArray(sizes);
-  outPD->AddArray(boundary);
 
   // Cell data: a kept cell its own; a new cell that of the old cell under
   // its centroid (or of the nearest old point's first cell).
@@ -333,19 +291,11 @@ int vtkAdaptiveRemesher::Run(
   vtkNew<vtkCharArray> remeshed;
   remeshed->SetName("Remeshed");
   remeshed->SetNumberOfTuples(cells);
-  vtkNew<vtkDoubleArray> quality;
-  quality->SetName("Quality");
-  quality->SetNumberOfTuples(cells);
-  vtkNew<vtkDoubleArray> minAngle;
-  minAngle->SetName("MinAngle");
-  minAngle->SetNumberOfTuples(cells);
   hint = -1;
   for (vtkIdType t = 0; t < cells; ++t)
   {
     const auto& tri = r.Triangles[t];
     const arm::Vec2 a = r.Points[tri[0]], b = r.Points[tri[1]], c = r.Points[tri[2]];
-    quality->SetValue(t, arm::radiusRatio(a, b, c));
-    minAngle->SetValue(t, arm::minAngleDeg(a, b, c));
     remeshed->SetValue(t, r.KeptFrom[t] >= 0 ? 0 : 1);
     if (!carryCells)
     {
@@ -370,11 +320,11 @@ int vtkAdaptiveRemesher::Run(
     outCD->CopyData(inCD, from, t);
   }
   outCD->RemoveArray("Remeshed");
-  outCD->RemoveArray("Quality");
-  outCD->RemoveArray("MinAngle");
   outCD->AddArray(remeshed);
-  outCD->AddArray(quality);
-  outCD->AddArray(minAngle);
+  // The geometry last: the arrays above do not need it, and the writer
+  // appends MeshSize, BoundaryMarker, Quality and MinAngle after them.
+  arm_vtk::writeTriangles(
+    { r.Points, r.Triangles, old.Z, &r.Sizes, &r.Markers }, this->NumberOfThreads, output);
   vtkMeshSizeFromSolution::AddEstimate(output->GetFieldData(), r.SizeField);
   if (ranks.Distributed())
   {

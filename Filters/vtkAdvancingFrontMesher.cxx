@@ -1,6 +1,7 @@
 #include "vtkAdvancingFrontMesher.h"
 
 #include "Private/OutOfMemory.h"
+#include "Private/TriangleOutput.h"
 
 #include "Meshing/Boundary/BoundaryGraph.h"
 #include "Meshing/Mesher2D.h"
@@ -437,93 +438,8 @@ int vtkAdvancingFrontMesher::Run(
   // Under MPI, the whole mesh first and then this rank's piece of it.
   vtkNew<vtkUnstructuredGrid> whole;
   vtkUnstructuredGrid* target = ranks.Distributed() ? whole.GetPointer() : output;
-  // The VTK arrays are filled in ranges on the mesher's threads (the
-  // per-triangle quality and angle are a visible share of a one-thread run).
-  const auto nPts = static_cast<vtkIdType>(mesh.Points.size());
-  const auto nTri = static_cast<vtkIdType>(mesh.Triangles.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nPts);
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(3 * nTri);
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(nTri + 1);
-  vtkNew<vtkDoubleArray> quality;
-  quality->SetName("Quality");
-  quality->SetNumberOfValues(nTri);
-  vtkNew<vtkDoubleArray> minAngle;
-  minAngle->SetName("MinAngle");
-  minAngle->SetNumberOfValues(nTri);
-  vtkNew<vtkDoubleArray> meshSize;
-  meshSize->SetName("MeshSize");
-  meshSize->SetNumberOfValues(nPts);
-  vtkNew<vtkIntArray> marker;
-  marker->SetName("BoundaryMarker");
-  marker->SetNumberOfValues(nPts);
-  {
-    double* xyz = static_cast<double*>(points->GetData()->GetVoidPointer(0));
-    vtkIdType* conn = connectivity->GetPointer(0);
-    vtkIdType* offs = offsets->GetPointer(0);
-    double* q = quality->GetPointer(0);
-    double* angle = minAngle->GetPointer(0);
-    double* h = meshSize->GetPointer(0);
-    int* m = marker->GetPointer(0);
-    for (vtkDataArray* array : { points->GetData(), static_cast<vtkDataArray*>(connectivity),
-           static_cast<vtkDataArray*>(offsets), static_cast<vtkDataArray*>(quality),
-           static_cast<vtkDataArray*>(minAngle), static_cast<vtkDataArray*>(meshSize),
-           static_cast<vtkDataArray*>(marker) })
-    {
-      arm::adviseHugePages(array->GetVoidPointer(0),
-        static_cast<std::size_t>(array->GetDataSize()) * static_cast<std::size_t>(array->GetDataTypeSize()));
-    }
-    constexpr std::size_t Ranges = 64;
-    const auto fill = [&](std::size_t r) {
-      for (vtkIdType i = nPts * r / Ranges; i < nPts * (r + 1) / Ranges; ++i)
-      {
-        xyz[3 * i] = mesh.Points[i].x;
-        xyz[3 * i + 1] = mesh.Points[i].y;
-        xyz[3 * i + 2] = z0;
-        h[i] = mesh.Sizes[i];
-        m[i] = mesh.Markers[i];
-      }
-      for (vtkIdType t = nTri * r / Ranges; t < nTri * (r + 1) / Ranges; ++t)
-      {
-        const auto& tri = mesh.Triangles[t];
-        for (int k = 0; k < 3; ++k)
-        {
-          conn[3 * t + k] = tri[k];
-        }
-        offs[t] = 3 * t;
-        const arm::Vec2 a = mesh.Points[tri[0]];
-        const arm::Vec2 b = mesh.Points[tri[1]];
-        const arm::Vec2 c = mesh.Points[tri[2]];
-        q[t] = arm::radiusRatio(a, b, c);
-        angle[t] = arm::minAngleDeg(a, b, c);
-      }
-    };
-    const int fillThreads = nTri >= 100000 ? arm::resolveThreadCount(threads) : 1;
-    if (fillThreads > 1)
-    {
-      arm::ThreadPool pool(fillThreads);
-      pool.run(Ranges, fill);
-    }
-    else
-    {
-      for (std::size_t r = 0; r < Ranges; ++r)
-      {
-        fill(r);
-      }
-    }
-    offs[nTri] = 3 * nTri;
-  }
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
-  target->SetPoints(points);
-  target->SetCells(VTK_TRIANGLE, cells);
-  target->GetPointData()->AddArray(meshSize);
-  target->GetPointData()->AddArray(marker);
-  target->GetCellData()->AddArray(quality);
-  target->GetCellData()->AddArray(minAngle);
+  arm_vtk::writeTriangles(
+    { mesh.Points, mesh.Triangles, z0, &mesh.Sizes, &mesh.Markers }, threads, target);
   if (ranks.Distributed())
   {
     arm_vtk::keepPiece(whole, piece, pieces, ghostLevels, output);

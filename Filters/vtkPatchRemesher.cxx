@@ -1,6 +1,8 @@
 #include "vtkPatchRemesher.h"
 
 #include "Private/OutOfMemory.h"
+#include "Private/PlanarTriangles.h"
+#include "Private/TriangleOutput.h"
 
 #include "Private/MeshPieces.h"
 #include "Private/RankGroup.h"
@@ -83,14 +85,6 @@ int vtkPatchRemesher::Run(
     vtkErrorMacro("The input has no cells to remesh.");
     return 1;
   }
-  const vtkIdType nPoints = input->GetNumberOfPoints();
-  const vtkIdType nCells = input->GetNumberOfCells();
-  if (nPoints >= std::numeric_limits<std::int32_t>::max() ||
-    nCells >= std::numeric_limits<std::int32_t>::max())
-  {
-    vtkErrorMacro("The input is too large: fewer than 2^31 points and cells are supported.");
-    return 1;
-  }
   vtkDataArray* sizes =
     input->GetPointData()->GetArray(this->SizeArrayName ? this->SizeArrayName : "");
   if (!sizes)
@@ -112,51 +106,26 @@ int vtkPatchRemesher::Run(
     }
   }
 
-  arm::PatchInput in;
-  in.Points.resize(nPoints);
-  in.Sizes.resize(nPoints);
-  double bounds[6];
-  input->GetBounds(bounds);
-  const double extent = std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
-  double z0 = 0.0;
-  for (vtkIdType i = 0; i < nPoints; ++i)
+  arm_vtk::PlanarTriangles mesh;
+  const std::string bad = arm_vtk::readPlanarTriangles(input, mesh);
+  if (!bad.empty())
   {
-    double p[3];
-    input->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      vtkErrorMacro("Point " << i << " has a non-finite coordinate.");
-      return 1;
-    }
-    if (i == 0)
-    {
-      z0 = p[2];
-    }
-    else if (std::fabs(p[2] - z0) > 1e-9 * extent)
-    {
-      vtkErrorMacro("Point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
-                             << ") is off the plane z = " << z0 << ".");
-      return 1;
-    }
-    in.Points[i] = { p[0], p[1] };
-    in.Sizes[i] = sizes->GetComponent(i, 0);
+    vtkErrorMacro("" << bad);
+    return 1;
   }
-  vtkNew<vtkIdList> ids;
-  in.Triangles.resize(nCells);
-  in.Selected.resize(nCells);
-  for (vtkIdType c = 0; c < nCells; ++c)
+  const double z0 = mesh.Z;
+  arm::PatchInput in;
+  in.Points = std::move(mesh.Points);
+  in.Triangles = std::move(mesh.Triangles);
+  in.Sizes.resize(in.Points.size());
+  for (std::size_t i = 0; i < in.Sizes.size(); ++i)
   {
-    if (input->GetCellType(c) != VTK_TRIANGLE)
-    {
-      vtkErrorMacro("Cell " << c << " is not a triangle: only triangle meshes can be remeshed.");
-      return 1;
-    }
-    input->GetCellPoints(c, ids);
-    for (int k = 0; k < 3; ++k)
-    {
-      in.Triangles[c][k] = static_cast<std::int32_t>(ids->GetId(k));
-    }
-    in.Selected[c] = this->RemeshAll || patch->GetComponent(c, 0) != 0.0;
+    in.Sizes[i] = sizes->GetComponent(static_cast<vtkIdType>(i), 0);
+  }
+  in.Selected.resize(in.Triangles.size());
+  for (std::size_t c = 0; c < in.Selected.size(); ++c)
+  {
+    in.Selected[c] = this->RemeshAll || patch->GetComponent(static_cast<vtkIdType>(c), 0) != 0.0;
   }
   arm::MesherOptions options;
   options.Gradation = this->Gradation;
@@ -180,45 +149,33 @@ int vtkPatchRemesher::Run(
     vtkWarningMacro("" << r.Warnings.text());
   }
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(r.Points.size()));
-  vtkNew<vtkDoubleArray> outSizes;
-  outSizes->SetName("MeshSize");
-  outSizes->SetNumberOfTuples(points->GetNumberOfPoints());
+  const auto newPoints = static_cast<vtkIdType>(r.Points.size());
+  const auto newCells = static_cast<vtkIdType>(r.Triangles.size());
   vtkNew<vtkIdTypeArray> origin;
   origin->SetName("InputPointId");
-  origin->SetNumberOfTuples(points->GetNumberOfPoints());
-  for (std::size_t i = 0; i < r.Points.size(); ++i)
+  origin->SetNumberOfTuples(newPoints);
+  for (vtkIdType i = 0; i < newPoints; ++i)
   {
-    const auto id = static_cast<vtkIdType>(i);
-    points->SetPoint(id, r.Points[i].x, r.Points[i].y, z0);
-    outSizes->SetValue(id, r.Sizes[i]);
-    origin->SetValue(id, r.InputIndex[i]);
+    origin->SetValue(i, r.InputIndex[i]);
   }
-  output->SetPoints(points);
-  output->GetPointData()->AddArray(outSizes);
   output->GetPointData()->AddArray(origin);
-  output->Allocate(static_cast<vtkIdType>(r.Triangles.size()));
   // Cell data: a kept cell keeps its own; a new cell takes that of the old
   // cell its centroid lies in (a material id stays where it was).
   vtkCellData* inCD = input->GetCellData();
   vtkCellData* outCD = output->GetCellData();
-  outCD->CopyAllocate(inCD, static_cast<vtkIdType>(r.Triangles.size()));
-  for (std::size_t t = 0; t < r.Triangles.size(); ++t)
-  {
-    outCD->CopyData(inCD, r.SourceTriangle[t], static_cast<vtkIdType>(t));
-  }
+  outCD->CopyAllocate(inCD, newCells);
   vtkNew<vtkCharArray> remeshed;
   remeshed->SetName("Remeshed");
-  remeshed->SetNumberOfTuples(static_cast<vtkIdType>(r.Triangles.size()));
-  for (std::size_t t = 0; t < r.Triangles.size(); ++t)
+  remeshed->SetNumberOfTuples(newCells);
+  for (vtkIdType t = 0; t < newCells; ++t)
   {
-    const vtkIdType tri[3] = { r.Triangles[t][0], r.Triangles[t][1], r.Triangles[t][2] };
-    output->InsertNextCell(VTK_TRIANGLE, 3, tri);
-    remeshed->SetValue(static_cast<vtkIdType>(t), t >= r.KeptTriangles ? 1 : 0);
+    outCD->CopyData(inCD, r.SourceTriangle[t], t);
+    remeshed->SetValue(t, static_cast<std::size_t>(t) >= r.KeptTriangles ? 1 : 0);
   }
   outCD->AddArray(remeshed);
+  // The geometry, MeshSize and the new cells' own Quality and MinAngle (not
+  // the old cells' copied with the cell data).
+  arm_vtk::writeTriangles({ r.Points, r.Triangles, z0, &r.Sizes }, this->NumberOfThreads, output);
   if (ranks.Distributed())
   {
     arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);

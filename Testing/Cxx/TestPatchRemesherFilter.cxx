@@ -103,6 +103,31 @@ TEST(PatchRemesherFilter, RefinesTheFlaggedCellsOnly)
     }
   }
   EXPECT_EQ(wrongSide, 0);
+  // Quality and MinAngle are each output cell's own (2r/R = 16 A^2 / (P a b c),
+  // P the perimeter), not the old cells' passed on with the cell data.
+  vtkDataArray* quality = mesh->GetCellData()->GetArray("Quality");
+  vtkDataArray* minAngle = mesh->GetCellData()->GetArray("MinAngle");
+  ASSERT_NE(quality, nullptr);
+  ASSERT_NE(minAngle, nullptr);
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(mesh->GetCell(c)->GetPointId(k), p[k]);
+    }
+    const double a = std::hypot(p[1][0] - p[2][0], p[1][1] - p[2][1]);
+    const double b = std::hypot(p[2][0] - p[0][0], p[2][1] - p[0][1]);
+    const double d = std::hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
+    const double area = 0.5 *
+      std::fabs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]));
+    EXPECT_NEAR(quality->GetComponent(c, 0), 16.0 * area * area / ((a + b + d) * a * b * d), 1e-9)
+      << "cell " << c;
+    const double shortest = std::min({ a, b, d });
+    const double opposite = std::asin(std::min(1.0, 2.0 * area / (std::max({ a, b, d }) *
+      (a + b + d - shortest - std::max({ a, b, d }))))) * 180.0 / M_PI;
+    EXPECT_NEAR(minAngle->GetComponent(c, 0), opposite, 1e-6) << "cell " << c;
+  }
 
   // Without the flags: a clear error and an empty output.
   old->GetCellData()->RemoveArray("RemeshPatch");
