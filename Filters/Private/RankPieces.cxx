@@ -1,5 +1,7 @@
 #include "RankPieces.h"
 
+#include "TriangleOutput.h"
+
 #include "Common/Geometry.h"
 #include "Parallel/RankMesher.h"
 
@@ -210,91 +212,64 @@ bool outputRankPiece(const RankGroup& ranks, const arm::RankMesh& rm, double z0,
       }
     }
   }
-  const auto nOut = static_cast<vtkIdType>(nNodes + foreignUsed.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nOut);
+  const std::size_t nOut = nNodes + foreignUsed.size();
+  std::vector<arm::Vec2> xy = mesh.Points;
+  std::vector<std::int32_t> markers = mesh.Markers;
+  sizes.resize(nOut);
+  xy.resize(nOut);
+  markers.resize(nOut);
   vtkNew<vtkIdTypeArray> gids;
   gids->SetName("GlobalIds");
-  gids->SetNumberOfValues(nOut);
-  vtkNew<vtkDoubleArray> meshSize;
-  meshSize->SetName("MeshSize");
-  meshSize->SetNumberOfValues(nOut);
-  vtkNew<vtkIntArray> marker;
-  marker->SetName("BoundaryMarker");
-  marker->SetNumberOfValues(nOut);
+  gids->SetNumberOfValues(static_cast<vtkIdType>(nOut));
   vtkNew<vtkUnsignedCharArray> pointGhosts;
   pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
-  pointGhosts->SetNumberOfValues(nOut);
+  pointGhosts->SetNumberOfValues(static_cast<vtkIdType>(nOut));
   for (std::size_t v = 0; v < nNodes; ++v)
   {
     const auto id = static_cast<vtkIdType>(v);
-    points->SetPoint(id, mesh.Points[v].x, mesh.Points[v].y, z0);
     gids->SetValue(id, pointIds[v]);
-    meshSize->SetValue(id, sizes[v]);
-    marker->SetValue(id, mesh.Markers[v]);
     pointGhosts->SetValue(id, rm.NodeOwner[v] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
   }
   for (std::size_t i = 0; i < foreignUsed.size(); ++i)
   {
     const ForeignPoint& p = foreign[foreignUsed[i]];
-    const auto id = static_cast<vtkIdType>(nNodes + i);
-    points->SetPoint(id, p.X, p.Y, z0);
-    gids->SetValue(id, p.Id);
-    meshSize->SetValue(id, p.Size);
-    marker->SetValue(id, p.Marker);
-    pointGhosts->SetValue(id, vtkDataSetAttributes::DUPLICATEPOINT);
+    const std::size_t v = nNodes + i;
+    xy[v] = { p.X, p.Y };
+    sizes[v] = p.Size;
+    markers[v] = p.Marker;
+    gids->SetValue(static_cast<vtkIdType>(v), p.Id);
+    pointGhosts->SetValue(static_cast<vtkIdType>(v), vtkDataSetAttributes::DUPLICATEPOINT);
   }
-  auto outId = [&](std::int32_t v) {
-    return v < static_cast<std::int32_t>(nNodes) ? static_cast<vtkIdType>(v) : foreignOut[v - nNodes];
-  };
 
   // Cells: this rank's triangles, then the ghosts.
   const std::size_t nOwn = mesh.Triangles.size();
-  const auto nCells = static_cast<vtkIdType>(nOwn + ghostTriangles.size());
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(3 * nCells);
-  vtkNew<vtkIdTypeArray> offsetsOut;
-  offsetsOut->SetNumberOfValues(nCells + 1);
+  std::vector<std::array<std::int32_t, 3>> triangles = mesh.Triangles;
+  for (const auto& tri : ghostTriangles)
+  {
+    std::array<std::int32_t, 3> local{};
+    for (int k = 0; k < 3; ++k)
+    {
+      local[k] = tri[k] < static_cast<std::int32_t>(nNodes)
+        ? tri[k]
+        : static_cast<std::int32_t>(foreignOut[tri[k] - nNodes]);
+    }
+    triangles.push_back(local);
+  }
+  const auto nCells = static_cast<vtkIdType>(triangles.size());
   vtkNew<vtkIdTypeArray> cellGids;
   cellGids->SetName("GlobalIds");
   cellGids->SetNumberOfValues(nCells);
-  vtkNew<vtkDoubleArray> quality;
-  quality->SetName("Quality");
-  quality->SetNumberOfValues(nCells);
-  vtkNew<vtkDoubleArray> minAngle;
-  minAngle->SetName("MinAngle");
-  minAngle->SetNumberOfValues(nCells);
   vtkNew<vtkUnsignedCharArray> cellGhosts;
   cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
   cellGhosts->SetNumberOfValues(nCells);
   for (vtkIdType c = 0; c < nCells; ++c)
   {
     const bool own = c < static_cast<vtkIdType>(nOwn);
-    const auto& tri = own ? mesh.Triangles[c] : ghostTriangles[c - nOwn];
-    double p[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      connectivity->SetValue(3 * c + k, outId(tri[k]));
-      points->GetPoint(outId(tri[k]), p[k]);
-    }
-    offsetsOut->SetValue(c, 3 * c);
     cellGids->SetValue(c, own ? cellIds[c] : ghostIds[c - nOwn]);
-    const arm::Vec2 a{ p[0][0], p[0][1] }, b{ p[1][0], p[1][1] }, d{ p[2][0], p[2][1] };
-    quality->SetValue(c, arm::radiusRatio(a, b, d));
-    minAngle->SetValue(c, arm::minAngleDeg(a, b, d));
     cellGhosts->SetValue(c, own ? 0 : vtkDataSetAttributes::DUPLICATECELL);
   }
-  offsetsOut->SetValue(nCells, 3 * nCells);
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsetsOut, connectivity);
-  output->SetPoints(points);
-  output->SetCells(VTK_TRIANGLE, cells);
-  output->GetPointData()->AddArray(meshSize);
-  output->GetPointData()->AddArray(marker);
+  writeTriangles({ xy, triangles, z0, &sizes, &markers }, 1, output);
   output->GetPointData()->SetGlobalIds(gids);
-  output->GetCellData()->AddArray(quality);
-  output->GetCellData()->AddArray(minAngle);
   output->GetCellData()->SetGlobalIds(cellGids);
   if (ghostLevels > 0)
   {
