@@ -86,6 +86,48 @@ int vtkAdaptiveRemesher::RequestData(
     this, outputVector, [&] { return this->Run(request, inputVector, outputVector); });
 }
 
+namespace
+{
+// The Curves input's lines as polylines (none without the input).
+std::vector<std::vector<arm::Vec2>> ReadCurves(vtkPolyData* curves)
+{
+  std::vector<std::vector<arm::Vec2>> out;
+  if (!curves)
+  {
+    return out;
+  }
+  vtkCellArray* lines = curves->GetLines();
+  vtkNew<vtkIdList> ids;
+  for (lines->InitTraversal(); lines->GetNextCell(ids);)
+  {
+    std::vector<arm::Vec2> line;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double p[3];
+      curves->GetPoint(ids->GetId(k), p);
+      line.push_back({ p[0], p[1] });
+    }
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+// The input's BoundaryMarker point array, one per point (empty without it).
+std::vector<std::int32_t> ReadMarkers(vtkPointSet* input)
+{
+  std::vector<std::int32_t> markers;
+  if (vtkDataArray* m = input->GetPointData()->GetArray("BoundaryMarker"))
+  {
+    markers.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
+    for (std::size_t i = 0; i < markers.size(); ++i)
+    {
+      markers[i] = static_cast<std::int32_t>(m->GetComponent(static_cast<vtkIdType>(i), 0));
+    }
+  }
+  return markers;
+}
+} // namespace
+
 int vtkAdaptiveRemesher::Run(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -128,37 +170,13 @@ int vtkAdaptiveRemesher::Run(
     vtkErrorMacro("" << error);
     return 1;
   }
-  std::vector<std::int32_t> markers;
-  vtkPointData* inPD = input->GetPointData();
-  if (vtkDataArray* m = inPD->GetArray("BoundaryMarker"))
-  {
-    markers.resize(old.Points.size());
-    for (std::size_t i = 0; i < markers.size(); ++i)
-    {
-      markers[i] = static_cast<std::int32_t>(m->GetComponent(static_cast<vtkIdType>(i), 0));
-    }
-  }
+  const std::vector<std::int32_t> markers = ReadMarkers(input);
   arm::AdaptiveRemeshOptions options;
-  if (curves)
+  options.Curves = ReadCurves(curves);
+  if (curves && options.Curves.empty())
   {
-    vtkCellArray* lines = curves->GetLines();
-    vtkNew<vtkIdList> ids;
-    for (lines->InitTraversal(); lines->GetNextCell(ids);)
-    {
-      std::vector<arm::Vec2> line;
-      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-      {
-        double p[3];
-        curves->GetPoint(ids->GetId(k), p);
-        line.push_back({ p[0], p[1] });
-      }
-      options.Curves.push_back(std::move(line));
-    }
-    if (options.Curves.empty())
-    {
-      vtkErrorMacro("The Curves input has no lines: give the boundary curves as polylines.");
-      return 1;
-    }
+    vtkErrorMacro("The Curves input has no lines: give the boundary curves as polylines.");
+    return 1;
   }
   this->Sizes->FillSizeOptions(options.Size);
   options.Patches = this->Mode == PATCHES;
@@ -193,6 +211,26 @@ int vtkAdaptiveRemesher::Run(
   this->MeshesMade = r.MeshesMade;
   const auto transferStart = std::chrono::steady_clock::now();
 
+  if (!this->TransferData(r, old, input, output))
+  {
+    output->Initialize();
+    vtkErrorMacro("Adaptive remeshing was aborted.");
+    return 1;
+  }
+  vtkMeshSizeFromSolution::AddEstimate(output->GetFieldData(), r.SizeField);
+  if (ranks.Distributed())
+  {
+    arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);
+  }
+  this->TransferSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - transferStart).count();
+  return 1;
+}
+
+bool vtkAdaptiveRemesher::TransferData(const arm::AdaptiveRemeshResult& r,
+  const arm_vtk::PlanarTriangles& old, vtkPointSet* input, vtkUnstructuredGrid* output)
+{
+  vtkPointData* inPD = input->GetPointData();
   const auto n = static_cast<vtkIdType>(r.Points.size());
   // Point data: on an old point, copied; on an old boundary edge, along it;
   // inside, in the old triangle found (a walk from the last one found, since
@@ -241,9 +279,7 @@ int vtkAdaptiveRemesher::Run(
       this->UpdateProgress(0.9 + 0.1 * static_cast<double>(i) / static_cast<double>(n));
       if (arm_vtk::abortRequested(this))
       {
-        output->Initialize();
-        vtkErrorMacro("Adaptive remeshing was aborted.");
-        return 1;
+        return false;
       }
     }
     if (r.From[i] >= 0 && r.From[i] == r.To[i])
@@ -325,14 +361,7 @@ int vtkAdaptiveRemesher::Run(
   // appends MeshSize, BoundaryMarker, Quality and MinAngle after them.
   arm_vtk::writeTriangles(
     { r.Points, r.Triangles, old.Z, &r.Sizes, &r.Markers }, this->NumberOfThreads, output);
-  vtkMeshSizeFromSolution::AddEstimate(output->GetFieldData(), r.SizeField);
-  if (ranks.Distributed())
-  {
-    arm_vtk::keepPiece(wholeOutput, request.Piece, request.Pieces, request.GhostLevels, pieceOutput);
-  }
-  this->TransferSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - transferStart).count();
-  return 1;
+  return true;
 }
 
 void vtkAdaptiveRemesher::PrintSelf(ostream& os, vtkIndent indent)

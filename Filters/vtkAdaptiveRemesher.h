@@ -47,6 +47,16 @@
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class vtkMeshSizeFromSolution;
+class vtkPointSet;
+
+namespace arm
+{
+struct AdaptiveRemeshResult;
+}
+namespace arm_vtk
+{
+struct PlanarTriangles;
+}
 
 class ADAPTIVEREMESHINGFILTERS_EXPORT vtkAdaptiveRemesher : public vtkUnstructuredGridAlgorithm
 {
@@ -142,6 +152,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The work of RequestData, which turns running out of memory into an error.
   int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  /// The input's point and cell data onto the new mesh `r`, then its
+  /// geometry and own arrays (the one triangle writer); false when aborted.
+  bool TransferData(const arm::AdaptiveRemeshResult& r, const arm_vtk::PlanarTriangles& old,
+    vtkPointSet* input, vtkUnstructuredGrid* output);
 
   /// Holds the size properties and reads the solution as that filter does.
   vtkSmartPointer<vtkMeshSizeFromSolution> Sizes;
