@@ -219,6 +219,124 @@ int vtkAdvancingFrontMesher::RequestData(
     this, outputVector, [&] { return this->Run(request, inputVector, outputVector); });
 }
 
+bool vtkAdvancingFrontMesher::ReadBoundary(
+  vtkPolyData* input, arm::BoundaryInput& boundary, double& z0)
+{
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input has no points: connect closed boundary polylines to input 0.");
+    return false;
+  }
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  if (nPoints >= std::numeric_limits<std::int32_t>::max() / 4)
+  {
+    vtkErrorMacro("The input has " << nPoints << " points, more than this mesher indexes.");
+    return false;
+  }
+
+  std::vector<std::array<std::int32_t, 2>> edges;
+  RepeatedPoints repeated;
+  const vtkIdType vertexCells = input->GetVerts() ? input->GetVerts()->GetNumberOfCells() : 0;
+  const vtkIdType lineCells = input->GetLines() ? input->GetLines()->GetNumberOfCells() : 0;
+  appendCellEdges(input->GetLines(), false, vertexCells, edges, repeated);
+  appendCellEdges(input->GetPolys(), true, vertexCells + lineCells, edges, repeated);
+  // A point id repeated in a row is the same point, not two: its zero-length
+  // edge is left out, and the user is told (distinct points at one place are
+  // an error, since which loop passes which way there is not known).
+  if (repeated.Count > 0)
+  {
+    vtkWarningMacro("Cell " << repeated.Cell << " repeats point " << repeated.Point
+                            << " in a row (" << repeated.Count
+                            << " zero-length edges in all); those edges are left out.");
+  }
+  const arm::BoundaryChains chains = arm::assembleChains(nPoints, edges);
+
+  boundary.Points.resize(nPoints);
+  boundary.Loops = chains.Loops;
+  boundary.Constraints = chains.Chains;
+  bool haveZ = false;
+  double bounds[6];
+  input->GetBounds(bounds);
+  const double extent = std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
+  std::vector<char> used(nPoints, 0);
+  for (const auto& e : edges)
+  {
+    used[e[0]] = used[e[1]] = 1;
+  }
+  for (vtkIdType i = 0; i < nPoints; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    boundary.Points[i] = { p[0], p[1] };
+    if (!used[i])
+    {
+      continue;
+    }
+    if (!std::isfinite(p[2]))
+    {
+      vtkErrorMacro("Point " << i << " has a non-finite z coordinate.");
+      return false;
+    }
+    if (!haveZ)
+    {
+      z0 = p[2];
+      haveZ = true;
+    }
+    else if (std::fabs(p[2] - z0) > 1e-9 * extent)
+    {
+      vtkErrorMacro("Point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
+                             << ") is off the plane z = " << z0
+                             << ": the boundary must lie in a plane of constant z.");
+      return false;
+    }
+  }
+  if (chains.Loops.empty())
+  {
+    vtkErrorMacro("The input has no closed loop: every outer boundary must be a closed polyline "
+                  "(last point equal to the first, or a polygon).");
+    return false;
+  }
+  return true;
+}
+
+bool vtkAdvancingFrontMesher::ReadSizes(
+  vtkPolyData* input, vtkPointSet* controls, arm::BoundaryInput& boundary)
+{
+  vtkDataArray* sizes = nullptr;
+  if (!this->FindSizeArray(input, sizes))
+  {
+    return false;
+  }
+  if (sizes)
+  {
+    const vtkIdType nPoints = input->GetNumberOfPoints();
+    boundary.Sizes.resize(nPoints);
+    for (vtkIdType i = 0; i < nPoints; ++i)
+    {
+      boundary.Sizes[i] = sizes->GetComponent(i, 0);
+    }
+  }
+  if (controls && controls->GetNumberOfPoints() > 0)
+  {
+    const char* name = this->ControlSizeArrayName ? this->ControlSizeArrayName : "";
+    vtkDataArray* controlSizes = controls->GetPointData()->GetArray(name);
+    if (!controlSizes)
+    {
+      vtkErrorMacro("The size control points (input 1) have no point array named \""
+        << name << "\"; name their size array with SetControlSizeArrayName.");
+      return false;
+    }
+    for (vtkIdType i = 0; i < controls->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      controls->GetPoint(i, p);
+      boundary.ControlPoints.push_back({ p[0], p[1] });
+      boundary.ControlSizes.push_back(controlSizes->GetComponent(i, 0));
+    }
+  }
+  return true;
+}
+
 int vtkAdvancingFrontMesher::Run(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -255,113 +373,11 @@ int vtkAdvancingFrontMesher::Run(
     // The same parts, hence the same mesh, on every rank.
     threads = arm_vtk::fromRankZero(ranks, threads == 0 ? arm::resolveThreadCount(0) : threads);
   }
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro("The input has no points: connect closed boundary polylines to input 0.");
-    return 1;
-  }
-  const vtkIdType nPoints = input->GetNumberOfPoints();
-  if (nPoints >= std::numeric_limits<std::int32_t>::max() / 4)
-  {
-    vtkErrorMacro("The input has " << nPoints << " points, more than this mesher indexes.");
-    return 1;
-  }
-
-  std::vector<std::array<std::int32_t, 2>> edges;
-  RepeatedPoints repeated;
-  const vtkIdType vertexCells = input->GetVerts() ? input->GetVerts()->GetNumberOfCells() : 0;
-  const vtkIdType lineCells = input->GetLines() ? input->GetLines()->GetNumberOfCells() : 0;
-  appendCellEdges(input->GetLines(), false, vertexCells, edges, repeated);
-  appendCellEdges(input->GetPolys(), true, vertexCells + lineCells, edges, repeated);
-  // A point id repeated in a row is the same point, not two: its zero-length
-  // edge is left out, and the user is told (distinct points at one place are
-  // an error, since which loop passes which way there is not known).
-  if (repeated.Count > 0)
-  {
-    vtkWarningMacro("Cell " << repeated.Cell << " repeats point " << repeated.Point
-                            << " in a row (" << repeated.Count
-                            << " zero-length edges in all); those edges are left out.");
-  }
-  const arm::BoundaryChains chains = arm::assembleChains(nPoints, edges);
-
   arm::BoundaryInput boundary;
-  boundary.Points.resize(nPoints);
-  boundary.Loops = chains.Loops;
-  boundary.Constraints = chains.Chains;
   double z0 = 0.0;
-  bool haveZ = false;
-  double bounds[6];
-  input->GetBounds(bounds);
-  const double extent = std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
-  std::vector<char> used(nPoints, 0);
-  for (const auto& e : edges)
-  {
-    used[e[0]] = used[e[1]] = 1;
-  }
-  for (vtkIdType i = 0; i < nPoints; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    boundary.Points[i] = { p[0], p[1] };
-    if (!used[i])
-    {
-      continue;
-    }
-    if (!std::isfinite(p[2]))
-    {
-      vtkErrorMacro("Point " << i << " has a non-finite z coordinate.");
-      return 1;
-    }
-    if (!haveZ)
-    {
-      z0 = p[2];
-      haveZ = true;
-    }
-    else if (std::fabs(p[2] - z0) > 1e-9 * extent)
-    {
-      vtkErrorMacro("Point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
-                             << ") is off the plane z = " << z0
-                             << ": the boundary must lie in a plane of constant z.");
-      return 1;
-    }
-  }
-  if (chains.Loops.empty())
-  {
-    vtkErrorMacro("The input has no closed loop: every outer boundary must be a closed polyline "
-                  "(last point equal to the first, or a polygon).");
-    return 1;
-  }
-
-  vtkDataArray* sizes = nullptr;
-  if (!this->FindSizeArray(input, sizes))
+  if (!this->ReadBoundary(input, boundary, z0) || !this->ReadSizes(input, controls, boundary))
   {
     return 1;
-  }
-  if (sizes)
-  {
-    boundary.Sizes.resize(nPoints);
-    for (vtkIdType i = 0; i < nPoints; ++i)
-    {
-      boundary.Sizes[i] = sizes->GetComponent(i, 0);
-    }
-  }
-  if (controls && controls->GetNumberOfPoints() > 0)
-  {
-    const char* name = this->ControlSizeArrayName ? this->ControlSizeArrayName : "";
-    vtkDataArray* controlSizes = controls->GetPointData()->GetArray(name);
-    if (!controlSizes)
-    {
-      vtkErrorMacro("The size control points (input 1) have no point array named \""
-        << name << "\"; name their size array with SetControlSizeArrayName.");
-      return 1;
-    }
-    for (vtkIdType i = 0; i < controls->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      controls->GetPoint(i, p);
-      boundary.ControlPoints.push_back({ p[0], p[1] });
-      boundary.ControlSizes.push_back(controlSizes->GetComponent(i, 0));
-    }
   }
 
   arm::MesherOptions options;

@@ -59,7 +59,13 @@
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class vtkDataArray;
+class vtkPointSet;
 class vtkPolyData;
+
+namespace arm
+{
+struct BoundaryInput;
+}
 
 class ADAPTIVEREMESHINGFILTERS_EXPORT vtkAdvancingFrontMesher : public vtkUnstructuredGridAlgorithm
 {
@@ -151,6 +157,11 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The work of RequestData, which turns running out of memory into an error.
   int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  /// The boundary's points, loops and constraints, and the plane's z; false
+  /// (with the error reported) for bad input.
+  bool ReadBoundary(vtkPolyData* input, arm::BoundaryInput& boundary, double& z0);
+  /// The sizes at the boundary's points and at the control points.
+  bool ReadSizes(vtkPolyData* input, vtkPointSet* controls, arm::BoundaryInput& boundary);
 
   /// The size array named by input array 0 (see the class comment), or null for
   /// TargetSize everywhere. False, after an error message, for a bad choice.
