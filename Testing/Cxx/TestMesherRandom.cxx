@@ -91,7 +91,7 @@ TEST(MesherRandom, RandomPolygonsWithHolesAreValid)
 // the front must handle: 779590 is a star with a spike 0.003 wide, whose wall
 // a triangle to a candidate far outside the range could cross unseen; the
 // candidates stay within the range (Front::tryFace), so none does.
-TEST(MesherRandom, SeedsThatOnceFailedAreValid)
+TEST(MesherRandom, HardSeedsFromLongerRunsAreValid)
 {
   for (const unsigned seed : { 779590u })
   {
