@@ -12,6 +12,7 @@ properties. A property hidden by a visibility decorator is checked after
 its controlling check box is clicked to the state that shows it.
 ParaView 5.11 makes no widget at all for some property types (an
 IdTypeVectorProperty, for one), which only a look at the live panel finds.
+Writers' properties (the Save Data dialog) are checked in the XML only.
 """
 import glob
 import os
@@ -29,6 +30,26 @@ DATA = os.path.join(SOURCE_DIR, "Data")
 # Proxy groups that are not pipeline objects, and the ParaView filter whose
 # panel offers them: (its group, its name, the XML name of its proxy property).
 HOSTS = {"cell_locators": ("filters", "ResampleWithDataset", "CellLocator")}
+
+# Writers show their properties in File > Save Data's Configure Writer
+# dialog, which this test does not drive: their properties are checked in
+# the XML only, for a type the 5.11 panels draw and a <Documentation>.
+XML_ONLY_GROUPS = ("writers",)
+DRAWN_TYPES = ("IntVectorProperty", "DoubleVectorProperty", "StringVectorProperty",
+               "ProxyProperty", "InputProperty")
+
+
+def check_in_xml(proxy):
+    failures = []
+    for prop in proxy["shown"]:
+        where = "%s (%s, %s): property %s (%s)" % (proxy["name"], proxy["group"],
+                                                   os.path.basename(proxy["file"]), prop["name"],
+                                                   prop["tag"])
+        if prop["tag"] not in DRAWN_TYPES:
+            failures.append("%s: ParaView 5.11 draws no widget for this type" % where)
+        if not prop["doc"]:
+            failures.append("%s has no <Documentation> for its tooltip" % where)
+    return failures
 
 
 def xml_files():
@@ -248,6 +269,13 @@ def test():
     boundary, solution = sample_inputs()
     failures = []
     for proxy in proxies.values():
+        if proxy["group"] in XML_ONLY_GROUPS:
+            proxy_failures = check_in_xml(proxy)
+            gui.log("%-24s %-14s %2d properties checked in the XML: %s" % (
+                proxy["name"], proxy["group"], len(proxy["shown"]),
+                "ok" if not proxy_failures else "%d problems" % len(proxy_failures)))
+            failures += proxy_failures
+            continue
         try:
             panel = create(proxy, boundary, solution)
         except RuntimeError as error:
