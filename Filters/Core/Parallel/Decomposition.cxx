@@ -1,6 +1,6 @@
 #include "Parallel/Decomposition.h"
 
-#include "Parallel/CutTree.h"
+#include "Parallel/Decomposer.h"
 #include "Meshing/MesherStages.h"
 
 #include <algorithm>

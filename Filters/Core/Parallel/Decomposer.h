@@ -1,6 +1,6 @@
 // The cut tree of the decomposition (see Decomposition.h): its cells, where
 // each is cut, and the builder that places the cuts (Decomposition.cxx) and
-// makes the cuts' nodes and the subdomains' inputs (SubdomainAssembly.cxx).
+// makes the cuts' nodes and the subdomains' inputs (DecomposerAssembly.cxx).
 // Private to Filters/Core/Parallel.
 #pragma once
 

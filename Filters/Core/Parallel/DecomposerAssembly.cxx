@@ -1,5 +1,5 @@
 // The cuts' nodes and the subdomains' inputs (see Decomposition.h).
-#include "Parallel/CutTree.h"
+#include "Parallel/Decomposer.h"
 
 #include <algorithm>
 #include <cmath>
