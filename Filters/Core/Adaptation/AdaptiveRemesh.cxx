@@ -103,7 +103,7 @@ AdaptiveRemeshResult remeshWhole(const std::vector<Vec2>& points,
   {
     return fail(error);
   }
-  SplitBoundary split = splitBoundary(points, boundary, sizes, markers);
+  SplitBoundary split = splitOldBoundary(points, boundary, sizes, markers);
   if (!options.Curves.empty())
   {
     projectOntoCurves(split, points, BoundaryCurves(options.Curves));

@@ -167,7 +167,7 @@ double parameterAt(double L, double h0, double h1, double F)
 }
 } // namespace
 
-SplitBoundary splitBoundary(const std::vector<Vec2>& points, const MeshBoundary& boundary,
+SplitBoundary splitOldBoundary(const std::vector<Vec2>& points, const MeshBoundary& boundary,
   const std::vector<double>& sizes, const std::vector<std::int32_t>& markers)
 {
   SplitBoundary s;

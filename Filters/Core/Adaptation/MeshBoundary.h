@@ -48,7 +48,7 @@ struct SplitBoundary
   std::vector<std::int32_t> Markers;
 };
 
-SplitBoundary splitBoundary(const std::vector<Vec2>& points, const MeshBoundary& boundary,
+SplitBoundary splitOldBoundary(const std::vector<Vec2>& points, const MeshBoundary& boundary,
   const std::vector<double>& sizes, const std::vector<std::int32_t>& markers);
 
 } // namespace arm
