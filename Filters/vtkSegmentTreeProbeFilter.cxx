@@ -134,6 +134,69 @@ int vtkSegmentTreeProbeFilter::RequestUpdateExtent(
   return 1;
 }
 
+namespace
+{
+// The output's arrays for the sampled source arrays (`layout`, of
+// `nPoints` tuples each, appended to `outPD`), with what the sampling needs
+// of each in `sampled` and their names in `names`; returns the values per
+// point over all of them.
+int AddSampledArrays(const std::vector<ArrayLayout>& layout, vtkDataSet* source,
+  vtkIdType nPoints, vtkPointData* outPD, std::vector<Sampled>& sampled,
+  std::set<std::string>& names)
+{
+  int nValues = 0; // per point, over all sampled arrays
+  for (const ArrayLayout& a : layout)
+  {
+    vtkFieldData* fromData = a.FromCells ? static_cast<vtkFieldData*>(source->GetCellData())
+                                         : static_cast<vtkFieldData*>(source->GetPointData());
+    vtkDataArray* from = vtkDataArray::SafeDownCast(fromData->GetAbstractArray(a.Name.c_str()));
+    if (from && (from->GetDataType() != a.Type || from->GetNumberOfComponents() != a.Components))
+    {
+      from = nullptr;
+    }
+    vtkSmartPointer<vtkDataArray> to = vtkSmartPointer<vtkDataArray>::Take(
+      from ? from->NewInstance() : vtkDataArray::CreateDataArray(a.Type));
+    to->SetName(a.Name.c_str());
+    to->SetNumberOfComponents(a.Components);
+    to->SetNumberOfTuples(nPoints);
+    outPD->AddArray(to);
+    names.insert(a.Name);
+    vtkDoubleArray* fromDouble = vtkDoubleArray::FastDownCast(from);
+    vtkDoubleArray* toDouble = vtkDoubleArray::FastDownCast(to);
+    sampled.push_back({ from, to, a.FromCells, a.Type == VTK_FLOAT || a.Type == VTK_DOUBLE,
+      a.Components, nValues, fromDouble && toDouble ? fromDouble->GetPointer(0) : nullptr,
+      toDouble ? toDouble->GetPointer(0) : nullptr });
+    nValues += a.Components;
+  }
+  return nValues;
+}
+} // namespace
+
+void vtkSegmentTreeProbeFilter::PassInputArrays(
+  vtkDataSet* input, const std::set<std::string>& sampledNames, vtkDataSet* output)
+{
+  if (this->PassPointArrays)
+  {
+    vtkPointData* inPD = input->GetPointData();
+    for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = inPD->GetAbstractArray(a);
+      if (array && array->GetName() && sampledNames.count(array->GetName()) == 0)
+      {
+        output->GetPointData()->AddArray(array);
+      }
+    }
+  }
+  if (this->PassCellArrays)
+  {
+    output->GetCellData()->PassData(input->GetCellData());
+  }
+  if (this->PassFieldArrays)
+  {
+    output->GetFieldData()->PassData(input->GetFieldData());
+  }
+}
+
 int vtkSegmentTreeProbeFilter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -245,30 +308,7 @@ int vtkSegmentTreeProbeFilter::Run(
   vtkPointData* outPD = output->GetPointData();
   std::vector<Sampled> sampled;
   std::set<std::string> names;
-  int nValues = 0; // per point, over all sampled arrays
-  for (const ArrayLayout& a : layout)
-  {
-    vtkFieldData* fromData = a.FromCells ? static_cast<vtkFieldData*>(source->GetCellData())
-                                         : static_cast<vtkFieldData*>(source->GetPointData());
-    vtkDataArray* from = vtkDataArray::SafeDownCast(fromData->GetAbstractArray(a.Name.c_str()));
-    if (from && (from->GetDataType() != a.Type || from->GetNumberOfComponents() != a.Components))
-    {
-      from = nullptr;
-    }
-    vtkSmartPointer<vtkDataArray> to = vtkSmartPointer<vtkDataArray>::Take(
-      from ? from->NewInstance() : vtkDataArray::CreateDataArray(a.Type));
-    to->SetName(a.Name.c_str());
-    to->SetNumberOfComponents(a.Components);
-    to->SetNumberOfTuples(nPoints);
-    outPD->AddArray(to);
-    names.insert(a.Name);
-    vtkDoubleArray* fromDouble = vtkDoubleArray::FastDownCast(from);
-    vtkDoubleArray* toDouble = vtkDoubleArray::FastDownCast(to);
-    sampled.push_back({ from, to, a.FromCells, a.Type == VTK_FLOAT || a.Type == VTK_DOUBLE,
-      a.Components, nValues, fromDouble && toDouble ? fromDouble->GetPointer(0) : nullptr,
-      toDouble ? toDouble->GetPointer(0) : nullptr });
-    nValues += a.Components;
-  }
+  const int nValues = AddSampledArrays(layout, source, nPoints, outPD, sampled, names);
   const std::string maskName =
     this->ValidPointMaskArrayName ? this->ValidPointMaskArrayName : "vtkValidPointMask";
   vtkNew<vtkCharArray> mask;
@@ -360,26 +400,7 @@ int vtkSegmentTreeProbeFilter::Run(
   }
 
   // The input's own arrays, where no sampled array took the name.
-  if (this->PassPointArrays)
-  {
-    vtkPointData* inPD = input->GetPointData();
-    for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
-    {
-      vtkAbstractArray* array = inPD->GetAbstractArray(a);
-      if (array && array->GetName() && names.count(array->GetName()) == 0)
-      {
-        outPD->AddArray(array);
-      }
-    }
-  }
-  if (this->PassCellArrays)
-  {
-    output->GetCellData()->PassData(input->GetCellData());
-  }
-  if (this->PassFieldArrays)
-  {
-    output->GetFieldData()->PassData(input->GetFieldData());
-  }
+  this->PassInputArrays(input, names, output);
   return 1;
 }
 

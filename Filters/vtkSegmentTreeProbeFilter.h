@@ -45,6 +45,9 @@
 #include "AdaptiveRemeshingFiltersModule.h"
 #include "vtkDataSetAlgorithm.h"
 
+#include <set>
+#include <string>
+
 class vtkSegmentTreeCellLocator;
 
 class ADAPTIVEREMESHINGFILTERS_EXPORT vtkSegmentTreeProbeFilter : public vtkDataSetAlgorithm
@@ -106,6 +109,11 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The work of RequestData, which turns running out of memory into an error.
   int Run(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  /// The input's point arrays whose names no sampled array took, and its
+  /// cell and field data, as PassPointArrays, PassCellArrays and
+  /// PassFieldArrays ask.
+  void PassInputArrays(
+    vtkDataSet* input, const std::set<std::string>& sampledNames, vtkDataSet* output);
 
   bool PassPointArrays = false;
   bool PassCellArrays = false;
