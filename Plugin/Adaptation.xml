@@ -193,7 +193,7 @@
       <IntVectorProperty name="OptimizationPasses" label="Optimization Passes"
                          command="SetOptimizationPasses"
                          number_of_elements="1" default_values="2">
-        <IntRangeDomain name="range" min="0" max="10"/>
+        <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>
           As the mesher's: rounds of collapses, flips and smoothing after the
           front closes (0: the raw front).
