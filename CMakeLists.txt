@@ -38,6 +38,16 @@ target_include_directories(AdaptiveRemeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_
 find_package(Threads REQUIRED)
 target_link_libraries(AdaptiveRemeshingCore PUBLIC Threads::Threads)
 
+# vtkGmshReader reads .msh through Debian's Gmsh SDK (libgmsh-dev); without
+# it the module has no Gmsh reader and the tests that need it are skipped.
+find_path(GMSH_INCLUDE_DIR gmsh.h)
+find_library(GMSH_LIBRARY gmsh)
+if (GMSH_INCLUDE_DIR AND GMSH_LIBRARY)
+  set(ADAPTIVE_REMESHING_GMSH ON)
+else ()
+  set(ADAPTIVE_REMESHING_GMSH OFF)
+endif ()
+
 if (ADAPTIVE_REMESHING_PARAVIEW)
   find_package(ParaView REQUIRED)
   set("_paraview_plugin_default_${CMAKE_PROJECT_NAME}" ON)

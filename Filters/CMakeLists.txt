@@ -6,7 +6,11 @@ set(classes
   vtkSegmentTreeCellLocator
   vtkSegmentTreeProbeFilter
   vtkMeditReader vtkMeditWriter
+  vtkGmshWriter
   vtkTrianglePolyReader)
+if (ADAPTIVE_REMESHING_GMSH)
+  list(APPEND classes vtkGmshReader)
+endif ()
 
 # The Core is compiled into the module: it is plain C++ with no VTK include.
 set(core_sources)
@@ -40,3 +44,7 @@ vtk_module_add_module(AdaptiveRemeshing::Filters
 vtk_module_include(AdaptiveRemeshing::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 # The Core compiled in uses std::thread (Core/Parallel).
 vtk_module_link(AdaptiveRemeshing::Filters PRIVATE Threads::Threads)
+if (ADAPTIVE_REMESHING_GMSH)
+  vtk_module_include(AdaptiveRemeshing::Filters PRIVATE "${GMSH_INCLUDE_DIR}")
+  vtk_module_link(AdaptiveRemeshing::Filters PRIVATE "${GMSH_LIBRARY}")
+endif ()

@@ -49,6 +49,29 @@
         <ReaderFactory extensions="mesh meshb" file_description="Medit Mesh Files"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="GmshReader" class="vtkGmshReader" label="Gmsh Mesh Reader">
+      <Documentation short_help="Reads Gmsh .msh files (versions 2.2 and 4.1) with their physical groups and data."
+                     long_help="Reads a Gmsh .msh file's triangles, physical groups, boundary lines and $NodeData/$ElementData through the Gmsh SDK.">
+        Reads the 3-node triangles of a Gmsh .msh file (versions 2.2 and 4.1,
+        ASCII or binary) into an unstructured grid. The cell array Reference
+        holds each triangle's physical group (0 for none). The physical groups
+        of the line elements go to the point array BoundaryMarker (each line's
+        on the vertex it starts from, going round its triangle; -1
+        elsewhere), which this module's adaptive filters keep on the boundary.
+        Each $NodeData view becomes a point array and each $ElementData view a
+        cell array, under the view's name (first time step). Other elements
+        are skipped with a warning. A file Gmsh cannot read gives an error
+        with Gmsh's message and an empty output.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName"
+                            number_of_elements="1" animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .msh file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="msh" file_description="Gmsh Mesh Files"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="writers">
@@ -86,6 +109,41 @@
         <Property name="Input" show="0"/>
         <Property name="FileName" show="0"/>
         <WriterFactory extensions="mesh meshb" file_description="Medit Mesh Files"/>
+      </Hints>
+    </WriterProxy>
+    <WriterProxy name="GmshWriter" class="vtkGmshWriter" label="Gmsh Mesh Writer">
+      <Documentation short_help="Writes triangles as a Gmsh .msh file (2.2 or 4.1) with physical groups and data."
+                     long_help="Writes a triangle mesh as an ASCII Gmsh .msh file with Reference as physical groups, boundary lines and the arrays as $NodeData/$ElementData.">
+        Writes the triangles (and line cells) with the cell array Reference as
+        their physical groups; without line cells, the boundary edges go out
+        as lines with the BoundaryMarker of the vertex each starts from as
+        their physical group, as the Gmsh reader reads them. The other point
+        arrays become $NodeData and the other cell arrays $ElementData, each
+        under its name. ASCII, version 4.1 or 2.2; reals are written exactly.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .msh file to write.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="FileVersion" label="File Version"
+                         command="SetFileVersion" number_of_elements="1" default_values="41">
+        <EnumerationDomain name="enum">
+          <Entry value="41" text="4.1"/>
+          <Entry value="22" text="2.2"/>
+        </EnumerationDomain>
+        <Documentation>
+          The .msh format version: 4.1 (Gmsh 4's default) or 2.2 (for older
+          solvers and converters).
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="msh" file_description="Gmsh Mesh Files"/>
       </Hints>
     </WriterProxy>
   </ProxyGroup>

@@ -1,0 +1,245 @@
+#include "vtkGmshWriter.h"
+
+#include "Formats/GmshFormat.h"
+#include "Formats/MeditFormat.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+
+#include <cmath>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+vtkStandardNewMacro(vtkGmshWriter);
+
+vtkGmshWriter::vtkGmshWriter() = default;
+
+vtkGmshWriter::~vtkGmshWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkGmshWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+void vtkGmshWriter::WriteData()
+{
+  try
+  {
+    if (!this->WriteMesh(vtkPointSet::SafeDownCast(this->GetInput())))
+    {
+      this->SetErrorCode(vtkErrorCode::UserError);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("The memory ran out while writing " << this->FileName << ".");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+  }
+  catch (const std::length_error&)
+  {
+    vtkErrorMacro("The memory ran out while writing " << this->FileName << ".");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+  }
+}
+
+namespace
+{
+// The first component of each listed tuple as a physical tag (a whole
+// number, 0 or more, that an int holds); false (and the entry) at the first
+// that is not.
+bool physicalTags(vtkDataArray* a, const std::vector<vtkIdType>& ids,
+  std::vector<std::int32_t>& out, vtkIdType& bad)
+{
+  out.assign(ids.size(), 0);
+  for (std::size_t i = 0; a && i < ids.size(); ++i)
+  {
+    const double v = a->GetComponent(ids[i], 0);
+    if (!(v >= 0.0 && v <= 2147483647.0 && v == std::floor(v)))
+    {
+      bad = ids[i];
+      return false;
+    }
+    out[i] = static_cast<std::int32_t>(v);
+  }
+  return true;
+}
+} // namespace
+
+bool vtkGmshWriter::WriteMesh(vtkPointSet* input)
+{
+  namespace msh = arm::msh;
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No file name was set.");
+    return false;
+  }
+  if (!input)
+  {
+    vtkErrorMacro("The input is not a vtkPointSet.");
+    return false;
+  }
+  const std::string name = this->FileName;
+  msh::Mesh mesh;
+  const vtkIdType n = input->GetNumberOfPoints();
+  mesh.Points.resize(3 * static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    input->GetPoint(i, &mesh.Points[3 * i]);
+  }
+
+  // Triangles and lines, with the cell each came from.
+  std::vector<vtkIdType> triangleCells, lineCells;
+  vtkNew<vtkIdList> ids;
+  bool skippedVertices = false;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int type = input->GetCellType(c);
+    input->GetCellPoints(c, ids);
+    if (type == VTK_TRIANGLE)
+    {
+      mesh.Triangles.push_back({ static_cast<std::int32_t>(ids->GetId(0)),
+        static_cast<std::int32_t>(ids->GetId(1)), static_cast<std::int32_t>(ids->GetId(2)) });
+      triangleCells.push_back(c);
+    }
+    else if (type == VTK_LINE || type == VTK_POLY_LINE)
+    {
+      for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
+      {
+        mesh.Lines.push_back(
+          { static_cast<std::int32_t>(ids->GetId(k)), static_cast<std::int32_t>(ids->GetId(k + 1)) });
+        lineCells.push_back(c);
+      }
+    }
+    else if (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL)
+    {
+      skippedVertices = true;
+    }
+    else
+    {
+      vtkErrorMacro("Cell " << c << " is of VTK type " << type
+                            << ": the Gmsh writer writes triangles and lines only; nothing was "
+                               "written to "
+                            << name << ".");
+      return false;
+    }
+  }
+  if (skippedVertices)
+  {
+    vtkWarningMacro("Vertex cells are not written to " << name << ".");
+  }
+
+  vtkPointData* pd = input->GetPointData();
+  vtkCellData* cd = input->GetCellData();
+  vtkDataArray* cellRefs = cd->GetArray("Reference");
+  vtkIdType bad = -1;
+  if (!physicalTags(cellRefs, triangleCells, mesh.TriangleTags, bad) ||
+    !physicalTags(cellRefs, lineCells, mesh.LineTags, bad))
+  {
+    vtkErrorMacro("The cell array Reference holds " << cellRefs->GetComponent(bad, 0) << " at cell "
+                                                    << bad
+                                                    << ": Gmsh's physical tags are whole numbers "
+                                                       "from 0; nothing was written to "
+                                                    << name << ".");
+    return false;
+  }
+  if (mesh.Lines.empty())
+  {
+    std::vector<std::int32_t> markers;
+    if (vtkDataArray* a = pd->GetArray("BoundaryMarker"))
+    {
+      markers.resize(static_cast<std::size_t>(n));
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const double v = a->GetComponent(i, 0);
+        if (!(v >= -2147483648.0 && v <= 2147483647.0 && v == std::floor(v)))
+        {
+          vtkErrorMacro("The point array BoundaryMarker holds " << v << " at point " << i
+                                                                << ": markers are whole numbers; "
+                                                                   "nothing was written to "
+                                                                << name << ".");
+          return false;
+        }
+        markers[i] = static_cast<std::int32_t>(v);
+      }
+    }
+    arm::medit::boundaryEdges(mesh.Triangles, markers, mesh.Lines, mesh.LineTags);
+  }
+
+  // The other arrays as $NodeData and $ElementData.
+  auto fields = [&](vtkDataSetAttributes* data, const std::vector<vtkIdType>* at, bool points,
+                  std::vector<msh::Field>& out) {
+    for (int k = 0; k < data->GetNumberOfArrays(); ++k)
+    {
+      vtkDataArray* a = data->GetArray(k);
+      const std::string arrayName = a && a->GetName() ? a->GetName() : "";
+      if (!a || arrayName == "vtkGhostType" || arrayName == "Reference" ||
+        (points && arrayName == "BoundaryMarker"))
+      {
+        continue;
+      }
+      msh::Field f;
+      f.Name = arrayName;
+      f.Components = a->GetNumberOfComponents();
+      const vtkIdType tuples = at ? static_cast<vtkIdType>(at->size()) : a->GetNumberOfTuples();
+      f.Values.reserve(static_cast<std::size_t>(tuples) * f.Components);
+      bool finite = true;
+      for (vtkIdType i = 0; i < tuples && finite; ++i)
+      {
+        const vtkIdType tuple = at ? (*at)[i] : i;
+        for (int c = 0; c < f.Components; ++c)
+        {
+          const double v = a->GetComponent(tuple, c);
+          finite = finite && std::isfinite(v);
+          f.Values.push_back(v);
+        }
+      }
+      if (arrayName.empty() || arrayName.find_first_of("\"\n\r") != std::string::npos)
+      {
+        vtkWarningMacro("The " << (points ? "point" : "cell") << " array \"" << arrayName
+                               << "\" is not written to " << name
+                               << ": a .msh field name cannot be empty or hold a quote.");
+      }
+      else if (!finite)
+      {
+        vtkWarningMacro("The " << (points ? "point" : "cell") << " array " << arrayName
+                               << " is not written to " << name
+                               << ": it holds values that are not finite.");
+      }
+      else
+      {
+        out.push_back(std::move(f));
+      }
+    }
+  };
+  fields(pd, nullptr, true, mesh.NodeData);
+  fields(cd, &triangleCells, false, mesh.ElementData);
+
+  std::string error;
+  const std::string text = msh::writeMsh(mesh, this->FileVersion, error);
+  if (!error.empty() || !arm::medit::writeFile(name, text, error))
+  {
+    vtkErrorMacro("Cannot write " << name << ": " << error << ".");
+    return false;
+  }
+  return true;
+}
+
+void vtkGmshWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "FileVersion: " << this->FileVersion << "\n";
+}
