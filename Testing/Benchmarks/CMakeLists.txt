@@ -1,6 +1,7 @@
 # Google Benchmark programs; never part of ctest. Build with
 #   cmake -S . -B build -DADAPTIVE_REMESHING_BENCHMARKS=ON && cmake --build build -j2
 #   ./build/bin/BenchMesher && ./build/bin/BenchLocator && ./build/bin/BenchAdaptiveStep
+#   ./build/bin/BenchFormats (the Medit and Gmsh files against .vtu)
 # FreeFem/run_adaptive_step.sh runs BenchAdaptiveStep against FreeFEM's adaptmesh
 # and FreeFem/run_lshape.sh the L-shape convergence against it (FreeFem++).
 find_package(benchmark REQUIRED)
@@ -27,3 +28,11 @@ target_link_libraries(BenchAdaptiveStep PRIVATE AdaptiveRemeshing::Filters
 add_executable(BenchParallelMesher BenchParallelMesher.cxx)
 target_link_libraries(BenchParallelMesher PRIVATE AdaptiveRemeshing::Filters AdaptiveRemeshingCore
   VTK::CommonCore VTK::CommonDataModel)
+
+# The Medit and Gmsh readers and writers against VTK's .vtu, through the VTK classes.
+add_executable(BenchFormats BenchFormats.cxx)
+target_link_libraries(BenchFormats PRIVATE AdaptiveRemeshing::Filters benchmark::benchmark
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+if (ADAPTIVE_REMESHING_GMSH)
+  target_compile_definitions(BenchFormats PRIVATE ARM_BENCH_GMSH_READER)
+endif ()
