@@ -28,7 +28,8 @@ set(private_glue
   Private/ProgressAndAbort
   Private/RankGroup
   Private/RankPieces
-  Private/TriangleOutput)
+  Private/TriangleOutput
+  Private/WriterCells)
 set(private_sources)
 set(private_headers)
 foreach (glue IN LISTS private_glue)

@@ -1,5 +1,7 @@
 #include "vtkGmshWriter.h"
 
+#include "Private/WriterCells.h"
+
 #include "Formats/GmshFormat.h"
 #include "Formats/MeditFormat.h"
 
@@ -94,52 +96,26 @@ bool vtkGmshWriter::WriteMesh(vtkPointSet* input)
   const std::string name = this->FileName;
   msh::Mesh mesh;
   const vtkIdType n = input->GetNumberOfPoints();
-  mesh.Points.resize(3 * static_cast<std::size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
+  arm_vtk::WriterCells cells;
+  int badType = 0;
+  const vtkIdType badCell = arm_vtk::readWriterCells(input, cells, badType);
+  if (badCell >= 0)
   {
-    input->GetPoint(i, &mesh.Points[3 * i]);
+    vtkErrorMacro("Cell " << badCell << " is of VTK type " << badType
+                          << ": the Gmsh writer writes triangles and lines only; nothing was "
+                             "written to "
+                          << name << ".");
+    return false;
   }
-
-  // Triangles and lines, with the cell each came from.
-  std::vector<vtkIdType> triangleCells, lineCells;
-  vtkNew<vtkIdList> ids;
-  bool skippedVertices = false;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    const int type = input->GetCellType(c);
-    input->GetCellPoints(c, ids);
-    if (type == VTK_TRIANGLE)
-    {
-      mesh.Triangles.push_back({ static_cast<std::int32_t>(ids->GetId(0)),
-        static_cast<std::int32_t>(ids->GetId(1)), static_cast<std::int32_t>(ids->GetId(2)) });
-      triangleCells.push_back(c);
-    }
-    else if (type == VTK_LINE || type == VTK_POLY_LINE)
-    {
-      for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
-      {
-        mesh.Lines.push_back(
-          { static_cast<std::int32_t>(ids->GetId(k)), static_cast<std::int32_t>(ids->GetId(k + 1)) });
-        lineCells.push_back(c);
-      }
-    }
-    else if (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL)
-    {
-      skippedVertices = true;
-    }
-    else
-    {
-      vtkErrorMacro("Cell " << c << " is of VTK type " << type
-                            << ": the Gmsh writer writes triangles and lines only; nothing was "
-                               "written to "
-                            << name << ".");
-      return false;
-    }
-  }
-  if (skippedVertices)
+  if (cells.SkippedVertices)
   {
     vtkWarningMacro("Vertex cells are not written to " << name << ".");
   }
+  mesh.Points = std::move(cells.Points);
+  mesh.Triangles = std::move(cells.Triangles);
+  mesh.Lines = std::move(cells.Lines);
+  const std::vector<vtkIdType>& triangleCells = cells.TriangleCells;
+  const std::vector<vtkIdType>& lineCells = cells.LineCells;
 
   vtkPointData* pd = input->GetPointData();
   vtkCellData* cd = input->GetCellData();

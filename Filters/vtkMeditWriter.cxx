@@ -1,5 +1,7 @@
 #include "vtkMeditWriter.h"
 
+#include "Private/WriterCells.h"
+
 #include "Formats/MeditFormat.h"
 
 #include "vtkCellData.h"
@@ -131,55 +133,32 @@ bool vtkMeditWriter::WriteMesh(vtkPointSet* input)
   const bool binary = beside.size() >= 5 && beside.compare(beside.size() - 5, 5, ".solb") == 0;
   medit::Mesh mesh;
   const vtkIdType n = input->GetNumberOfPoints();
-  mesh.Points.resize(3 * static_cast<std::size_t>(n));
-  bool flat = true;
-  for (vtkIdType i = 0; i < n; ++i)
+  arm_vtk::WriterCells cells;
+  int badType = 0;
+  const vtkIdType badCell = arm_vtk::readWriterCells(input, cells, badType);
+  if (badCell >= 0)
   {
-    input->GetPoint(i, &mesh.Points[3 * i]);
-    flat = flat && mesh.Points[3 * i + 2] == 0.0;
+    vtkErrorMacro("Cell " << badCell << " is of VTK type " << badType
+                          << ": the Medit writer writes triangles and lines only; nothing was "
+                             "written to "
+                          << name << ".");
+    return false;
   }
-  mesh.Dimension = flat ? 2 : 3;
-
-  // Triangles and edges, with the cell each came from.
-  std::vector<vtkIdType> triangleCells, edgeCells;
-  vtkNew<vtkIdList> ids;
-  bool skippedVertices = false;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    const int type = input->GetCellType(c);
-    input->GetCellPoints(c, ids);
-    if (type == VTK_TRIANGLE)
-    {
-      mesh.Triangles.push_back({ static_cast<std::int32_t>(ids->GetId(0)),
-        static_cast<std::int32_t>(ids->GetId(1)), static_cast<std::int32_t>(ids->GetId(2)) });
-      triangleCells.push_back(c);
-    }
-    else if (type == VTK_LINE || type == VTK_POLY_LINE)
-    {
-      for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
-      {
-        mesh.Edges.push_back(
-          { static_cast<std::int32_t>(ids->GetId(k)), static_cast<std::int32_t>(ids->GetId(k + 1)) });
-        edgeCells.push_back(c);
-      }
-    }
-    else if (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL)
-    {
-      skippedVertices = true;
-    }
-    else
-    {
-      vtkErrorMacro("Cell " << c << " is of VTK type " << type
-                            << ": the Medit writer writes triangles and lines only; nothing was "
-                               "written to "
-                            << name << ".");
-      return false;
-    }
-  }
-  if (skippedVertices)
+  if (cells.SkippedVertices)
   {
     vtkWarningMacro("Vertex cells are not written to " << name << ".");
   }
+  bool flat = true;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    flat = flat && cells.Points[3 * i + 2] == 0.0;
+  }
+  mesh.Dimension = flat ? 2 : 3;
+  mesh.Points = std::move(cells.Points);
+  mesh.Triangles = std::move(cells.Triangles);
+  mesh.Edges = std::move(cells.Lines);
+  const std::vector<vtkIdType>& triangleCells = cells.TriangleCells;
+  const std::vector<vtkIdType>& edgeCells = cells.LineCells;
 
   vtkPointData* pd = input->GetPointData();
   vtkCellData* cd = input->GetCellData();

@@ -1,4 +1,5 @@
 #include "Formats/GmshFormat.h"
+#include "Formats/NumberText.h"
 
 #include <algorithm>
 #include <charconv>
@@ -16,18 +17,8 @@ namespace
 class Text
 {
 public:
-  void real(double v)
-  {
-    char buffer[32];
-    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-    this->S.append(buffer, r.ptr);
-  }
-  void integer(std::int64_t v)
-  {
-    char buffer[24];
-    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-    this->S.append(buffer, r.ptr);
-  }
+  void real(double v) { formats::appendReal(this->S, v); }
+  void integer(std::int64_t v) { formats::appendInteger(this->S, v); }
   Text& operator<<(std::int64_t v)
   {
     this->integer(v);

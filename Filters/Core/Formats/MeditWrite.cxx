@@ -1,6 +1,7 @@
 // Writing ASCII .mesh and .sol files, the boundary-marker rule between edges
 // and vertices, and whole-file input and output.
 #include "Formats/MeditFormat.h"
+#include "Formats/NumberText.h"
 
 #include <algorithm>
 #include <charconv>
@@ -19,18 +20,8 @@ namespace
 class Text
 {
 public:
-  void real(double v)
-  {
-    char buffer[32];
-    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-    this->S.append(buffer, r.ptr);
-  }
-  void integer(std::int64_t v)
-  {
-    char buffer[24];
-    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-    this->S.append(buffer, r.ptr);
-  }
+  void real(double v) { formats::appendReal(this->S, v); }
+  void integer(std::int64_t v) { formats::appendInteger(this->S, v); }
   void word(std::string_view w) { this->S.append(w); }
   void space() { this->S.push_back(' '); }
   void newline() { this->S.push_back('\n'); }
