@@ -1,5 +1,6 @@
 #include "vtkGmshWriter.h"
 
+#include "Private/OutOfMemory.h"
 #include "Private/WriterCells.h"
 
 #include "Formats/GmshFormat.h"
@@ -17,8 +18,7 @@
 #include "vtkPointSet.h"
 
 #include <cmath>
-#include <new>
-#include <stdexcept>
+#include <numeric>
 #include <string>
 
 vtkStandardNewMacro(vtkGmshWriter);
@@ -38,21 +38,14 @@ int vtkGmshWriter::FillInputPortInformation(int, vtkInformation* info)
 
 void vtkGmshWriter::WriteData()
 {
-  try
-  {
+  const bool fitted = arm_vtk::writeWithinMemory(this, this->FileName, [this] {
     if (!this->WriteMesh(vtkPointSet::SafeDownCast(this->GetInput())))
     {
       this->SetErrorCode(vtkErrorCode::UserError);
     }
-  }
-  catch (const std::bad_alloc&)
+  });
+  if (!fitted)
   {
-    vtkErrorMacro("The memory ran out while writing " << this->FileName << ".");
-    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
-  }
-  catch (const std::length_error&)
-  {
-    vtkErrorMacro("The memory ran out while writing " << this->FileName << ".");
     this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
   }
 }
@@ -65,18 +58,12 @@ namespace
 bool physicalTags(vtkDataArray* a, const std::vector<vtkIdType>& ids,
   std::vector<std::int32_t>& out, vtkIdType& bad)
 {
-  out.assign(ids.size(), 0);
-  for (std::size_t i = 0; a && i < ids.size(); ++i)
+  if (!a)
   {
-    const double v = a->GetComponent(ids[i], 0);
-    if (!(v >= 0.0 && v <= 2147483647.0 && v == std::floor(v)))
-    {
-      bad = ids[i];
-      return false;
-    }
-    out[i] = static_cast<std::int32_t>(v);
+    out.assign(ids.size(), 0);
+    return true;
   }
-  return true;
+  return arm_vtk::wholeNumbersAt(a, ids, 0.0, out, bad);
 }
 } // namespace
 
@@ -136,19 +123,16 @@ bool vtkGmshWriter::WriteMesh(vtkPointSet* input)
     std::vector<std::int32_t> markers;
     if (vtkDataArray* a = pd->GetArray("BoundaryMarker"))
     {
-      markers.resize(static_cast<std::size_t>(n));
-      for (vtkIdType i = 0; i < n; ++i)
+      std::vector<vtkIdType> all(static_cast<std::size_t>(n));
+      std::iota(all.begin(), all.end(), vtkIdType{ 0 });
+      if (!arm_vtk::wholeNumbersAt(a, all, -2147483648.0, markers, bad))
       {
-        const double v = a->GetComponent(i, 0);
-        if (!(v >= -2147483648.0 && v <= 2147483647.0 && v == std::floor(v)))
-        {
-          vtkErrorMacro("The point array BoundaryMarker holds " << v << " at point " << i
-                                                                << ": markers are whole numbers; "
-                                                                   "nothing was written to "
-                                                                << name << ".");
-          return false;
-        }
-        markers[i] = static_cast<std::int32_t>(v);
+        vtkErrorMacro("The point array BoundaryMarker holds " << a->GetComponent(bad, 0)
+                                                              << " at point " << bad
+                                                              << ": markers are whole numbers; "
+                                                                 "nothing was written to "
+                                                              << name << ".");
+        return false;
       }
     }
     arm::medit::boundaryEdges(mesh.Triangles, markers, mesh.Lines, mesh.LineTags);

@@ -1,5 +1,6 @@
 #include "vtkMeditWriter.h"
 
+#include "Private/OutOfMemory.h"
 #include "Private/WriterCells.h"
 
 #include "Formats/MeditFormat.h"
@@ -19,8 +20,6 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <new>
-#include <stdexcept>
 #include <string>
 
 vtkStandardNewMacro(vtkMeditWriter);
@@ -51,25 +50,6 @@ bool heldByTheMesh(const char* name, bool pointData)
     (pointData && (n == "BoundaryMarker" || n == "Corner" || n == "Required"));
 }
 
-// The first component of each listed tuple as whole numbers that an int
-// holds; false (and the entry) at the first that is not.
-bool wholeNumbers(vtkDataArray* a, const std::vector<vtkIdType>& ids,
-  std::vector<std::int32_t>& out, vtkIdType& bad)
-{
-  out.resize(ids.size());
-  for (std::size_t i = 0; i < ids.size(); ++i)
-  {
-    const double v = a->GetComponent(ids[i], 0);
-    if (!(v == std::floor(v) && std::fabs(v) <= 2147483647.0))
-    {
-      bad = ids[i];
-      return false;
-    }
-    out[i] = static_cast<std::int32_t>(v);
-  }
-  return true;
-}
-
 // The array's tuples at the listed ids as a field; false when a value is not
 // finite, or when every one is NaN (`allNaN`: the array has no values there).
 bool fieldFrom(vtkDataArray* a, const std::vector<vtkIdType>& ids, int dimension,
@@ -96,21 +76,14 @@ bool fieldFrom(vtkDataArray* a, const std::vector<vtkIdType>& ids, int dimension
 
 void vtkMeditWriter::WriteData()
 {
-  try
-  {
+  const bool fitted = arm_vtk::writeWithinMemory(this, this->FileName, [this] {
     if (!this->WriteMesh(vtkPointSet::SafeDownCast(this->GetInput())))
     {
       this->SetErrorCode(vtkErrorCode::UserError);
     }
-  }
-  catch (const std::bad_alloc&)
+  });
+  if (!fitted)
   {
-    vtkErrorMacro("The memory ran out while writing " << this->FileName << ".");
-    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
-  }
-  catch (const std::length_error&)
-  {
-    vtkErrorMacro("The memory ran out while writing " << this->FileName << ".");
     this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
   }
 }
@@ -175,7 +148,7 @@ bool vtkMeditWriter::WriteMesh(vtkPointSet* input)
       out.assign(at.size(), 0);
       return true;
     }
-    if (wholeNumbers(a, at, out, bad))
+    if (arm_vtk::wholeNumbersAt(a, at, -2147483647.0, out, bad))
     {
       return true;
     }

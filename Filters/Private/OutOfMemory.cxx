@@ -4,6 +4,7 @@
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkWriter.h"
 
 namespace arm_vtk
 {
@@ -20,5 +21,11 @@ void reportOutOfMemory(vtkAlgorithm* algorithm, vtkInformationVector* outputs)
     "The memory ran out while running " << algorithm->GetClassName()
       << "; the output is empty. Ask for a coarser result (larger sizes, a larger Target Error or "
          "a smaller target count).");
+}
+
+void reportOutOfMemory(vtkWriter* writer, const char* fileName)
+{
+  vtkErrorWithObjectMacro(
+    writer, "The memory ran out while writing " << (fileName ? fileName : "(no file name)") << ".");
 }
 } // namespace arm_vtk

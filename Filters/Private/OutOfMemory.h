@@ -8,6 +8,7 @@
 
 class vtkAlgorithm;
 class vtkInformationVector;
+class vtkWriter;
 
 namespace arm_vtk
 {
@@ -33,5 +34,27 @@ int withinMemory(vtkAlgorithm* algorithm, vtkInformationVector* outputs, Body&& 
   }
   reportOutOfMemory(algorithm, outputs);
   return 1;
+}
+/// Reports that `writer` ran out of memory while writing `fileName`.
+void reportOutOfMemory(vtkWriter* writer, const char* fileName);
+
+/// Runs body() (a writer's WriteData); when it throws std::bad_alloc or
+/// std::length_error, reports that (reportOutOfMemory) and returns false.
+template <typename Body>
+bool writeWithinMemory(vtkWriter* writer, const char* fileName, Body&& body)
+{
+  try
+  {
+    body();
+    return true;
+  }
+  catch (const std::bad_alloc&)
+  {
+  }
+  catch (const std::length_error&)
+  {
+  }
+  reportOutOfMemory(writer, fileName);
+  return false;
 }
 } // namespace arm_vtk

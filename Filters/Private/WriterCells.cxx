@@ -1,9 +1,12 @@
 #include "WriterCells.h"
 
 #include "vtkCellType.h"
+#include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
+
+#include <cmath>
 
 namespace arm_vtk
 {
@@ -46,5 +49,22 @@ vtkIdType readWriterCells(vtkPointSet* input, WriterCells& out, int& badType)
     }
   }
   return -1;
+}
+
+bool wholeNumbersAt(vtkDataArray* a, const std::vector<vtkIdType>& ids, double lowest,
+  std::vector<std::int32_t>& out, vtkIdType& bad)
+{
+  out.resize(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    const double v = a->GetComponent(ids[i], 0);
+    if (!(v >= lowest && v <= 2147483647.0 && v == std::floor(v)))
+    {
+      bad = ids[i];
+      return false;
+    }
+    out[i] = static_cast<std::int32_t>(v);
+  }
+  return true;
 }
 } // namespace arm_vtk

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+class vtkDataArray;
 class vtkPointSet;
 
 namespace arm_vtk
@@ -27,4 +28,9 @@ struct WriterCells
 /// Fills `out`; returns -1, or the first cell of another type (its VTK type
 /// in `badType`), which no writer here can write.
 vtkIdType readWriterCells(vtkPointSet* input, WriterCells& out, int& badType);
+
+/// The first component of a's tuples at `ids` as ints: false, with the tuple
+/// in `bad`, at the first that is not a whole number in [lowest, 2^31 - 1].
+bool wholeNumbersAt(vtkDataArray* a, const std::vector<vtkIdType>& ids, double lowest,
+  std::vector<std::int32_t>& out, vtkIdType& bad);
 } // namespace arm_vtk
