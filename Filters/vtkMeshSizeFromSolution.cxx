@@ -207,15 +207,11 @@ int vtkMeshSizeFromSolution::Run(
     const auto id = static_cast<vtkIdType>(i);
     sizes->SetValue(id, r.Sizes[i]);
     metric->SetTypedTuple(id, r.Metric[i].data());
-    double m1, m2;
-    arm::Vec2 v;
-    arm::eigenSym2(r.Metric[i], m1, m2, v);
-    const double h1 = 1.0 / std::sqrt(m1), h2 = 1.0 / std::sqrt(m2);
-    const double xx = h1 * v.x * v.x + h2 * v.y * v.y, xy = (h1 - h2) * v.x * v.y,
-                 yy = h1 * v.y * v.y + h2 * v.x * v.x;
-    const double tensor[9] = { xx, xy, 0.0, xy, yy, 0.0, 0.0, 0.0, 0.0 };
+    double ratio = 1.0;
+    const arm::Sym2 h = arm::metricLengths(r.Metric[i], ratio);
+    const double tensor[9] = { h[0], h[1], 0.0, h[1], h[2], 0.0, 0.0, 0.0, 0.0 };
     ellipse->SetTypedTuple(id, tensor);
-    anisotropy->SetValue(id, std::max(h1, h2) / std::min(h1, h2));
+    anisotropy->SetValue(id, ratio);
   }
   output->GetPointData()->AddArray(ellipse);
   output->GetPointData()->AddArray(anisotropy);

@@ -29,6 +29,17 @@ void predictCounts(const std::vector<Vec2>& points,
   cellCount = 4.0 / std::sqrt(3.0) * density;
 }
 
+Sym2 metricLengths(const Sym2& metric, double& anisotropy)
+{
+  double m1, m2;
+  Vec2 v;
+  eigenSym2(metric, m1, m2, v);
+  const double h1 = 1.0 / std::sqrt(m1), h2 = 1.0 / std::sqrt(m2);
+  anisotropy = std::max(h1, h2) / std::min(h1, h2);
+  // h1 v v^T + h2 w w^T with w perpendicular to v.
+  return { h1 * v.x * v.x + h2 * v.y * v.y, (h1 - h2) * v.x * v.y, h1 * v.y * v.y + h2 * v.x * v.x };
+}
+
 void limitGradation(const std::vector<Vec2>& points, const MeshNeighbours& neighbours,
   double gradation, std::vector<double>& sizes)
 {

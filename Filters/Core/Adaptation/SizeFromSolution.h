@@ -72,6 +72,10 @@ void predictCounts(const std::vector<Vec2>& points,
   const std::vector<std::array<std::int32_t, 3>>& triangles, const std::vector<double>& sizes,
   double& pointCount, double& cellCount);
 
+/// The lengths a metric (positive definite) asks along its eigenvectors, as
+/// the tensor M^(-1/2) (xx, xy, yy), and in `anisotropy` their ratio (>= 1).
+Sym2 metricLengths(const Sym2& metric, double& anisotropy);
+
 /// Limits sizes so no node's size exceeds a neighbour's plus (g - 1) times
 /// their distance, as the mesher's size field does (shortest paths over edges).
 void limitGradation(const std::vector<Vec2>& points, const MeshNeighbours& neighbours,
