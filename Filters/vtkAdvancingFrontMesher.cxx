@@ -184,33 +184,6 @@ bool vtkAdvancingFrontMesher::FindSizeArray(vtkPolyData* input, vtkDataArray*& s
   return true;
 }
 
-namespace
-{
-// Target Size 0: a twentieth of the larger side of the bounding box of the
-// loops' and constraints' points, so a domain in any unit gets a mesh of a
-// few thousand triangles, as Gmsh's default size follows the model's extent.
-double AutomaticTargetSize(const arm::BoundaryInput& boundary)
-{
-  double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  auto take = [&](const std::vector<std::vector<std::int32_t>>& lines) {
-    for (const auto& line : lines)
-    {
-      for (std::int32_t id : line)
-      {
-        const arm::Vec2& p = boundary.Points[id];
-        lo[0] = std::min(lo[0], p.x);
-        lo[1] = std::min(lo[1], p.y);
-        hi[0] = std::max(hi[0], p.x);
-        hi[1] = std::max(hi[1], p.y);
-      }
-    }
-  };
-  take(boundary.Loops);
-  take(boundary.Constraints);
-  const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-  return extent > 0.0 && std::isfinite(extent) ? extent / 20.0 : 1.0;
-}
-} // namespace
 
 int vtkAdvancingFrontMesher::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -381,7 +354,7 @@ int vtkAdvancingFrontMesher::Run(
   }
 
   arm::MesherOptions options;
-  options.TargetSize = this->TargetSize > 0.0 ? this->TargetSize : AutomaticTargetSize(boundary);
+  options.TargetSize = this->TargetSize > 0.0 ? this->TargetSize : arm::automaticTargetSize(boundary);
   options.Gradation = this->Gradation;
   options.KeepBoundaryVertices = this->KeepBoundaryVertices;
   options.Front.SineTolerance = this->SineTolerance;

@@ -17,7 +17,6 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>

@@ -390,6 +390,29 @@ MeshResult generateMesh(const BoundaryInput& in, const MesherOptions& options)
   return result;
 }
 
+double automaticTargetSize(const BoundaryInput& in)
+{
+  Vec2 lo{ HUGE_VAL, HUGE_VAL }, hi{ -HUGE_VAL, -HUGE_VAL };
+  for (const auto* lines : { &in.Loops, &in.Constraints })
+  {
+    for (const auto& line : *lines)
+    {
+      for (std::int32_t id : line)
+      {
+        if (id < 0 || static_cast<std::size_t>(id) >= in.Points.size())
+        {
+          continue; // generateMesh names the bad index
+        }
+        const Vec2& p = in.Points[id];
+        lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
+        hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
+      }
+    }
+  }
+  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+  return extent > 0.0 && std::isfinite(extent) ? extent / 20.0 : 1.0;
+}
+
 MeshResult validateBoundary(const BoundaryInput& in, const MesherOptions& options)
 {
   Frame frame;

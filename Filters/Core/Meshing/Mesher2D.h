@@ -85,6 +85,13 @@ struct MeshResult
 
 MeshResult generateMesh(const BoundaryInput& input, const MesherOptions& options);
 
+/// A target size from the input's extent, where the user gives none: a
+/// twentieth of the larger side of the bounding box of the loops' and
+/// constraints' points (1 where they span nothing), so a domain in any unit
+/// gets a mesh of a few thousand triangles, as Gmsh's default size follows
+/// the model's extent.
+double automaticTargetSize(const BoundaryInput& input);
+
 /// The checks generateMesh starts with, on their own and without meshing:
 /// the options, points, loops, constraints and sizes, the loops' nesting, and
 /// the memory the mesh needs. Ok (no data), or the error generateMesh gives.
