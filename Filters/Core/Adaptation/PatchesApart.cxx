@@ -170,8 +170,7 @@ int meshPatchesApart(const BoundaryInput& boundary,
   const auto& progress = options.Front.Progress;
   auto aborted = [&mesh, count]() {
     mesh = MeshResult();
-    mesh.Code = Outcome::Aborted;
-    mesh.Error = abortedMessage();
+    markAborted(mesh);
     return count;
   };
   if (progress && !progress(0.0))

@@ -44,8 +44,6 @@ enum class Notice
   /// A point or cell count beyond what the size limits allow.
   CountAboveLimits,
   CountBelowLimits,
-  /// A seam of parts or patches: the cut edges' floor, a part's fallback.
-  Seam,
   Other,
 };
 
@@ -133,6 +131,15 @@ private:
 inline const char* abortedMessage()
 {
   return "meshing was aborted";
+}
+
+/// Marks a result (anything with Ok, Code and Error) as aborted.
+template <class Result>
+void markAborted(Result& result)
+{
+  result.Ok = false;
+  result.Code = Outcome::Aborted;
+  result.Error = abortedMessage();
 }
 
 } // namespace arm

@@ -450,8 +450,7 @@ JoinedParts joinParts(const BoundaryInput& in, const MesherOptions& options,
   if (relay.Abort.load())
   {
     result.Mesh = MeshResult();
-    result.Mesh.Code = Outcome::Aborted;
-    result.Mesh.Error = abortedMessage();
+    markAborted(result.Mesh);
     return result;
   }
 

@@ -79,8 +79,7 @@ MeshResult generateMeshInParallel(const BoundaryInput& in, const MesherOptions& 
   if (!done)
   {
     MeshResult r;
-    r.Code = Outcome::Aborted;
-    r.Error = abortedMessage();
+    markAborted(r);
     return r;
   }
   clock = std::chrono::steady_clock::now();

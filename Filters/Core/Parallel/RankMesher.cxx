@@ -114,8 +114,7 @@ RankMesh meshRankParts(const BoundaryInput& in, const MesherOptions& options, co
   std::vector<MeshResult> results;
   if (!parallel::meshParts(dec, mine, options, MeshShare, pool, relay, results))
   {
-    out.Mesh.Code = Outcome::Aborted;
-    out.Mesh.Error = abortedMessage();
+    markAborted(out.Mesh);
     return out;
   }
   parallel::JoinedParts join =

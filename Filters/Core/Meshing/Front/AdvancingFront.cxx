@@ -203,8 +203,7 @@ FrontResult Front::run(const std::vector<std::array<std::int32_t, 2>>& initial, 
       lastReport = this->Triangles.size();
       if (!this->Options.Progress(std::min(1.0, meshedArea / domainArea)))
       {
-        result.Code = Outcome::Aborted;
-        result.Error = abortedMessage();
+        markAborted(result);
         return result;
       }
     }
